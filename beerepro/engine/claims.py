@@ -1,0 +1,124 @@
+"""Checking the paper's numeric claims against recomputed values.
+
+Verdicts:
+  reproduced     the computed value agrees with the paper's within tolerance
+  discrepancy    it does not (the model, data or assumptions disagree with the paper)
+  erratum        it does not, and the mismatch is between the paper's own numbers
+  not-checkable  the value cannot be checked here: it was a generator's or a
+                 calibration's target (a round trip, reading back an input), or
+                 it needs data the paper does not publish
+Bases: paper, synthetic, calibrated, user-data (what the computed value rests on).
+"""
+from __future__ import annotations
+
+import math
+from decimal import Decimal
+
+import pandas as pd
+
+from .errors import SpecError
+from .result import Result
+from .spec import ClaimEntry, Resolved, _where
+from .units import convert
+
+CLAIM_COLUMNS = ["claim_id", "paper_value", "computed_value", "unit", "tolerance", "verdict", "basis", "note",
+                 "claim", "where", "depends_on"]
+VERDICTS = ("reproduced", "discrepancy", "erratum", "not-checkable")
+BASIS_ORDER = ("paper", "synthetic", "calibrated", "user-data")
+
+
+def rounding_halfwidth(x: float) -> float:
+    """Half a unit in the last stated digit of ``x`` (3.8 -> 0.05, 16 -> 0.5, 1.3e-5 -> 5e-7)."""
+    if x == 0:
+        return 0.5
+    d = Decimal(repr(float(x))).normalize()
+    exp = d.as_tuple().exponent
+    if isinstance(float(x), float) and float(x).is_integer() and exp > 0:
+        exp = 0  # "500" is taken as stated to the unit
+    return 0.5 * 10.0 ** exp
+
+
+def _fmt_paper(pv) -> str:
+    if isinstance(pv, bool):
+        return "true" if pv else "false"
+    if isinstance(pv, list):
+        return f"{pv[0]:g}-{pv[1]:g}"
+    return f"{pv:g}"
+
+
+def check_one(c: ClaimEntry, computed: float) -> tuple[bool, str]:
+    """Whether ``computed`` (in the claim's unit) agrees with the paper's value."""
+    pv = c.paper_value
+    tol = c.tolerance
+    if isinstance(pv, bool):
+        return (bool(round(computed)) == pv) if math.isfinite(computed) else False, "boolean"
+    if not math.isfinite(computed):
+        return False, tol.describe()
+    if isinstance(pv, list):
+        lo, hi = pv
+        slack = 0.0
+        if tol.abs is not None:
+            slack = max(slack, tol.abs)
+        if tol.rel is not None:
+            slack = max(slack, tol.rel * max(abs(lo), abs(hi)))
+        if tol.rounding:
+            slack = max(slack, rounding_halfwidth(lo), rounding_halfwidth(hi))
+        return lo - slack <= computed <= hi + slack, f"range {tol.describe()}"
+    allowed = 0.0
+    if tol.abs is not None:
+        allowed = max(allowed, tol.abs)
+    if tol.rel is not None:
+        allowed = max(allowed, tol.rel * abs(pv))
+    if tol.rounding:
+        allowed = max(allowed, rounding_halfwidth(pv))
+    return abs(computed - pv) <= allowed * (1 + 1e-12), tol.describe()
+
+
+def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
+    rows = []
+    for i, c in enumerate(resolved.spec.claims):
+        if c.computed not in result.values:
+            raise SpecError(
+                f"claim computes {c.computed!r}, which the analysis does not produce; "
+                f"it produces: {', '.join(sorted(result.values))}",
+                where=_where(resolved.path, resolved.lines, ("claims", i, "computed")), key=f"claims.{i}.computed")
+        val = result.values[c.computed]
+        try:
+            computed = convert(val.value, val.unit, c.unit) if val.unit != c.unit else val.value
+        except Exception:
+            raise SpecError(f"value {c.computed!r} is in {val.unit}, which cannot be expressed in {c.unit!r}",
+                            where=_where(resolved.path, resolved.lines, ("claims", i, "unit")),
+                            key=f"claims.{i}.unit") from None
+        basis = val.basis
+        if resolved.user_fit and basis in ("synthetic",):
+            basis = "user-data"
+        if c.basis and not resolved.user_fit:
+            basis = c.basis
+        ok, tol_text = check_one(c, computed)
+        notes = [c.note.strip()] if c.note.strip() else []
+        if c.id in result.claim_notes:
+            notes.append(result.claim_notes[c.id])
+        if c.target and not resolved.user_fit:
+            verdict = "not-checkable"
+            notes.insert(0, ("round trip holds: " if ok else "round trip FAILS: ") +
+                         "the paper's value was a target of the generator/calibration, so agreement is not evidence.")
+        elif c.verdict == "not-checkable":
+            verdict = "not-checkable"
+        elif ok:
+            verdict = "reproduced"
+        else:
+            verdict = c.mismatch
+        rows.append({
+            "claim_id": c.id,
+            "paper_value": _fmt_paper(c.paper_value),
+            "computed_value": float(f"{computed:.6g}") if math.isfinite(computed) else computed,
+            "unit": c.unit,
+            "tolerance": tol_text,
+            "verdict": verdict,
+            "basis": basis,
+            "note": " ".join(notes),
+            "claim": c.claim.strip(),
+            "where": c.where,
+            "depends_on": ";".join(c.depends_on),
+        })
+    return pd.DataFrame(rows, columns=CLAIM_COLUMNS)

@@ -1,0 +1,68 @@
+"""The shared figure style (journal-like) and saving PNG + PDF."""
+from __future__ import annotations
+
+import contextlib
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STYLE = {
+    "font.size": 8,
+    "font.family": "DejaVu Sans",
+    "axes.labelsize": 8,
+    "axes.titlesize": 8,
+    "axes.linewidth": 0.7,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "xtick.labelsize": 7,
+    "ytick.labelsize": 7,
+    "xtick.direction": "out",
+    "ytick.direction": "out",
+    "legend.fontsize": 7,
+    "legend.frameon": False,
+    "lines.linewidth": 1.2,
+    "lines.markersize": 4,
+    "figure.dpi": 100,
+    "savefig.dpi": 200,
+    "savefig.bbox": "tight",
+    "pdf.fonttype": 42,
+    "svg.hashsalt": "beerepro",
+}
+
+# single column and double column widths of a typical journal page (inches)
+SINGLE = 3.5
+DOUBLE = 7.0
+
+
+@contextlib.contextmanager
+def style():
+    with plt.rc_context(STYLE):
+        yield
+
+
+def new(nrows: int = 1, ncols: int = 1, *, width: float = SINGLE, height: float | None = None, **kw):
+    with style():
+        fig, axes = plt.subplots(nrows, ncols, figsize=(width, height or width * 0.75 * nrows / ncols),
+                                 constrained_layout=True, **kw)
+    return fig, axes
+
+
+def panel_label(ax, letter: str) -> None:
+    """The paper's bold panel letter at the top-left outside corner."""
+    ax.text(-0.02, 1.02, letter, transform=ax.transAxes, fontsize=10, fontweight="bold", ha="right", va="bottom")
+
+
+def save(fig, directory: Path, name: str) -> list[Path]:
+    directory.mkdir(parents=True, exist_ok=True)
+    out = []
+    with style():
+        png = directory / f"{name}.png"
+        fig.savefig(png, metadata={"Software": None})
+        pdf = directory / f"{name}.pdf"
+        fig.savefig(pdf, metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
+        out += [png, pdf]
+    plt.close(fig)
+    return out

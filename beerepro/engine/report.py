@@ -1,0 +1,146 @@
+"""results/REPORT.md: every shipped experiment's claims, counted by verdict and basis."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+
+import pandas as pd
+
+from . import spec as spec_mod
+from .claims import BASIS_ORDER, VERDICTS
+from .errors import SpecError
+from .runner import default_results_root
+from .store import read_manifest, write_csv
+
+BASELINE_NAME = "claims-baseline.csv"
+
+
+@dataclass
+class ReportOutcome:
+    path: Path
+    claims: pd.DataFrame
+    missing: list[str]
+    differences: list[str] = field(default_factory=list)
+    baseline_updated: bool = False
+
+    @property
+    def counts(self) -> pd.DataFrame:
+        return counts_table(self.claims)
+
+
+def counts_table(claims: pd.DataFrame) -> pd.DataFrame:
+    t = pd.crosstab(claims["verdict"], claims["basis"]) if len(claims) else pd.DataFrame()
+    t = t.reindex(index=list(VERDICTS), columns=list(BASIS_ORDER), fill_value=0)
+    t["total"] = t.sum(axis=1)
+    return t
+
+
+def _md_table(df: pd.DataFrame) -> str:
+    cols = list(df.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for row in df.itertuples(index=False):
+        lines.append("| " + " | ".join(str(x).replace("|", "\\|").replace("\n", " ") for x in row) + " |")
+    return "\n".join(lines)
+
+
+def collect(results_root: Path) -> tuple[pd.DataFrame, list[str], list]:
+    frames, missing, specs = [], [], []
+    for path in spec_mod.all_spec_paths():
+        spec, _, _ = spec_mod.load(path)
+        specs.append(spec)
+        f = results_root / spec.id / "claims.csv"
+        if not f.is_file():
+            missing.append(spec.id)
+            continue
+        df = pd.read_csv(f, keep_default_na=False)
+        df.insert(0, "experiment", spec.id)
+        frames.append(df)
+    claims = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(
+        columns=["experiment", "claim_id", "verdict", "basis"])
+    return claims, missing, specs
+
+
+def build(results_root: Path | None = None, *, strict: bool = False, update_baseline: bool = False) -> ReportOutcome:
+    root = results_root or default_results_root()
+    claims, missing, specs = collect(root)
+    baseline_path = spec_mod.experiments_dir() / BASELINE_NAME
+    diffs: list[str] = []
+    if update_baseline:
+        if missing:
+            raise SpecError(f"cannot update the baseline: no results for {', '.join(missing)} "
+                            f"(run `beerepro run --all` first)", where=str(root))
+        write_csv(claims[["experiment", "claim_id", "verdict", "basis"]], baseline_path)
+    elif strict:
+        if not baseline_path.is_file():
+            raise SpecError("no committed baseline (create it with `beerepro report --update-baseline`)",
+                            where=str(baseline_path))
+        base = pd.read_csv(baseline_path, keep_default_na=False)
+        b = {(r.experiment, r.claim_id): r.verdict for r in base.itertuples()}
+        c = {(r.experiment, r.claim_id): r.verdict for r in claims.itertuples()}
+        for k in sorted(set(b) | set(c)):
+            if k not in c:
+                diffs.append(f"{k[0]}/{k[1]}: in the baseline ({b[k]}) but not computed")
+            elif k not in b:
+                diffs.append(f"{k[0]}/{k[1]}: new claim ({c[k]}), not in the baseline")
+            elif b[k] != c[k]:
+                diffs.append(f"{k[0]}/{k[1]}: verdict {c[k]}, baseline {b[k]}")
+    text = render(root, claims, missing, specs)
+    out = root / "REPORT.md"
+    root.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(".md.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(out)
+    return ReportOutcome(out, claims, missing, diffs, update_baseline)
+
+
+def render(root: Path, claims: pd.DataFrame, missing: list[str], specs) -> str:
+    now = datetime.now(timezone.utc).isoformat(timespec="seconds")
+    L = ["# beerepro claims report", "",
+         "Chen et al. 2017, *A biologically inspired, flapping-wing, hybrid aerial-aquatic microrobot*, "
+         "Science Robotics 2, eaao5619 — supplementary materials.", "",
+         f"Generated {now} from `{root}`. Each numeric claim of the supplement that an experiment can check is "
+         "recomputed and compared with the paper's value.", "",
+         "Verdicts: **reproduced** (agrees within tolerance), **discrepancy** (does not), **erratum** (the paper's "
+         "own numbers disagree with each other), **not-checkable** (needs unpublished data, or the paper's value "
+         "was a target of a generator or a calibration, so agreement would be reading back an input). "
+         "Basis: what the computed value rests on — `paper` (only the paper's stated numbers), `synthetic` "
+         "(shipped synthetic data), `calibrated`, `user-data`.", ""]
+    L += ["## Counts", "", _md_table(counts_table(claims).reset_index().rename(columns={"index": "verdict"})), ""]
+    if missing:
+        L += [f"Not yet run (no claims.csv): {', '.join(missing)}. Run `beerepro run --all`.", ""]
+    by_id = {s.id: s for s in specs}
+    for exp, df in claims.groupby("experiment", sort=False):
+        s = by_id[exp]
+        m = read_manifest(root / exp) or {}
+        L += [f"## {exp} — {s.title}", "", f"Source: {s.source.text()}. Analysis `{s.analysis}`. "
+              f"Run {m.get('started_utc', '?')}, commit {str((m.get('git') or {}).get('commit'))[:10]}"
+              f"{' (dirty)' if (m.get('git') or {}).get('dirty') else ''}.", ""]
+        cols = ["claim_id", "claim", "where", "paper_value", "computed_value", "unit", "verdict", "basis", "note"]
+        L += [_md_table(df[[c for c in cols if c in df.columns]]), ""]
+        syn = [n for n, i in s.inputs.items() if i.synthetic]
+        if syn:
+            L += ["Synthetic inputs: " + "; ".join(
+                f"`{s.inputs[n].path}` (generator: `{s.inputs[n].generator}`)" for n in syn) + ".", ""]
+    # assumptions
+    rows = []
+    for s in specs:
+        for name, a in s.assumptions.items():
+            deps = [c.id for c in s.claims if name in c.depends_on]
+            rng = f"{a.range[0]} – {a.range[1]}" if a.range else ""
+            rows.append({"experiment": s.id, "name": name, "value": a.value, "range": rng, "source": a.source,
+                         "claims that depend on it": ", ".join(deps) or "—"})
+    if rows:
+        L += ["## Assumptions (values the paper does not state)", "", _md_table(pd.DataFrame(rows)), ""]
+    syn_claims = claims[claims["basis"] == "synthetic"] if len(claims) else claims
+    if len(syn_claims):
+        L += ["## Claims that rest on synthetic data", "",
+              "The paper's raw data are not public; these claims were computed from shipped synthetic files "
+              "(each says so in its header and names its seeded generator).", "",
+              _md_table(syn_claims[["experiment", "claim_id", "verdict"]]), ""]
+    err = claims[claims["verdict"] == "erratum"] if len(claims) else claims
+    if len(err):
+        L += ["## Inconsistencies found in the paper", "",
+              _md_table(err[["experiment", "claim_id", "note"]]), ""]
+    return "\n".join(L) + "\n"
+

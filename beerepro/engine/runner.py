@@ -1,0 +1,161 @@
+"""Resolve params + overrides -> cache key -> call the analysis -> store."""
+from __future__ import annotations
+
+import hashlib
+import time
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+from . import claims as claims_mod
+from . import data as data_mod
+from . import provenance, spec as spec_mod, store
+from .errors import SpecError
+from .result import Result
+from .sweep import Executor, SerialExecutor
+
+
+class Context:
+    """What an analysis sees: SI parameters, sweep points, data tables, a seeded RNG.
+
+    ``ctx.p`` (alias ``ctx.params``) maps names to SI floats / ints / strings.
+    ``ctx.points()`` gives the sweep grid as full parameter dicts;
+    ``ctx.map(fn, items)`` runs ``fn`` over them on the chosen executor.
+    ``ctx.basis(input)`` is ``synthetic``/``paper``/``user-data`` for a data input.
+    """
+
+    def __init__(self, resolved: spec_mod.Resolved, data: dict, executor: Executor):
+        self.resolved = resolved
+        self.params = dict(resolved.params)
+        self.p = self.params
+        self.sweep = resolved.sweep
+        self.seed = resolved.seed
+        self.data = data
+        self.executor = executor
+        self.user_fit = resolved.user_fit
+
+    def points(self) -> list[dict[str, Any]]:
+        return self.resolved.points()
+
+    def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]:
+        return self.executor.map(fn, list(items))
+
+    def basis(self, input_name: str) -> str:
+        return self.resolved.input_basis[input_name]
+
+    def rng(self) -> np.random.Generator:
+        return np.random.default_rng(self.seed)
+
+    def input_path(self, name: str) -> Path:
+        return self.resolved.inputs[name]
+
+
+@dataclass
+class RunOutcome:
+    id: str
+    status: str  # "ran" or "up-to-date"
+    outdir: Path | None
+    result: Result
+    resolved: spec_mod.Resolved
+    wall_time_s: float = 0.0
+
+    # conveniences for notebooks
+    @property
+    def tables(self):
+        return self.result.tables
+
+    @property
+    def values(self):
+        return {k: v.value for k, v in self.result.values.items()}
+
+    @property
+    def claims(self):
+        return self.result.claims
+
+
+def default_results_root() -> Path:
+    return spec_mod.experiments_dir().parent / "results"
+
+
+def cache_key(resolved: spec_mod.Resolved) -> tuple[str, dict]:
+    digests = {name: data_mod.file_digest(p) for name, p in resolved.inputs.items()}
+    h = hashlib.sha256()
+    h.update(resolved.spec_hash().encode())
+    for name in sorted(digests):
+        h.update(f"{name}={digests[name]}".encode())
+    h.update(provenance.source_hash().encode())
+    return h.hexdigest(), digests
+
+
+def load_inputs(resolved: spec_mod.Resolved) -> dict:
+    out = {}
+    for name, path in resolved.inputs.items():
+        decl = resolved.analysis.inputs[name]
+        label = str(path)
+        out[name] = data_mod.read_table(path, decl, label=label)
+    return out
+
+
+def execute(resolved: spec_mod.Resolved, *, results_root: Path | None = None, force: bool = False,
+            executor: Executor | None = None, write: bool = True) -> RunOutcome:
+    executor = executor or SerialExecutor()
+    root = Path(results_root) if results_root is not None else default_results_root()
+    sub = Path("user") / resolved.id if (resolved.user_fit and results_root is None) else Path(resolved.id)
+    outdir = root / sub
+    key, digests = cache_key(resolved)
+    if write and not force and store.up_to_date(outdir, key):
+        return RunOutcome(resolved.id, "up-to-date", outdir, store.load_result(outdir), resolved)
+    data = load_inputs(resolved)
+    started = datetime.now(timezone.utc)
+    t0 = time.perf_counter()
+    ctx = Context(resolved, data, executor)
+    result = resolved.analysis.func(ctx)
+    if not isinstance(result, Result):
+        raise TypeError(f"analysis {resolved.analysis.name!r} returned {type(result).__name__}, not Result")
+    result.claims = claims_mod.evaluate(resolved, result)
+    wall = time.perf_counter() - t0
+    if not write:
+        return RunOutcome(resolved.id, "ran", None, result, resolved, wall)
+    manifest = {
+        "id": resolved.id,
+        "title": resolved.spec.title,
+        "source": resolved.spec.source.text(),
+        "analysis": resolved.analysis.name,
+        "spec_file": str(resolved.path),
+        "spec_hash": resolved.spec_hash(),
+        "cache_key": key,
+        "source_hash": provenance.source_hash(),
+        "params_si": {n: {"value": v, "unit": provenance_unit(resolved, n)} for n, v in resolved.params.items()},
+        "assumptions": sorted(resolved.spec.assumptions),
+        "overrides": resolved.overrides,
+        "sweep_si": resolved.sweep,
+        "seed": resolved.seed,
+        "inputs": {n: {"path": str(p), "sha256": digests[n], "basis": resolved.input_basis[n]}
+                   for n, p in resolved.inputs.items()},
+        "user_fit": resolved.user_fit,
+        "executor": getattr(executor, "name", type(executor).__name__),
+        "versions": provenance.versions(),
+        "git": provenance.git_state(),
+        "started_utc": started.isoformat(timespec="seconds"),
+        "wall_time_s": round(time.perf_counter() - t0, 4),
+    }
+    store.write_result(result, outdir, manifest, f"{resolved.id}: {resolved.spec.title}")
+    return RunOutcome(resolved.id, "ran", outdir, result, resolved, wall)
+
+
+def provenance_unit(resolved: spec_mod.Resolved, name: str) -> str:
+    from .units import si_unit
+
+    decl = resolved.analysis.params[name]
+    return si_unit(decl.unit) if decl.kind == "quantity" else decl.kind
+
+
+def prepare(ref: str | Path, overrides: dict[str, Any] | None = None, inputs: dict[str, Path] | None = None,
+            user_fit: bool = False) -> spec_mod.Resolved:
+    spec, path, lines = spec_mod.load(ref)
+    if user_fit and not spec.inputs and not inputs:
+        raise SpecError(f"experiment {spec.id!r} takes no data; use `beerepro run {spec.id}`", where=str(path))
+    return spec_mod.resolve(spec, path, lines, overrides, inputs, user_fit)

@@ -1,0 +1,517 @@
+"""Experiment specs: YAML -> validated, resolved spec with every value in SI.
+
+Loading keeps the YAML line of every key, so each mistake is reported as
+``file:line: key: what is wrong``.  Resolution merges ``params`` and
+``assumptions`` (one namespace), applies ``--set`` overrides, checks every
+name and dimension against the analysis's declaration, and converts to SI.
+"""
+from __future__ import annotations
+
+import copy
+import hashlib
+import itertools
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal, Union
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from . import registry
+from .errors import SpecError
+from .units import UnitError, from_si, parse_quantity, to_si
+
+# --------------------------------------------------------------------- YAML with lines
+
+
+class _LineLoader(yaml.SafeLoader):
+    pass
+
+
+def _compose_lines(node, path=(), out=None):
+    out = {} if out is None else out
+    out.setdefault(path, node.start_mark.line + 1)
+    if isinstance(node, yaml.MappingNode):
+        for k, v in node.value:
+            key = k.value
+            out[path + (key,)] = k.start_mark.line + 1
+            _compose_lines(v, path + (key,), out)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, v in enumerate(node.value):
+            out[path + (i,)] = v.start_mark.line + 1
+            _compose_lines(v, path + (i,), out)
+    return out
+
+
+def load_yaml(path: Path) -> tuple[Any, dict[tuple, int]]:
+    """Parse ``path``; return the data and a map from key path to line number."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise SpecError("no such spec file", where=str(path)) from None
+    except OSError as exc:
+        raise SpecError(f"cannot read spec file ({exc.strerror})", where=str(path)) from None
+    try:
+        node = yaml.compose(text, Loader=_LineLoader)
+        data = yaml.load(text, Loader=_LineLoader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark
+        line = f":{mark.line + 1}" if mark is not None else ""
+        raise SpecError(f"invalid YAML: {exc.problem}", where=f"{path}{line}") from None
+    except yaml.YAMLError as exc:
+        raise SpecError(f"invalid YAML: {exc}", where=str(path)) from None
+    lines = _compose_lines(node) if node is not None else {}
+    return data, lines
+
+
+def _line_for(lines: dict[tuple, int], loc: tuple) -> int | None:
+    loc = tuple(loc)
+    while loc:
+        if loc in lines:
+            return lines[loc]
+        loc = loc[:-1]
+    return lines.get((), None)
+
+
+# --------------------------------------------------------------------- schema
+
+Scalar = Union[float, int, str, bool]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class Source(_Strict):
+    section: str
+    figure: str | None = None
+    equation: str | None = None
+    table: str | None = None
+
+    def text(self) -> str:
+        return ", ".join(x for x in (self.section, self.figure, self.table, self.equation) if x)
+
+
+class ParamEntry(_Strict):
+    value: Any
+    symbol: str | None = None
+    description: str | None = None
+    source: str | None = None
+
+
+class AssumptionEntry(_Strict):
+    value: Any
+    range: list[Any] | None = Field(default=None, min_length=2, max_length=2)
+    alternatives: list[Any] | None = None
+    source: str
+    symbol: str | None = None
+    description: str | None = None
+
+
+class InputEntry(_Strict):
+    path: str
+    synthetic: bool = False
+    generator: str | None = None
+    description: str | None = None
+
+
+class Tolerance(_Strict):
+    rel: float | None = Field(default=None, ge=0)
+    abs: float | None = Field(default=None, ge=0)
+    rounding: bool = False
+
+    def describe(self) -> str:
+        parts = []
+        if self.rel is not None:
+            parts.append(f"rel {self.rel:g}")
+        if self.abs is not None:
+            parts.append(f"abs {self.abs:g}")
+        if self.rounding:
+            parts.append("rounding")
+        return " + ".join(parts) or "exact"
+
+
+class ClaimEntry(_Strict):
+    id: str
+    claim: str
+    where: str
+    paper_value: Union[float, list[float], bool]
+    unit: str = "1"
+    computed: str
+    tolerance: Tolerance = Field(default_factory=lambda: Tolerance(rounding=True))
+    basis: Literal["paper", "synthetic", "calibrated", "user-data"] | None = None
+    mismatch: Literal["discrepancy", "erratum"] = "discrepancy"
+    verdict: Literal["not-checkable"] | None = None
+    target: bool = False
+    depends_on: list[str] = Field(default_factory=list)
+    note: str = ""
+
+    @field_validator("paper_value")
+    @classmethod
+    def _range(cls, v):
+        if isinstance(v, list):
+            if len(v) != 2 or v[0] > v[1]:
+                raise ValueError("a range must be [low, high] with low <= high")
+        return v
+
+
+class SweepRange(_Strict):
+    start: Any
+    stop: Any
+    num: int = Field(ge=1)
+    spacing: Literal["linear", "log"] = "linear"
+
+
+class Spec(_Strict):
+    id: str
+    title: str
+    source: Source
+    analysis: str
+    description: str = ""
+    params: dict[str, Any] = Field(default_factory=dict)
+    assumptions: dict[str, AssumptionEntry] = Field(default_factory=dict)
+    inputs: dict[str, InputEntry] = Field(default_factory=dict)
+    sweep: dict[str, Union[list[Any], SweepRange]] = Field(default_factory=dict)
+    seed: int = 0
+    claims: list[ClaimEntry] = Field(default_factory=list)
+    fit: bool = False
+
+    @field_validator("id")
+    @classmethod
+    def _id(cls, v):
+        if not v or any(c in v for c in "/\\ ") or v.startswith("."):
+            raise ValueError("an id is a plain name such as fig-s4 (no spaces or slashes)")
+        return v
+
+
+def _param_entry(raw: Any) -> ParamEntry:
+    if isinstance(raw, dict):
+        return ParamEntry(**raw)
+    return ParamEntry(value=raw)
+
+
+def parse_spec(data: Any, lines: dict[tuple, int], path: Path) -> Spec:
+    if not isinstance(data, dict):
+        raise SpecError("a spec must be a YAML mapping (id:, title:, analysis: ...)", where=str(path))
+    try:
+        spec = Spec(**data)
+        for name, raw in spec.params.items():
+            try:
+                _param_entry(raw)
+            except ValidationError as exc:
+                err = exc.errors()[0]
+                loc = ("params", name) + tuple(err["loc"])
+                raise SpecError(err["msg"], where=f"{path}:{_line_for(lines, loc)}",
+                                key=".".join(map(str, loc))) from None
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = tuple(err["loc"])
+        # pydantic puts the union branch name in loc; drop non-key parts
+        clean = tuple(x for x in loc if not (isinstance(x, str) and ("[" in x or x in
+                      ("float", "int", "str", "bool", "list[float]", "list[any]", "SweepRange",
+                       "list[Any]"))))
+        msg = err["msg"]
+        if err["type"] == "extra_forbidden":
+            msg = "unknown key"
+        elif err["type"] == "missing":
+            msg = "required key is missing"
+        line = _line_for(lines, clean)
+        where = f"{path}:{line}" if line else str(path)
+        raise SpecError(msg, where=where, key=".".join(map(str, clean)) or None) from None
+    ids = [c.id for c in spec.claims]
+    dup = {i for i in ids if ids.count(i) > 1}
+    if dup:
+        i = ids.index(sorted(dup)[0])
+        raise SpecError(f"claim id {sorted(dup)[0]!r} used twice", where=f"{path}:{_line_for(lines, ('claims', i))}",
+                        key=f"claims.{i}.id")
+    both = set(spec.params) & set(spec.assumptions)
+    if both:
+        n = sorted(both)[0]
+        raise SpecError("a name is either a param or an assumption, not both",
+                        where=f"{path}:{_line_for(lines, ('assumptions', n))}", key=f"assumptions.{n}")
+    return spec
+
+
+# --------------------------------------------------------------------- resolution
+
+
+@dataclass
+class Resolved:
+    """A spec ready to run: every parameter in SI, inputs located, sweep expanded."""
+
+    spec: Spec
+    path: Path
+    analysis: registry.AnalysisDef
+    params: dict[str, Any]
+    sweep: dict[str, list[Any]]
+    inputs: dict[str, Path]
+    input_basis: dict[str, str]
+    seed: int
+    overrides: dict[str, Any] = field(default_factory=dict)
+    lines: dict[tuple, int] = field(default_factory=dict)
+    user_fit: bool = False
+
+    @property
+    def id(self) -> str:
+        return self.spec.id
+
+    def points(self) -> list[dict[str, Any]]:
+        """The sweep grid (Cartesian product, in spec order) as full parameter dicts."""
+        if not self.sweep:
+            return [dict(self.params)]
+        keys = list(self.sweep)
+        out = []
+        for combo in itertools.product(*(self.sweep[k] for k in keys)):
+            p = dict(self.params)
+            p.update(zip(keys, combo))
+            out.append(p)
+        return out
+
+    def canonical(self) -> dict[str, Any]:
+        """JSON-safe description of everything that determines the result."""
+        return {
+            "id": self.spec.id,
+            "analysis": self.spec.analysis,
+            "params": self.params,
+            "sweep": self.sweep,
+            "seed": self.seed,
+            "claims": [c.model_dump() for c in self.spec.claims],
+            "inputs": {k: str(v) for k, v in self.inputs.items()},
+            "input_basis": self.input_basis,
+            "user_fit": self.user_fit,
+        }
+
+    def spec_hash(self) -> str:
+        blob = json.dumps(self.canonical(), sort_keys=True, default=str).encode()
+        return hashlib.sha256(blob).hexdigest()
+
+    def describe_param(self, name: str) -> str:
+        decl = self.analysis.params[name]
+        v = self.params[name]
+        if decl.kind == "quantity":
+            return f"{from_si(v, decl.unit):.6g} {decl.unit}"
+        return str(v)
+
+
+def _where(path: Path, lines, loc) -> str:
+    line = _line_for(lines, loc)
+    return f"{path}:{line}" if line else str(path)
+
+
+def _convert(name: str, raw: Any, decl: registry.Param, where: str, key: str) -> Any:
+    if decl.kind == "quantity":
+        try:
+            v = to_si(raw, decl.unit)
+        except UnitError as exc:
+            raise SpecError(str(exc), where=where, key=key) from None
+        lo, hi = decl.min, decl.max
+        if decl.exclusive_min and lo is not None and not v > lo:
+            raise SpecError(f"must be > {from_si(lo, decl.unit):g} {decl.unit}, got {raw!r}", where=where, key=key)
+        if not decl.exclusive_min and lo is not None and v < lo:
+            raise SpecError(f"must be >= {from_si(lo, decl.unit):g} {decl.unit}, got {raw!r}", where=where, key=key)
+        if hi is not None and v > hi:
+            raise SpecError(f"must be <= {from_si(hi, decl.unit):g} {decl.unit}, got {raw!r}", where=where, key=key)
+        if v != v:
+            raise SpecError("NaN is not a value", where=where, key=key)
+        return v
+    if decl.kind == "int":
+        if isinstance(raw, bool) or not isinstance(raw, int):
+            if isinstance(raw, float) and raw.is_integer():
+                raw = int(raw)
+            else:
+                raise SpecError(f"must be a whole number, got {raw!r}", where=where, key=key)
+        if decl.min is not None and raw < decl.min:
+            raise SpecError(f"must be >= {decl.min:g}, got {raw}", where=where, key=key)
+        if decl.max is not None and raw > decl.max:
+            raise SpecError(f"must be <= {decl.max:g}, got {raw}", where=where, key=key)
+        return int(raw)
+    if decl.kind == "bool":
+        if not isinstance(raw, bool):
+            raise SpecError(f"must be true or false, got {raw!r}", where=where, key=key)
+        return raw
+    if decl.kind == "choice":
+        if raw not in decl.choices:
+            raise SpecError(f"must be one of {', '.join(decl.choices)}; got {raw!r}", where=where, key=key)
+        return raw
+    raise AssertionError(decl.kind)
+
+
+def _expand_sweep(name, entry, decl, where, key) -> list[Any]:
+    if isinstance(entry, SweepRange):
+        import numpy as np
+
+        a = _convert(name, entry.start, decl, where, key + ".start")
+        b = _convert(name, entry.stop, decl, where, key + ".stop")
+        if entry.spacing == "log":
+            if a <= 0 or b <= 0:
+                raise SpecError("log spacing needs positive start and stop", where=where, key=key)
+            vals = np.geomspace(a, b, entry.num)
+        else:
+            vals = np.linspace(a, b, entry.num)
+        return [float(v) for v in vals]
+    if not isinstance(entry, list):
+        entry = [entry]
+    if not entry:
+        raise SpecError("a sweep needs at least one point", where=where, key=key)
+    return [_convert(name, v, decl, where, f"{key}[{i}]") for i, v in enumerate(entry)]
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """``KEY=VALUE`` from ``--set``; VALUE is parsed as YAML."""
+    if "=" not in text:
+        raise SpecError("expected KEY=VALUE", where="--set", key=text)
+    key, _, val = text.partition("=")
+    key = key.strip()
+    if not key:
+        raise SpecError("expected KEY=VALUE", where="--set", key=text)
+    try:
+        value = yaml.safe_load(val) if val.strip() else ""
+    except yaml.YAMLError:
+        raise SpecError(f"cannot parse value {val!r}", where="--set", key=key) from None
+    return key, value
+
+
+def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str, Any] | None = None,
+            inputs: dict[str, Path] | None = None, user_fit: bool = False) -> Resolved:
+    """Check ``spec`` against its analysis and convert everything to SI.
+
+    ``overrides`` maps a param/assumption name (or ``sweep.NAME``, or ``seed``)
+    to a raw value (number, unit string, or for sweeps a list).
+    ``inputs`` replaces data files by name (the user's own data for ``fit``).
+    """
+    overrides = dict(overrides or {})
+    try:
+        adef = registry.get(spec.analysis)
+    except KeyError:
+        raise SpecError(f"unknown analysis {spec.analysis!r}; known: {', '.join(registry.names())}",
+                        where=_where(path, lines, ("analysis",)), key="analysis") from None
+    raw: dict[str, tuple[Any, str, str]] = {}
+    for name, entry in spec.params.items():
+        value = entry["value"] if isinstance(entry, dict) else entry
+        raw[name] = (value, _where(path, lines, ("params", name)), f"params.{name}")
+    for name, entry in spec.assumptions.items():
+        raw[name] = (entry.value, _where(path, lines, ("assumptions", name)), f"assumptions.{name}")
+        if entry.range is not None and name in adef.params:
+            decl = adef.params[name]
+            lo = _convert(name, entry.range[0], decl, _where(path, lines, ("assumptions", name, "range")),
+                          f"assumptions.{name}.range")
+            hi = _convert(name, entry.range[1], decl, _where(path, lines, ("assumptions", name, "range")),
+                          f"assumptions.{name}.range")
+            if lo > hi:
+                raise SpecError("range must be [low, high]", where=_where(path, lines, ("assumptions", name)),
+                                key=f"assumptions.{name}.range")
+    sweep_raw: dict[str, tuple[Any, str, str]] = {
+        k: (v, _where(path, lines, ("sweep", k)), f"sweep.{k}") for k, v in spec.sweep.items()}
+    seed = spec.seed
+    for key, value in overrides.items():
+        where = f"--set {key}"
+        if key == "seed":
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise SpecError(f"seed must be a whole number, got {value!r}", where="--set", key="seed")
+            seed = value
+        elif key.startswith("sweep."):
+            name = key[len("sweep."):]
+            if isinstance(value, dict):
+                try:
+                    value = SweepRange(**value)
+                except ValidationError as exc:
+                    raise SpecError(exc.errors()[0]["msg"], where="--set", key=key) from None
+            sweep_raw[name] = (value, "--set", key)
+        else:
+            raw[key] = (value, "--set", key)
+    for name, (_, where, key) in list(raw.items()) + list(sweep_raw.items()):
+        if name not in adef.params:
+            raise SpecError(f"unknown parameter for analysis {adef.name!r}; known: {', '.join(sorted(adef.params))}",
+                            where=where, key=key)
+    missing = [n for n in adef.params if n not in raw]
+    if missing:
+        raise SpecError(f"missing parameter(s) {', '.join(missing)} (give them under params: or assumptions:)",
+                        where=str(path), key="params")
+    params = {n: _convert(n, v, adef.params[n], w, k) for n, (v, w, k) in raw.items()}
+    params = {n: params[n] for n in adef.params}  # declaration order
+    sweep = {n: _expand_sweep(n, v, adef.params[n], w, k) for n, (v, w, k) in sweep_raw.items()}
+    # inputs
+    ipaths: dict[str, Path] = {}
+    basis: dict[str, str] = {}
+    given = dict(inputs or {})
+    for name in given:
+        if name not in adef.inputs:
+            raise SpecError(f"this experiment takes no input {name!r}; inputs: {', '.join(adef.inputs) or 'none'}",
+                            where="command line", key=name)
+    for name in adef.inputs:
+        if name in given:
+            ipaths[name] = Path(given[name])
+            basis[name] = "user-data"
+            continue
+        if name not in spec.inputs:
+            raise SpecError(f"missing input {name!r}", where=_where(path, lines, ("inputs",)), key=f"inputs.{name}")
+        entry = spec.inputs[name]
+        p = Path(entry.path)
+        if not p.is_absolute():
+            p = (path.parent / p)
+        ipaths[name] = p
+        basis[name] = "synthetic" if entry.synthetic else "paper"
+    for name in spec.inputs:
+        if name not in adef.inputs:
+            raise SpecError(f"analysis {adef.name!r} takes no input {name!r}", where=_where(path, lines, ("inputs", name)),
+                            key=f"inputs.{name}")
+    for name, p in ipaths.items():
+        if not p.is_file():
+            where = "command line" if name in given else _where(path, lines, ("inputs", name, "path"))
+            raise SpecError(f"data file not found: {p}", where=where, key=f"inputs.{name}.path" if name not in given else f"--{name.replace('_', '-')}")
+    # claims must name values; that can only be checked after the run, but
+    # their units can be checked now
+    for i, c in enumerate(spec.claims):
+        try:
+            parse_quantity(f"1 {c.unit}" if c.unit not in ("1", "") else 1.0)
+        except UnitError:
+            raise SpecError(f"unknown unit {c.unit!r}", where=_where(path, lines, ("claims", i, "unit")),
+                            key=f"claims.{i}.unit") from None
+        for dep in c.depends_on:
+            if dep not in adef.params:
+                raise SpecError(f"depends on unknown parameter {dep!r}",
+                                where=_where(path, lines, ("claims", i, "depends_on")), key=f"claims.{i}.depends_on")
+    return Resolved(spec, path, adef, params, sweep, ipaths, basis, seed, copy.deepcopy(overrides), lines,
+                    user_fit)
+
+
+# --------------------------------------------------------------------- locating specs
+
+EXPERIMENTS_DIR_ENV = "BEEREPRO_EXPERIMENTS"
+
+
+def experiments_dir() -> Path:
+    import os
+
+    env = os.environ.get(EXPERIMENTS_DIR_ENV)
+    if env:
+        return Path(env)
+    here = Path(__file__).resolve().parents[2] / "experiments"
+    if here.is_dir():
+        return here
+    return Path.cwd() / "experiments"
+
+
+def find_spec(ref: str | Path) -> Path:
+    """An experiment id (``fig-s4``) or a path to a YAML spec file."""
+    p = Path(ref)
+    if p.suffix in (".yaml", ".yml") or p.exists():
+        if not p.is_file():
+            raise SpecError("no such spec file", where=str(p))
+        return p
+    cand = experiments_dir() / f"{ref}.yaml"
+    if cand.is_file():
+        return cand
+    known = ", ".join(sorted(x.stem for x in experiments_dir().glob("*.yaml")))
+    raise SpecError(f"no experiment {str(ref)!r}; known: {known}", where=str(experiments_dir()))
+
+
+def load(ref: str | Path) -> tuple[Spec, Path, dict[tuple, int]]:
+    path = find_spec(ref)
+    data, lines = load_yaml(path)
+    return parse_spec(data, lines, path), path, lines
+
+
+def all_spec_paths() -> list[Path]:
+    return sorted(experiments_dir().glob("*.yaml"))

@@ -1,0 +1,122 @@
+"""results/ID/ layout, manifest, atomic writes and the cache check.
+
+Layout of one experiment's results::
+
+    results/ID/
+      tables/NAME.csv        column names carry units (radius_um, max_height_mm)
+      figures/NAME.png|pdf
+      values.csv             name, value, unit (SI)
+      claims.csv             claim check (see claims.py)
+      notes.md               the analysis's notes and text reports
+      manifest.json          provenance: params in SI, hashes, versions, times
+
+A run writes everything into a hidden sibling folder and swaps it in only
+when complete, so a run that fails or is killed leaves the previous results
+untouched.
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import uuid
+from pathlib import Path
+
+import pandas as pd
+
+from . import figures as figs
+from .result import Result, Value
+
+CSV_KW = dict(index=False, float_format="%.10g", lineterminator="\n")
+
+
+def write_csv(df: pd.DataFrame, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    df.to_csv(path, **CSV_KW)
+
+
+def _render_notes(result: Result, title: str) -> str:
+    out = [f"# {title}", ""]
+    for n in result.notes:
+        out += [f"- {n}"]
+    for name, text in result.texts.items():
+        out += ["", f"## {name}", "", "```", text.rstrip(), "```"]
+    return "\n".join(out) + "\n"
+
+
+def write_result(result: Result, outdir: Path, manifest: dict, title: str) -> list[str]:
+    """Write ``result`` to ``outdir`` atomically; return the relative paths written."""
+    outdir = Path(outdir)
+    outdir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = outdir.parent / f".{outdir.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+    tmp.mkdir()
+    try:
+        written: list[str] = []
+        for name, df in result.tables.items():
+            write_csv(df, tmp / "tables" / f"{name}.csv")
+            written.append(f"tables/{name}.csv")
+        write_csv(result.values_frame(), tmp / "values.csv")
+        written.append("values.csv")
+        if result.claims is not None:
+            write_csv(result.claims, tmp / "claims.csv")
+            written.append("claims.csv")
+        (tmp / "notes.md").write_text(_render_notes(result, title), encoding="utf-8")
+        written.append("notes.md")
+        for name, builder in result.figures.items():
+            with figs.style():
+                fig = builder(result)
+            for p in figs.save(fig, tmp / "figures", name):
+                written.append(f"figures/{p.name}")
+        manifest = dict(manifest, outputs=sorted(written))
+        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True, default=str) + "\n",
+                                           encoding="utf-8")
+        _swap(tmp, outdir)
+        return written
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _swap(tmp: Path, outdir: Path) -> None:
+    old = None
+    if outdir.exists():
+        old = outdir.parent / f".{outdir.name}.old-{uuid.uuid4().hex[:8]}"
+        os.replace(outdir, old)
+    try:
+        os.replace(tmp, outdir)
+    except BaseException:
+        if old is not None:
+            os.replace(old, outdir)
+        raise
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def read_manifest(outdir: Path) -> dict | None:
+    try:
+        return json.loads((Path(outdir) / "manifest.json").read_text(encoding="utf-8"))
+    except (FileNotFoundError, json.JSONDecodeError):
+        return None
+
+
+def up_to_date(outdir: Path, cache_key: str) -> bool:
+    m = read_manifest(outdir)
+    if not m or m.get("cache_key") != cache_key:
+        return False
+    return all((Path(outdir) / rel).is_file() for rel in m.get("outputs", []))
+
+
+def load_result(outdir: Path) -> Result:
+    """Read a stored result back (tables, values, claims; figures stay on disk)."""
+    outdir = Path(outdir)
+    res = Result()
+    for p in sorted((outdir / "tables").glob("*.csv")):
+        res.tables[p.stem] = pd.read_csv(p)
+    vals = outdir / "values.csv"
+    if vals.is_file():
+        for row in pd.read_csv(vals, keep_default_na=False).itertuples(index=False):
+            res.values[row.name] = Value(float(row.value), str(row.unit))
+    cl = outdir / "claims.csv"
+    if cl.is_file():
+        res.claims = pd.read_csv(cl, keep_default_na=False)
+    return res

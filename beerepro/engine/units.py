@@ -1,0 +1,120 @@
+"""The one pint registry, and conversion of spec values to SI floats.
+
+Everything below the spec boundary is plain SI (floats / numpy arrays).  A
+value in a spec may be a bare number (taken as already SI) or a string such
+as ``"94 mm^2"``, ``"24.3 mN/m"`` or ``"5 deg"``; :func:`to_si` converts it
+once, checking that its dimension matches the one the analysis declared.
+Angles are SI radians; ``"deg"`` strings convert to radians.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Any
+
+import pint
+
+ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+ureg.formatter.default_format = "~"
+Q_ = ureg.Quantity
+
+
+class UnitError(ValueError):
+    """A value whose unit is unparseable or of the wrong dimension."""
+
+
+@lru_cache(maxsize=None)
+def _unit(text: str) -> pint.Unit:
+    return ureg.parse_units(text)
+
+
+def si_unit(unit: str) -> str:
+    """SI base-unit string for a declared unit, e.g. ``'mN/m' -> 'kg / s ** 2'``.
+
+    Common compound SI names are kept readable (N/m, Pa, J, ohm, ...).
+    """
+    q = Q_(1.0, _unit(unit)).to_base_units()
+    return _pretty_si(q.units)
+
+
+_PRETTY = {
+    "[mass] / [time] ** 2": "N/m",
+    "[mass] / [length] / [time] ** 2": "Pa",
+    "[length] ** 2 * [mass] / [time] ** 2": "J",
+    "[length] * [mass] / [time] ** 2": "N",
+    "[length] ** 2 * [mass] / [current] ** 2 / [time] ** 3": "ohm",
+    "[length] ** 2 * [mass] / [current] / [time] ** 3": "V",
+    "[length] ** 2 * [mass] / [time] ** 3": "W",
+    "[current] * [time]": "C",
+    "[length] * [mass] / [time]": "N*s",
+    "[length] ** 2 * [mass] / [time]": "J*s",
+    "[mass] / [length] / [time]": "Pa*s",
+    "[length] ** 2 * [mass] / [current] / [time] ** 3 * [time]": "V*s",
+    "[length] ** 2 * [mass] / [substance] / [time] ** 2": "J/mol",
+    "[current] * [time] / [substance]": "C/mol",
+    "[length] ** 2 * [mass]": "kg*m^2",
+}
+
+
+def _pretty_si(units: pint.Unit) -> str:
+    dim = str(ureg.Quantity(1.0, units).dimensionality)
+    if dim in _PRETTY:
+        return _PRETTY[dim]
+    if dim == "dimensionless":
+        return "1"
+    return f"{units:~}".replace(" ", "")
+
+
+def dimension_of(unit: str) -> str:
+    return str(Q_(1.0, _unit(unit)).dimensionality)
+
+
+def parse_quantity(value: Any) -> pint.Quantity:
+    """A pint quantity from a number (dimensionless) or a string with units."""
+    if isinstance(value, bool):
+        raise UnitError(f"expected a number or a quantity string, got {value!r}")
+    if isinstance(value, (int, float)):
+        return Q_(float(value), ureg.dimensionless)
+    if isinstance(value, str):
+        text = value.strip()
+        if not text:
+            raise UnitError("empty value")
+        try:
+            q = ureg.Quantity(text)
+        except Exception as exc:  # pint raises several kinds
+            raise UnitError(f"cannot parse {value!r} as a quantity ({type(exc).__name__})") from None
+        if not isinstance(q, pint.Quantity):
+            q = Q_(float(q), ureg.dimensionless)
+        return q
+    raise UnitError(f"expected a number or a quantity string, got {type(value).__name__} {value!r}")
+
+
+def to_si(value: Any, unit: str) -> float:
+    """Convert ``value`` to an SI float, checking it has the dimension of ``unit``.
+
+    A bare number is taken to be in SI already (so for an angle, radians).
+    ``unit`` is the declared unit of the parameter (``'mN/m'``, ``'deg'``...),
+    used only for its dimension.
+    """
+    declared = _unit(unit)
+    target = Q_(1.0, declared).to_base_units().units
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value)
+    q = parse_quantity(value)
+    if q.dimensionality != Q_(1.0, declared).dimensionality:
+        want = _pretty_si(target)
+        raise UnitError(
+            f"{value!r} has dimension {q.dimensionality} but a quantity in {unit!r} "
+            f"(SI {want}) is needed"
+        )
+    return float(q.to(target).magnitude)
+
+
+def from_si(value: float, unit: str) -> float:
+    """Express an SI float in ``unit`` (the inverse of :func:`to_si`)."""
+    declared = _unit(unit)
+    base = Q_(1.0, declared).to_base_units().units
+    return float(Q_(value, base).to(declared).magnitude)
+
+
+def convert(value: float, from_unit: str, to_unit: str) -> float:
+    return float(Q_(value, _unit(from_unit)).to(_unit(to_unit)).magnitude)
