@@ -101,7 +101,7 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
         if c.target and not resolved.user_fit:
             verdict = "not-checkable"
             notes.insert(0, ("round trip holds: " if ok else "round trip FAILS: ") +
-                         "the paper's value was a target of the generator/calibration, so agreement is not evidence.")
+                         "the paper's value was an input to this result (a generator's target, a calibration or a back-solve), so agreement is not evidence.")
         elif c.verdict == "not-checkable":
             verdict = "not-checkable"
         elif ok:

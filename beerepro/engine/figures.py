@@ -52,7 +52,11 @@ def new(nrows: int = 1, ncols: int = 1, *, width: float = SINGLE, height: float 
 
 def panel_label(ax, letter: str) -> None:
     """The paper's bold panel letter at the top-left outside corner."""
-    ax.text(-0.02, 1.02, letter, transform=ax.transAxes, fontsize=10, fontweight="bold", ha="right", va="bottom")
+    import matplotlib.transforms as mtransforms
+
+    # a fixed offset in points from the axes' top-left corner, clear of the tick labels
+    trans = mtransforms.offset_copy(ax.transAxes, fig=ax.figure, x=-28, y=6, units="points")
+    ax.text(0.0, 1.0, letter, transform=trans, fontsize=10, fontweight="bold", ha="left", va="bottom")
 
 
 def save(fig, directory: Path, name: str) -> list[Path]:

@@ -1,0 +1,39 @@
+"""Seeded generators of the shipped synthetic data sets.
+
+The paper's raw measurements are not public.  Each generator here writes a
+CSV whose ``#`` header says that it is synthetic, what it was anchored to,
+the generator and the seed, so a reader can regenerate it byte for byte:
+``beerepro generate NAME [--seed N] [--out FILE]``.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+from ..engine.errors import SpecError
+
+GENERATORS: dict[str, tuple[Callable[..., object], str, int]] = {}
+
+
+def generator(name: str, default_path: str, default_seed: int):
+    def deco(fn):
+        GENERATORS[name] = (fn, default_path, default_seed)
+        return fn
+
+    return deco
+
+
+def _load():
+    from . import plate_resistance  # noqa: F401
+
+
+def generate(name: str, out: Path | None = None, seed: int | None = None) -> Path:
+    _load()
+    if name not in GENERATORS:
+        raise SpecError(f"no generator {name!r}; known: {', '.join(sorted(GENERATORS))}", where="generate")
+    fn, default_path, default_seed = GENERATORS[name]
+    from ..engine.spec import experiments_dir
+
+    path = Path(out) if out is not None else experiments_dir() / default_path
+    fn(path, default_seed if seed is None else seed)
+    return path

@@ -1,0 +1,105 @@
+# Text S1: the energy cost of one take-off, from the chamber volume to flight time.
+id: text-s1
+title: Electrolysis energy budget of one take-off
+source: {section: Text S1, equation: "E_meas = ∫ v i dt ≈ V·I·T"}
+analysis: electrolysis-energy
+description: >
+  Chamber volume -> moles of water split (ideal gas) -> ideal energy n·ΔH ->
+  Faraday charge -> measured energy V·I·T -> efficiency -> battery mass ->
+  hover time. The paper does not say which current enters V·I·T; every reading
+  is computed in tables/current_models.csv.
+params:
+  chamber_volume: {value: 450 mm^3, symbol: V_ch, source: Text S1}
+  enthalpy: {value: 286 kJ/mol, symbol: ΔH, source: Text S1}
+  voltage: {value: 7.5 V, symbol: V, source: Text S1}
+  fill_time: {value: 120 s, symbol: T, source: Text S1}
+  plate_resistance: {value: 98 ohm, symbol: r, source: Text S1 (w = g = 0.2 mm)}
+  battery_energy_density: {value: 1.8 J/mg, source: Text S1}
+  hover_power: {value: 300 mW, source: Text S1}
+  paper_measured_energy: {value: 16 J, source: "Text S1 (stated result; used only to show what it implies)"}
+assumptions:
+  gas_temperature:
+    value: 273.15 K
+    range: [273.15 K, 298.15 K]
+    source: "'standard temperature and pressure' read as 0 °C, 1 atm (IUPAC before 1982; NIST uses 20 °C). 1.3e-5 mol needs 0 °C: at 25 °C the chain gives 1.23e-5 mol."
+  gas_pressure:
+    value: 101325 Pa
+    range: [100000 Pa, 101325 Pa]
+    source: "1 atm; IUPAC's current STP is 1 bar (100 kPa), 1.3 % fewer moles"
+  current_model:
+    value: faraday
+    alternatives: [faraday, ohmic, ohmic-onset]
+    source: "Not stated. faraday: the charge Faraday's law needs (2F per water) spread over the stated 120 s; ohmic: 7.5 V / 98 ohm; ohmic-onset: (7.5 V - onset) / 98 ohm."
+  onset_voltage:
+    value: 1.23 V
+    range: [1.23 V, 2.0 V]
+    source: "reversible potential of water (Text S1 quotes 1.23 V as the minimum); practical onsets with overpotential are 1.6–2 V"
+seed: 0
+claims:
+  - id: s1-moles
+    claim: Filling the 450 mm^3 chamber splits about 1.3e-5 mol of water at standard conditions.
+    where: Text S1, para 1
+    paper_value: 1.3e-5
+    unit: mol
+    computed: water_moles
+    tolerance: {rounding: true}
+    depends_on: [gas_temperature, gas_pressure]
+  - id: s1-ideal-3.8j
+    claim: At 286 kJ/mol the ideal energy per take-off is 3.8 J.
+    where: Text S1, para 1
+    paper_value: 3.8
+    unit: J
+    computed: ideal_energy
+    depends_on: [gas_temperature, gas_pressure]
+  - id: s1-energy-16j
+    claim: The measured energy per take-off at 7.5 V over 120 s is 16 J.
+    where: Text S1, para 4
+    paper_value: 16
+    unit: J
+    computed: measured_energy
+    mismatch: erratum
+    depends_on: [current_model, gas_temperature, gas_pressure]
+    note: "16 J at 7.5 V means 2.13 C, less than the 2.58 C Faraday's law requires for 1.3e-5 mol (or 2.55 C for the paper's rounded 1.3e-5): the paper's own numbers are inconsistent."
+  - id: s1-efficiency-23pct
+    claim: The device efficiency (ideal over measured energy) is 23 %.
+    where: Text S1, para 4
+    paper_value: 23
+    unit: "%"
+    computed: efficiency
+    tolerance: {abs: 1.25}
+    mismatch: discrepancy
+    depends_on: [current_model]
+    note: "Tolerance 1.25 points: '23 %' stands for 22.5–23.5 % and 3.83 J over 16 ± 0.5 J for 23.2–24.7 %."
+  - id: s1-efficiency-from-16j
+    claim: The 23 % efficiency is consistent with the paper's own 3.8 J and 16 J.
+    where: Text S1, para 4
+    paper_value: 23
+    unit: "%"
+    computed: efficiency_from_paper_energy
+    tolerance: {abs: 1.25}
+    mismatch: erratum
+  - id: s1-battery-10mg
+    claim: Each take-off uses the energy of about 10 mg of lithium battery (1.8 J/mg).
+    where: Text S1, para 4
+    paper_value: 10
+    unit: mg
+    computed: battery_mass
+    tolerance: {rel: 0.15}
+    depends_on: [current_model]
+    note: "'approximately 10 mg' read as ±15 %."
+  - id: s1-flight-40-60s
+    claim: That energy would buy 40–60 s of hovering at 300 mW.
+    where: Text S1, para 4
+    paper_value: [40, 60]
+    unit: s
+    computed: flight_time
+    tolerance: {abs: 0}
+    depends_on: [current_model]
+  - id: s1-flight-from-16j
+    claim: The paper's 16 J buys 40–60 s of hovering at 300 mW.
+    where: Text S1, para 4
+    paper_value: [40, 60]
+    unit: s
+    computed: flight_time_from_paper_energy
+    tolerance: {abs: 0}
+    mismatch: erratum
