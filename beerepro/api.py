@@ -14,7 +14,8 @@ from .engine.sweep import get_executor
 
 
 def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str | Path | None = None,
-        force: bool = False, write: bool = True, executor: str = "serial", workers: int | None = None):
+        force: bool = False, write: bool = True, executor: str = "serial", workers: int | None = None,
+        scheduler: str | None = None):
     """Run experiment ``ref`` (an id such as ``"fig-s4"`` or a path to a YAML spec).
 
     ``params`` overrides parameters/assumptions by name; values may carry
@@ -23,7 +24,7 @@ def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str |
     ``.values`` and ``.claims``.
     """
     resolved = runner.prepare(ref, params)
-    ex = get_executor(executor, **({"workers": workers} if workers and executor == "process" else {}))
+    ex = get_executor(executor, workers=workers, scheduler=scheduler)
     return runner.execute(resolved, results_root=results, force=force, executor=ex, write=write)
 
 

@@ -139,13 +139,15 @@ def _print_outcome(out):
 @set_option
 @results_option
 @force_option
-@click.option("--executor", type=click.Choice(["serial", "process"]), default="serial", show_default=True,
-              help="How sweep points are run.")
-@click.option("--workers", type=click.IntRange(min=1), default=None, help="Processes for --executor process.")
+@click.option("--executor", type=click.Choice(["serial", "process", "dask"]), default="serial", show_default=True,
+              help="How sweep points are run: in this process, a local process pool, or a Dask cluster.")
+@click.option("--workers", type=click.IntRange(min=1), default=None,
+              help="Processes for --executor process / a local Dask cluster (default: all cores).")
+@click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
+              help="Dask scheduler address (with --executor dask; default: start a local cluster).")
 @user_errors
-def run(experiments, run_all, sets, results, force, executor, workers):
+def run(experiments, run_all, sets, results, force, executor, workers, scheduler):
     """Run experiments by id (experiments/ID.yaml) or by path to a spec file."""
-    from . import api
     from .engine import spec as spec_mod
 
     if run_all:
@@ -163,10 +165,9 @@ def run(experiments, run_all, sets, results, force, executor, workers):
         raise click.UsageError("--set applies to named experiments, not to --all")
     from .engine.sweep import get_executor
 
-    ex = get_executor(executor, **({"workers": workers} if executor == "process" and workers else {}))
+    ex = get_executor(executor, workers=workers, scheduler=scheduler)
     for r in prepared:
         _print_outcome(runner.execute(r, results_root=results, force=force, executor=ex))
-    del api
 
 
 @main.command(context_settings={"ignore_unknown_options": True, "allow_extra_args": True},
@@ -276,6 +277,21 @@ def generate(name, out, seed):
     path = synthetic.generate(name, out=out, seed=seed)
     click.echo(f"wrote {path}")
 
+
+def _add_extension_commands() -> None:
+    """Commands contributed by modules of beerepro.commands (each defines ``command``)."""
+    import importlib
+    import pkgutil
+
+    from . import commands
+
+    for m in sorted(x.name for x in pkgutil.iter_modules(commands.__path__)):
+        if not m.startswith("_"):
+            mod = importlib.import_module(f"{commands.__name__}.{m}")
+            main.add_command(mod.command)
+
+
+_add_extension_commands()
 
 if __name__ == "__main__":  # pragma: no cover
     main()

@@ -14,19 +14,19 @@ from ..physics.electrolysis import iv_curve
 COLUMNS = ("plate", "width_mm", "gap_mm", "voltage_v", "current_a")
 
 
-def fit_plates(df: pd.DataFrame, method: str, v_min: float) -> tuple[pd.DataFrame, dict]:
+def fit_plates(df: pd.DataFrame, method: str, v_min: float, where: str | None = None) -> tuple[pd.DataFrame, dict]:
     rows, fits = [], {}
     for plate, d in df.groupby("plate", sort=True):
         w, g = d["width_mm"].unique(), d["gap_mm"].unique()
         if len(w) != 1 or len(g) != 1:
-            raise SpecError(f"plate {plate} has more than one width or gap", key="plate")
+            raise SpecError(f"plate {plate} has more than one width or gap", where=where, key="plate")
         try:
             if method == "hinge":
                 f = fitting.fit_iv_hinge(d["voltage_v"].to_numpy(), d["current_a"].to_numpy())
             else:
                 f = fitting.fit_iv_linear_above(d["voltage_v"].to_numpy(), d["current_a"].to_numpy(), v_min)
         except ValueError as exc:
-            raise SpecError(f"plate {plate}: {exc}", key="current_a") from None
+            raise SpecError(f"plate {plate}: {exc}", where=where, key="current_a") from None
         fits[plate] = f
         rows.append({"plate": plate, "width_mm": float(w[0]), "gap_mm": float(g[0]),
                      "resistance_ohm": f.params["resistance"], "resistance_stderr_ohm": f.stderr_of("resistance"),
@@ -59,12 +59,12 @@ def plate_resistance(ctx) -> Result:
     df = ctx.data["data"]
     basis = ctx.basis("data")
     res = Result()
-    plates, fits = fit_plates(df, p["onset_method"], p["ohmic_min_voltage"])
+    plates, fits = fit_plates(df, p["onset_method"], p["ohmic_min_voltage"], str(ctx.input_path("data")))
     res.add_table("plate_resistance", plates[["plate", "width_mm", "gap_mm", "resistance_ohm",
                                               "resistance_stderr_ohm", "onset_voltage_v", "onset_stderr_v",
                                               "n_points", "r2"]])
     if len(plates) < 3:
-        raise SpecError(f"need at least 3 plates to compare the models, got {len(plates)}", key="plate")
+        raise ctx.data_error("data", f"need at least 3 plates to compare the models, got {len(plates)}", key="plate")
     prop, aff = fit_models(plates)
     rows = []
     for name, f in (("proportional", prop), ("affine", aff)):

@@ -59,6 +59,7 @@ class Input:
     doc: str = ""
     numeric: tuple[str, ...] | None = None  # columns that must be numbers (default: all but text ones)
     text: tuple[str, ...] = ()
+    optional: bool = False  # an optional input may be absent (ctx.data has no entry for it then)
 
 
 @dataclass

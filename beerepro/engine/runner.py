@@ -52,6 +52,10 @@ class Context:
     def input_path(self, name: str) -> Path:
         return self.resolved.inputs[name]
 
+    def data_error(self, input_name: str, message: str, *, key: str | None = None) -> SpecError:
+        """A user error about a data input, located at its file (raise it)."""
+        return SpecError(message, where=str(self.input_path(input_name)), key=key)
+
 
 @dataclass
 class RunOutcome:
@@ -112,7 +116,13 @@ def execute(resolved: spec_mod.Resolved, *, results_root: Path | None = None, fo
     started = datetime.now(timezone.utc)
     t0 = time.perf_counter()
     ctx = Context(resolved, data, executor)
-    result = resolved.analysis.func(ctx)
+    try:
+        result = resolved.analysis.func(ctx)
+    except SpecError as exc:
+        if exc.where is None:  # an analysis-level check on the params: point at the spec
+            exc.where = str(resolved.path)
+            exc.args = (exc.one_line(),)
+        raise
     if not isinstance(result, Result):
         raise TypeError(f"analysis {resolved.analysis.name!r} returned {type(result).__name__}, not Result")
     result.claims = claims_mod.evaluate(resolved, result)

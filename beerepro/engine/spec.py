@@ -445,6 +445,8 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
             basis[name] = "user-data"
             continue
         if name not in spec.inputs:
+            if adef.inputs[name].optional:
+                continue
             raise SpecError(f"missing input {name!r}", where=_where(path, lines, ("inputs",)), key=f"inputs.{name}")
         entry = spec.inputs[name]
         p = Path(entry.path)

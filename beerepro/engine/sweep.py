@@ -41,17 +41,54 @@ class ProcessExecutor:
             return list(pool.map(fn, items, chunksize=chunk))
 
 
+class DaskExecutor:
+    """A Dask cluster: ``scheduler="tcp://HOST:PORT"``, or a local cluster when none is given.
+
+    Dask is imported only when this executor is used (``pip install
+    'beerepro[dask]'``).  Results come back in the order of the items.
+    """
+
+    name = "dask"
+
+    def __init__(self, scheduler: str | None = None, workers: int | None = None):
+        self.scheduler = scheduler
+        self.workers = workers
+
+    def map(self, fn, items):
+        items = list(items)
+        try:
+            from dask.distributed import Client, LocalCluster
+        except ImportError:  # pragma: no cover - depends on the installation
+            from .errors import SpecError
+
+            raise SpecError("the dask executor needs dask[distributed]: pip install 'beerepro[dask]'",
+                            where="--executor") from None
+        if self.scheduler:
+            with Client(self.scheduler) as client:
+                return client.gather(client.map(fn, items, pure=False))
+        n = self.workers or os.cpu_count() or 1
+        with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+                Client(cluster) as client:
+            return client.gather(client.map(fn, items, pure=False))
+
+
 EXECUTORS: dict[str, Callable[..., Executor]] = {
     "serial": SerialExecutor,
     "process": ProcessExecutor,
+    "dask": DaskExecutor,
 }
 
 
-def get_executor(name: str = "serial", **options) -> Executor:
-    try:
-        factory = EXECUTORS[name]
-    except KeyError:
-        from .errors import SpecError
+def get_executor(name: str = "serial", *, workers: int | None = None, scheduler: str | None = None) -> Executor:
+    """Build an executor by name; ``workers`` and ``scheduler`` go to those that take them."""
+    from .errors import SpecError
 
-        raise SpecError(f"unknown executor {name!r}; choose one of {', '.join(EXECUTORS)}", where="--executor") from None
-    return factory(**options)
+    if name not in EXECUTORS:
+        raise SpecError(f"unknown executor {name!r}; choose one of {', '.join(EXECUTORS)}", where="--executor")
+    if scheduler and name != "dask":
+        raise SpecError("--scheduler goes with --executor dask", where="--scheduler")
+    if name == "serial":
+        return SerialExecutor()
+    if name == "process":
+        return ProcessExecutor(workers)
+    return DaskExecutor(scheduler, workers)

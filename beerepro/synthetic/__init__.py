@@ -24,7 +24,13 @@ def generator(name: str, default_path: str, default_seed: int):
 
 
 def _load():
-    from . import plate_resistance  # noqa: F401
+    """Import every generator module in this package (each registers itself)."""
+    import importlib
+    import pkgutil
+
+    for m in sorted(x.name for x in pkgutil.iter_modules(__path__)):
+        if not m.startswith("_"):
+            importlib.import_module(f"{__name__}.{m}")
 
 
 def generate(name: str, out: Path | None = None, seed: int | None = None) -> Path:
