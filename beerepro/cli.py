@@ -101,7 +101,7 @@ def show(experiment, sets):
     for name in r.params:
         tag = ""
         if name in r.overrides:
-            tag = "  [--set]"
+            tag = " [--set]"
         if name in s.assumptions:
             a = s.assumptions[name]
             rng = f" range {a.range[0]} – {a.range[1]};" if a.range else ""

@@ -32,36 +32,34 @@ def si_unit(unit: str) -> str:
 
     Common compound SI names are kept readable (N/m, Pa, J, ohm, ...).
     """
+    if unit.strip() in ("deg", "degree", "degrees", "rad", "radian", "radians", "arcmin", "arcsec"):
+        return "rad"
     q = Q_(1.0, _unit(unit)).to_base_units()
     return _pretty_si(q.units)
 
 
-_PRETTY = {
-    "[mass] / [time] ** 2": "N/m",
-    "[mass] / [length] / [time] ** 2": "Pa",
-    "[length] ** 2 * [mass] / [time] ** 2": "J",
-    "[length] * [mass] / [time] ** 2": "N",
-    "[length] ** 2 * [mass] / [current] ** 2 / [time] ** 3": "ohm",
-    "[length] ** 2 * [mass] / [current] / [time] ** 3": "V",
-    "[length] ** 2 * [mass] / [time] ** 3": "W",
-    "[current] * [time]": "C",
-    "[length] * [mass] / [time]": "N*s",
-    "[length] ** 2 * [mass] / [time]": "J*s",
-    "[mass] / [length] / [time]": "Pa*s",
-    "[length] ** 2 * [mass] / [current] / [time] ** 3 * [time]": "V*s",
-    "[length] ** 2 * [mass] / [substance] / [time] ** 2": "J/mol",
-    "[current] * [time] / [substance]": "C/mol",
-    "[length] ** 2 * [mass]": "kg*m^2",
-}
+# readable SI names for common dimensions (the first name of a dimension wins)
+_PRETTY_NAMES = ("N/m", "Pa", "J", "N", "ohm", "V", "W", "C", "N*s", "Pa*s", "J/mol", "C/mol", "kg*m^2",
+                 "ohm/m", "Hz", "J/kg", "m^2/s", "kg/m^3", "m/s", "m/s^2", "rad/s", "N*m", "N*m/rad",
+                 "N*m*s/rad", "S")
+
+
+@lru_cache(maxsize=1)
+def _pretty_map() -> dict[str, str]:
+    out: dict[str, str] = {}
+    for name in _PRETTY_NAMES:
+        out.setdefault(str(Q_(1.0, name).dimensionality), name)
+    return out
 
 
 def _pretty_si(units: pint.Unit) -> str:
     dim = str(ureg.Quantity(1.0, units).dimensionality)
-    if dim in _PRETTY:
-        return _PRETTY[dim]
+    pretty = _pretty_map()
+    if dim in pretty:
+        return pretty[dim]
     if dim == "dimensionless":
         return "1"
-    return f"{units:~}".replace(" ", "")
+    return f"{units:~}".replace(" ", "").replace("**", "^")
 
 
 def dimension_of(unit: str) -> str:

@@ -1,0 +1,132 @@
+"""Runner and store: cache, atomic writes, determinism, manifest, executors, user fits."""
+import json
+import shutil
+
+import pandas as pd
+import pytest
+
+import beerepro
+from beerepro.engine import runner
+from beerepro.engine.errors import SpecError
+from beerepro.engine.registry import Q, analysis
+from beerepro.engine.result import Result
+from beerepro.engine.sweep import ProcessExecutor, SerialExecutor, get_executor
+
+from ..conftest import EXPERIMENTS
+
+
+@analysis("test-explode", params={"x": Q("m", "a length"), "where": Q("1", "0: in analysis, 1: in figure")})
+def _explode(ctx):
+    res = Result()
+    res.add_table("t", pd.DataFrame({"x_m": [ctx.p["x"]]}))
+    res.add_value("x", ctx.p["x"], "m")
+    if ctx.p["where"] == 0:
+        raise RuntimeError("boom in analysis")
+
+    def bad_fig(result):
+        raise RuntimeError("boom in figure")
+
+    res.add_figure("f", bad_fig)
+    return res
+
+
+def _explode_spec(tmp_path, where):
+    p = tmp_path / "explode.yaml"
+    p.write_text(f"id: surface-tension\ntitle: t\nsource: {{section: x}}\nanalysis: test-explode\n"
+                 f"params: {{x: 1 m, where: {where}}}\n")
+    return p
+
+
+def test_cache_hit_miss_and_force(results):
+    a = beerepro.run("fig-s4", results=results)
+    assert a.status == "ran"
+    b = beerepro.run("fig-s4", results=results)
+    assert b.status == "up-to-date"
+    assert b.tables["capillary_limit"].shape == a.tables["capillary_limit"].shape
+    c = beerepro.run("fig-s4", {"contact_angle": "10 deg"}, results=results)
+    assert c.status == "ran"
+    assert beerepro.run("fig-s4", {"contact_angle": "10 deg"}, results=results).status == "up-to-date"
+    assert beerepro.run("fig-s4", {"contact_angle": "10 deg"}, results=results, force=True).status == "ran"
+
+
+def test_cache_miss_when_input_bytes_change(results, tmp_path):
+    exp = tmp_path / "exp"
+    (exp / "data").mkdir(parents=True)
+    shutil.copy(EXPERIMENTS / "table-s1.yaml", exp / "table-s1.yaml")
+    shutil.copy(EXPERIMENTS / "data" / "table_s1_components.csv", exp / "data" / "table_s1_components.csv")
+    spec = exp / "table-s1.yaml"
+    assert beerepro.run(spec, results=results).status == "ran"
+    assert beerepro.run(spec, results=results).status == "up-to-date"
+    f = exp / "data" / "table_s1_components.csv"
+    f.write_text(f.read_text().replace("adhesive,1,8,15", "adhesive,1,8,16"))
+    out = beerepro.run(spec, results=results)
+    assert out.status == "ran"
+    assert out.values["total_mass_high"] == pytest.approx(171.5e-6)
+
+
+def test_byte_identical_csvs(tmp_path):
+    r1, r2 = tmp_path / "a", tmp_path / "b"
+    for root in (r1, r2):
+        beerepro.run("plate-resistance", results=root)
+        beerepro.run("surface-tension", results=root)
+    for exp in ("plate-resistance", "surface-tension"):
+        for f in sorted((r1 / exp).rglob("*.csv")):
+            rel = f.relative_to(r1)
+            assert f.read_bytes() == (r2 / rel).read_bytes(), rel
+
+
+def test_manifest_contents(results):
+    out = beerepro.run("text-s1", results=results)
+    m = json.loads((out.outdir / "manifest.json").read_text())
+    for key in ("params_si", "spec_hash", "cache_key", "versions", "git", "seed", "started_utc", "wall_time_s",
+                "outputs"):
+        assert key in m
+    assert m["params_si"]["chamber_volume"]["value"] == pytest.approx(4.5e-7)
+    assert m["params_si"]["chamber_volume"]["unit"] == "m^3"
+    assert m["versions"]["beerepro"] == beerepro.__version__
+    assert {"commit", "dirty"} <= set(m["git"])
+    assert "values.csv" in m["outputs"] and "claims.csv" in m["outputs"]
+
+
+@pytest.mark.parametrize("where", [0, 1])
+def test_failed_run_leaves_previous_results_untouched(tmp_path, results, where):
+    beerepro.run("surface-tension", results=results)
+    before = {p: p.read_bytes() for p in (results / "surface-tension").rglob("*") if p.is_file()}
+    with pytest.raises(RuntimeError, match="boom"):
+        beerepro.run(_explode_spec(tmp_path, where), results=results)
+    after = {p: p.read_bytes() for p in (results / "surface-tension").rglob("*") if p.is_file()}
+    assert after == before
+    assert [p.name for p in results.iterdir()] == ["surface-tension"]  # no temp folders left behind
+
+
+def test_user_error_writes_nothing(results):
+    with pytest.raises(SpecError):
+        beerepro.run("fig-s4", {"surface_tension": "3 m"}, results=results)
+    assert list(results.iterdir()) == []
+
+
+def test_executors_give_the_same_table():
+    r = runner.prepare("surface-tension")
+    a = runner.execute(r, executor=SerialExecutor(), write=False)
+    b = runner.execute(r, executor=ProcessExecutor(2), write=False)
+    pd.testing.assert_frame_equal(a.tables["surface_budget"], b.tables["surface_budget"])
+    assert len(a.tables["surface_budget"]) == 12
+
+
+def test_get_executor_errors():
+    with pytest.raises(SpecError):
+        get_executor("nope")
+    with pytest.raises(SpecError):
+        get_executor("serial", scheduler="tcp://x:1")
+
+
+def test_user_fit_goes_to_user_folder_with_user_basis(tmp_path, monkeypatch):
+    monkeypatch.setattr(runner, "default_results_root", lambda: tmp_path / "res")
+    data = EXPERIMENTS / "data" / "plate_resistance_synthetic.csv"
+    out = beerepro.fit("plate-resistance", {"data": data})
+    assert out.outdir == tmp_path / "res" / "user" / "plate-resistance"
+    c = out.claims.set_index("claim_id")
+    assert c.loc["s1-r59", "basis"] == "user-data"
+    assert c.loc["s1-r59", "verdict"] == "reproduced"  # a user's data are not a generator's target
+    assert c.loc["s1-66pct", "basis"] == "paper"
+    assert not (tmp_path / "res" / "plate-resistance").exists()

@@ -1,0 +1,159 @@
+"""Spec validation: every mistake is one located line; overrides; sweeps."""
+import textwrap
+
+import pytest
+
+from beerepro.engine import runner, spec as spec_mod
+from beerepro.engine.errors import SpecError
+
+GOOD = textwrap.dedent("""\
+    id: cap-test
+    title: test
+    source: {section: Text S2}
+    analysis: capillary-limit
+    params:
+      surface_tension: 24.3 mN/m
+      clean_surface_tension: 72.8 mN/m
+      water_density: 1000 kg/m^3
+      gravity: 9.8 m/s^2
+      chamber_height: 5.75 mm
+      stated_max_radius: 500 um
+      opening_radius: 34 um
+      radius_min: 10 um
+      radius_max: 1000 um
+      n_points: 20
+    assumptions:
+      contact_angle: {value: 10 deg, range: [0 deg, 80 deg], source: test}
+    """)
+
+
+def _spec(tmp_path, text, name="s.yaml"):
+    p = tmp_path / name
+    p.write_text(text, encoding="utf-8")
+    return p
+
+
+def _error(tmp_path, text, overrides=None) -> str:
+    p = _spec(tmp_path, text)
+    with pytest.raises(SpecError) as e:
+        runner.prepare(p, overrides)
+    return e.value.one_line()
+
+
+def test_good_spec_resolves_to_si(tmp_path):
+    r = runner.prepare(_spec(tmp_path, GOOD))
+    assert r.params["surface_tension"] == pytest.approx(0.0243)
+    assert r.params["radius_min"] == pytest.approx(1e-5)
+    assert r.params["contact_angle"] == pytest.approx(0.174533, rel=1e-5)
+    assert r.params["n_points"] == 20 and isinstance(r.params["n_points"], int)
+    assert r.input_basis == {}
+
+
+def test_unknown_top_level_key_names_file_line_key(tmp_path):
+    msg = _error(tmp_path, GOOD + "colour: blue\n")
+    assert "s.yaml:18" in msg and "colour" in msg and "unknown key" in msg
+
+
+def test_wrong_dimension_names_line_and_key(tmp_path):
+    msg = _error(tmp_path, GOOD.replace("surface_tension: 24.3 mN/m", "surface_tension: 24.3 mm"))
+    assert "s.yaml:6" in msg and "params.surface_tension" in msg and "dimension" in msg
+
+
+def test_unknown_parameter(tmp_path):
+    msg = _error(tmp_path, GOOD.replace("  n_points: 20\n", "  n_points: 20\n  colour: 3\n"))
+    assert "params.colour" in msg and "unknown parameter" in msg and "s.yaml:16" in msg
+
+
+def test_missing_parameter(tmp_path):
+    msg = _error(tmp_path, GOOD.replace("  gravity: 9.8 m/s^2\n", ""))
+    assert "gravity" in msg and "missing" in msg
+
+
+def test_bad_type_for_int(tmp_path):
+    msg = _error(tmp_path, GOOD.replace("n_points: 20", "n_points: many"))
+    assert "params.n_points" in msg and "whole number" in msg
+
+
+def test_out_of_range(tmp_path):
+    msg = _error(tmp_path, GOOD.replace("water_density: 1000 kg/m^3", "water_density: -1 kg/m^3"))
+    assert "params.water_density" in msg and "> 0" in msg
+
+
+def test_assumption_needs_a_source(tmp_path):
+    msg = _error(tmp_path, GOOD.replace(", source: test", ""))
+    assert "assumptions.contact_angle.source" in msg and "s.yaml:17" in msg
+
+
+def test_invalid_yaml_has_line(tmp_path):
+    msg = _error(tmp_path, GOOD + "claims: [\n  - {id: x\n")
+    assert "invalid YAML" in msg and "s.yaml:" in msg
+
+
+def test_unknown_analysis(tmp_path):
+    msg = _error(tmp_path, GOOD.replace("analysis: capillary-limit", "analysis: nope"))
+    assert "s.yaml:4" in msg and "unknown analysis 'nope'" in msg
+
+
+def test_claim_with_bad_unit_and_bad_range(tmp_path):
+    claim = textwrap.dedent("""\
+        claims:
+          - id: c1
+            claim: x
+            where: y
+            paper_value: 1
+            unit: furlongs_per_blarg
+            computed: max_radius
+        """)
+    msg = _error(tmp_path, GOOD + claim)
+    assert "claims.0.unit" in msg and "s.yaml:23" in msg
+    msg = _error(tmp_path, GOOD + claim.replace("paper_value: 1", "paper_value: [5, 1]").replace(
+        "furlongs_per_blarg", "um"))
+    assert "claims.0.paper_value" in msg
+
+
+def test_duplicate_claim_ids(tmp_path):
+    c = "  - {id: c1, claim: x, where: y, paper_value: 1, computed: max_radius}\n"
+    msg = _error(tmp_path, GOOD + "claims:\n" + c + c)
+    assert "used twice" in msg
+
+
+def test_overrides_with_units_and_sweeps(tmp_path):
+    p = _spec(tmp_path, GOOD)
+    r = runner.prepare(p, {"surface_tension": "72.8 mN/m", "contact_angle": "30 deg", "seed": 5})
+    assert r.params["surface_tension"] == pytest.approx(0.0728)
+    assert r.seed == 5
+    r = runner.prepare(p, {"sweep.contact_angle": ["0 deg", "45 deg"]})
+    assert r.sweep["contact_angle"] == pytest.approx([0.0, 0.785398], rel=1e-5)
+    assert len(r.points()) == 2 and r.points()[1]["contact_angle"] == pytest.approx(0.785398, rel=1e-5)
+    r = runner.prepare(p, {"sweep.radius_min": {"start": "1 um", "stop": "100 um", "num": 3, "spacing": "log"}})
+    assert r.sweep["radius_min"] == pytest.approx([1e-6, 1e-5, 1e-4])
+
+
+@pytest.mark.parametrize("ov,frag", [
+    ({"nope": 1}, "unknown parameter"),
+    ({"surface_tension": "3 kg"}, "dimension"),
+    ({"sweep.contact_angle": []}, "at least one point"),
+    ({"sweep.bogus": [1]}, "unknown parameter"),
+    ({"seed": "x"}, "seed"),
+])
+def test_bad_overrides(tmp_path, ov, frag):
+    msg = _error(tmp_path, GOOD, ov)
+    assert frag in msg and "--set" in msg
+
+
+def test_parse_override():
+    assert spec_mod.parse_override("a=1") == ("a", 1)
+    assert spec_mod.parse_override("a=72.8 mN/m") == ("a", "72.8 mN/m")
+    assert spec_mod.parse_override("sweep.f=[5, 10]") == ("sweep.f", [5, 10])
+    with pytest.raises(SpecError):
+        spec_mod.parse_override("novalue")
+
+
+def test_unknown_experiment_lists_known():
+    with pytest.raises(SpecError, match="known: .*fig-s4"):
+        runner.prepare("no-such-experiment")
+
+
+def test_param_and_assumption_share_namespace(tmp_path):
+    msg = _error(tmp_path, GOOD + "  gravity: {value: 9.8, source: x}\n")
+    assert "either a param or an assumption" in msg and "assumptions.gravity" in msg
