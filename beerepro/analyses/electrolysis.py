@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from ..engine import figures as figs
 from ..engine.registry import Choice, Q, analysis
 from ..engine.result import Result
 from ..physics import electrolysis as el
@@ -117,4 +118,32 @@ def energy_budget(ctx) -> Result:
     res.note_claim("s1-energy-16j", f"V·I·T with the Faraday current gives {alt.loc[0, 'energy_j']:.1f} J; with "
                    f"Ohm's law {alt.loc[1, 'energy_j']:.1f} J; 16 J needs {i_paper * 1e3:.1f} mA, "
                    f"i.e. {fe:.0f} % Faradaic efficiency.")
+
+    def fig(result: Result):
+        t = result.tables["current_models"]
+        fig, axes = figs.new(1, 2, width=figs.DOUBLE * 0.75, height=2.4)
+        labels = [m.replace("implied-by-paper-energy", "paper's\n16 J").replace("ohmic-onset", "ohmic\n-onset")
+                  for m in t["current_model"]]
+        x = range(len(t))
+        ax = axes[0]
+        ax.bar(x, t["energy_j"], color=["C0", "C1", "C1", "0.6"])
+        ax.axhline(e_ideal, color="C2", ls="--", lw=0.9, label=f"ideal nΔH = {e_ideal:.2f} J")
+        ax.set_ylim(0, 1.3 * t["energy_j"].max())
+        ax.legend(loc="upper right")
+        ax.set_xticks(list(x), labels, fontsize=6)
+        ax.set_ylabel("energy per take-off V·I·T (J)")
+        ax.set_xlabel("which current enters V·I·T")
+        figs.panel_label(ax, "A")
+        ax = axes[1]
+        ax.bar(x, t["time_to_fill_s"], color=["C0", "C1", "C1", "0.6"])
+        ax.axhline(p["fill_time"], color="k", ls="--", lw=0.9, label=f"stated fill time {p['fill_time']:g} s")
+        ax.set_ylim(0, 1.35 * t["time_to_fill_s"].max())
+        ax.legend(loc="upper right")
+        ax.set_xticks(list(x), labels, fontsize=6)
+        ax.set_ylabel("time to fill the chamber (s)")
+        ax.set_xlabel("which current enters V·I·T")
+        figs.panel_label(ax, "B")
+        return fig
+
+    res.add_figure("text_s1_energy_readings", fig)
     return res

@@ -44,10 +44,45 @@ def _render_notes(result: Result, title: str) -> str:
     return "\n".join(out) + "\n"
 
 
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def recover(outdir: Path) -> None:
+    """Tidy what a killed run left beside ``outdir``.
+
+    A ``.ID.tmp-PID-*`` folder of a process that is gone is deleted; a
+    ``.ID.old-*`` folder (a swap interrupted between its two renames) is put
+    back if ``outdir`` is missing, and deleted otherwise.
+    """
+    parent = outdir.parent
+    if not parent.is_dir():
+        return
+    for p in parent.glob(f".{outdir.name}.tmp-*"):
+        try:
+            pid = int(p.name.rsplit(".tmp-", 1)[1].split("-")[0])
+        except (ValueError, IndexError):
+            continue
+        if not _pid_alive(pid):
+            shutil.rmtree(p, ignore_errors=True)
+    for p in sorted(parent.glob(f".{outdir.name}.old-*")):
+        if not outdir.exists():
+            os.replace(p, outdir)
+        else:
+            shutil.rmtree(p, ignore_errors=True)
+
+
 def write_result(result: Result, outdir: Path, manifest: dict, title: str) -> list[str]:
     """Write ``result`` to ``outdir`` atomically; return the relative paths written."""
     outdir = Path(outdir)
     outdir.parent.mkdir(parents=True, exist_ok=True)
+    recover(outdir)
     tmp = outdir.parent / f".{outdir.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
     tmp.mkdir()
     try:

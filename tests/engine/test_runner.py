@@ -130,3 +130,18 @@ def test_user_fit_goes_to_user_folder_with_user_basis(tmp_path, monkeypatch):
     assert c.loc["s1-r59", "verdict"] == "reproduced"  # a user's data are not a generator's target
     assert c.loc["s1-66pct", "basis"] == "paper"
     assert not (tmp_path / "res" / "plate-resistance").exists()
+
+
+def test_leftovers_of_a_killed_run_are_tidied(results):
+    import beerepro.engine.store as store
+
+    beerepro.run("table-s1", results=results)
+    dead = results / ".table-s1.tmp-999999999-dead"
+    dead.mkdir()
+    (dead / "half.csv").write_text("x")
+    # an interrupted swap: the old folder moved aside, the new one never arrived
+    (results / "table-s1").rename(results / ".table-s1.old-1234")
+    store.recover(results / "table-s1")
+    assert (results / "table-s1" / "claims.csv").is_file()
+    assert not dead.exists()
+    assert sorted(p.name for p in results.iterdir()) == ["table-s1"]
