@@ -124,25 +124,19 @@ def energy_budget(ctx) -> Result:
         fig, axes = figs.new(1, 2, width=figs.DOUBLE * 0.75, height=2.4)
         labels = [m.replace("implied-by-paper-energy", "paper's\n16 J").replace("ohmic-onset", "ohmic\n-onset")
                   for m in t["current_model"]]
-        x = range(len(t))
-        ax = axes[0]
-        ax.bar(x, t["energy_j"], color=["C0", "C1", "C1", "0.6"])
-        ax.axhline(e_ideal, color="C2", ls="--", lw=0.9, label=f"ideal nΔH = {e_ideal:.2f} J")
-        ax.set_ylim(0, 1.3 * t["energy_j"].max())
-        ax.legend(loc="upper right")
-        ax.set_xticks(list(x), labels, fontsize=6)
-        ax.set_ylabel("energy per take-off V·I·T (J)")
-        ax.set_xlabel("which current enters V·I·T")
-        figs.panel_label(ax, "A")
-        ax = axes[1]
-        ax.bar(x, t["time_to_fill_s"], color=["C0", "C1", "C1", "0.6"])
-        ax.axhline(p["fill_time"], color="k", ls="--", lw=0.9, label=f"stated fill time {p['fill_time']:g} s")
-        ax.set_ylim(0, 1.35 * t["time_to_fill_s"].max())
-        ax.legend(loc="upper right")
-        ax.set_xticks(list(x), labels, fontsize=6)
-        ax.set_ylabel("time to fill the chamber (s)")
-        ax.set_xlabel("which current enters V·I·T")
-        figs.panel_label(ax, "B")
+        x = list(range(len(t)))
+        panels = [("energy_j", e_ideal, "C2", f"ideal nΔH = {e_ideal:.2f} J", "energy per take-off V·I·T (J)"),
+                  ("time_to_fill_s", p["fill_time"], "k", f"stated fill time {p['fill_time']:g} s",
+                   "time to fill the chamber (s)")]
+        for ax, letter, (col, ref, color, ref_label, ylabel) in zip(axes, "AB", panels):
+            ax.bar(x, t[col], color=["C0", "C1", "C1", "0.6"])
+            ax.axhline(ref, color=color, ls="--", lw=0.9, label=ref_label)
+            ax.set_ylim(0, 1.35 * t[col].max())
+            ax.legend(loc="upper right")
+            ax.set_xticks(x, labels, fontsize=6)
+            ax.set_ylabel(ylabel)
+            ax.set_xlabel("which current enters V·I·T")
+            figs.panel_label(ax, letter)
         return fig
 
     res.add_figure("text_s1_energy_readings", fig)
