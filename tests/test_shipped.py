@@ -1,0 +1,54 @@
+"""Checks over every shipped experiment and synthetic data set (whoever added them)."""
+import shlex
+
+import pytest
+
+from beerepro.engine import runner, spec as spec_mod
+from beerepro.synthetic import GENERATORS, _load, generate
+
+from .conftest import EXPERIMENTS
+
+SPECS = sorted(EXPERIMENTS.glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", SPECS, ids=[p.stem for p in SPECS])
+def test_spec_resolves_and_is_documented(path):
+    r = runner.prepare(path)
+    s = r.spec
+    assert s.id == path.stem, "the file name is the experiment id"
+    for name, a in s.assumptions.items():
+        assert a.source.strip(), name
+    for c in s.claims:
+        assert c.claim.strip() and c.where.strip()
+    for name, entry in s.inputs.items():
+        p = r.inputs[name]
+        first = p.read_text(encoding="utf-8").splitlines()[0]
+        if entry.synthetic:
+            assert "SYNTHETIC" in first.upper(), f"{p} must say it is synthetic in its first line"
+            assert entry.generator and entry.generator.startswith("beerepro generate "), name
+
+
+def _synthetic_inputs():
+    out = []
+    for path in SPECS:
+        spec, _, _ = spec_mod.load(path)
+        for name, entry in spec.inputs.items():
+            if entry.synthetic:
+                out.append(pytest.param(path, entry, id=f"{path.stem}:{name}"))
+    return out
+
+
+@pytest.mark.parametrize("path,entry", _synthetic_inputs())
+def test_synthetic_file_regenerates_byte_for_byte(tmp_path, path, entry):
+    argv = shlex.split(entry.generator)[2:]
+    name = argv[0]
+    seed = int(argv[argv.index("--seed") + 1]) if "--seed" in argv else None
+    out = generate(name, out=tmp_path / "regen.csv", seed=seed)
+    shipped = (path.parent / entry.path)
+    assert out.read_bytes() == shipped.read_bytes(), f"{shipped} differs from `{entry.generator}`"
+
+
+def test_every_generator_has_its_shipped_file():
+    _load()
+    for name, (_, default_path, _) in GENERATORS.items():
+        assert (EXPERIMENTS / default_path).is_file(), name
