@@ -77,6 +77,8 @@ def check_one(c: ClaimEntry, computed: float) -> tuple[bool, str]:
 def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
     rows = []
     for i, c in enumerate(resolved.spec.claims):
+        if c.shipped_only and resolved.user_fit:
+            continue  # a check of the shipped (e.g. synthetic) data only: meaningless on a user's file
         if c.computed not in result.values:
             raise SpecError(
                 f"claim computes {c.computed!r}, which the analysis does not produce; "
@@ -104,6 +106,9 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
                          "the paper's value was an input to this result (a generator's target, a calibration or a back-solve), so agreement is not evidence.")
         elif c.verdict == "not-checkable":
             verdict = "not-checkable"
+        elif not isinstance(c.paper_value, bool) and not math.isfinite(computed):
+            verdict = "not-checkable"
+            notes.insert(0, "not computed from these inputs.")
         elif ok:
             verdict = "reproduced"
         else:

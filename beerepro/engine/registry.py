@@ -17,7 +17,7 @@ from typing import Any, Callable, Sequence
 class Param:
     """Declaration of one parameter an analysis accepts.
 
-    kind: ``quantity`` (float with ``unit``), ``int``, ``bool`` or ``choice``.
+    kind: ``quantity`` (float with ``unit``), ``int``, ``bool``, ``choice`` or ``text``.
     ``min``/``max`` are in SI (for quantities) and inclusive.
     ``unit`` is also the unit used when showing the value to a person.
     """
@@ -49,6 +49,11 @@ def Choice(*choices: str, doc: str = "") -> Param:
 
 def Bool(doc: str = "") -> Param:
     return Param("bool", "1", None, None, (), doc)
+
+
+def Text(doc: str = "", *, allow_empty: bool = False) -> Param:
+    """A free-text parameter (a point name, a file pattern).  Numbers given in YAML are kept as text."""
+    return Param("text", "1", 0.0 if allow_empty else 1.0, None, (), doc)
 
 
 @dataclass(frozen=True)

@@ -144,6 +144,7 @@ class ClaimEntry(_Strict):
     mismatch: Literal["discrepancy", "erratum"] = "discrepancy"
     verdict: Literal["not-checkable"] | None = None
     target: bool = False
+    shipped_only: bool = False
     depends_on: list[str] = Field(default_factory=list)
     note: str = ""
 
@@ -330,6 +331,13 @@ def _convert(name: str, raw: Any, decl: registry.Param, where: str, key: str) ->
         if not isinstance(raw, bool):
             raise SpecError(f"must be true or false, got {raw!r}", where=where, key=key)
         return raw
+    if decl.kind == "text":
+        if isinstance(raw, bool) or not isinstance(raw, (str, int, float)):
+            raise SpecError(f"must be text, got {raw!r}", where=where, key=key)
+        text = str(raw).strip() if isinstance(raw, str) else (str(int(raw)) if float(raw).is_integer() else str(raw))
+        if decl.min and not text:
+            raise SpecError("must not be empty", where=where, key=key)
+        return text
     if decl.kind == "choice":
         if raw not in decl.choices:
             raise SpecError(f"must be one of {', '.join(decl.choices)}; got {raw!r}", where=where, key=key)
@@ -444,9 +452,9 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
             ipaths[name] = Path(given[name])
             basis[name] = "user-data"
             continue
+        if adef.inputs[name].optional and (name not in spec.inputs or user_fit):
+            continue  # on a user's fit an optional input is used only when the user gives it
         if name not in spec.inputs:
-            if adef.inputs[name].optional:
-                continue
             raise SpecError(f"missing input {name!r}", where=_where(path, lines, ("inputs",)), key=f"inputs.{name}")
         entry = spec.inputs[name]
         p = Path(entry.path)

@@ -145,3 +145,25 @@ def test_leftovers_of_a_killed_run_are_tidied(results):
     assert (results / "table-s1" / "claims.csv").is_file()
     assert not dead.exists()
     assert sorted(p.name for p in results.iterdir()) == ["table-s1"]
+
+
+def test_text_params_and_shipped_only_claims(tmp_path):
+    from beerepro.engine.registry import Text
+
+    @analysis("test-text", params={"name": Text("a point name")})
+    def _t(ctx):
+        res = Result()
+        res.add_value("n", float(len(ctx.p["name"])), "1")
+        return res
+
+    p = tmp_path / "t.yaml"
+    p.write_text("id: t\ntitle: t\nsource: {section: x}\nanalysis: test-text\nparams: {name: 42}\n"
+                 "claims:\n  - {id: c, claim: x, where: y, paper_value: 2, computed: n, shipped_only: true}\n")
+    out = beerepro.run(p, write=False)
+    assert out.values["n"] == 2.0  # 42 kept as the text "42"
+    assert list(out.claims["claim_id"]) == ["c"]
+    with pytest.raises(SpecError, match="empty"):
+        beerepro.run(p, {"name": ""}, write=False)
+    r = runner.prepare(p, user_fit=False)
+    r.user_fit = True
+    assert len(runner.execute(r, write=False).claims) == 0  # skipped on a user's fit
