@@ -116,7 +116,8 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
         rows.append({
             "claim_id": c.id,
             "paper_value": _fmt_paper(c.paper_value),
-            "computed_value": float(f"{computed:.6g}") if math.isfinite(computed) else computed,
+            "computed_value": (("true" if round(computed) else "false") if math.isfinite(computed) else "nan")
+            if isinstance(c.paper_value, bool) else (float(f"{computed:.6g}") if math.isfinite(computed) else computed),
             "unit": c.unit,
             "tolerance": tol_text,
             "verdict": verdict,

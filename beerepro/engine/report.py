@@ -109,6 +109,14 @@ def render(root: Path, claims: pd.DataFrame, missing: list[str], specs) -> str:
     L += ["## Counts", "", _md_table(counts_table(claims).reset_index().rename(columns={"index": "verdict"})), ""]
     if missing:
         L += [f"Not yet run (no claims.csv): {', '.join(missing)}. Run `beerepro run --all`.", ""]
+    if len(claims):
+        bad = claims[claims["verdict"].isin(["discrepancy", "erratum"])]
+        if len(bad):
+            L += ["## Findings: where the recomputation and the paper part", ""]
+            for r in bad.itertuples():
+                L.append(f"- **{r.experiment} / {r.claim_id}** ({r.verdict}, basis {r.basis}): {r.claim} "
+                         f"Paper {r.paper_value} {r.unit}, computed {r.computed_value} {r.unit}. {r.note}".rstrip())
+            L.append("")
     by_id = {s.id: s for s in specs}
     for exp, df in claims.groupby("experiment", sort=False):
         s = by_id[exp]
