@@ -7,8 +7,49 @@ compute each item on its own, so every executor gives the same table.
 from __future__ import annotations
 
 import os
+import sys
+import time
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, Callable, Iterable, Protocol
+
+
+class Progress:
+    """A one-line progress bar on stderr for sweeps that take more than ``delay`` seconds.
+
+    Nothing is printed before ``delay`` s have passed, so quick sweeps stay silent.  It is
+    shown when stderr is a terminal, or always with ``BEEREPRO_PROGRESS=1``;
+    ``BEEREPRO_PROGRESS=0`` turns it off.  Results are never affected.
+    """
+
+    def __init__(self, total: int, *, label: str = "sweep", delay: float = 2.0, stream=None):
+        self.total, self.label, self.delay = total, label, delay
+        self.stream = stream if stream is not None else sys.stderr
+        self.done = 0
+        self.start = time.perf_counter()
+        self.shown = False
+        env = os.environ.get("BEEREPRO_PROGRESS", "")
+        tty = getattr(self.stream, "isatty", lambda: False)()
+        self.enabled = env == "1" or (env != "0" and tty)
+
+    def update(self, n: int = 1) -> None:
+        self.done += n
+        if not self.enabled:
+            return
+        elapsed = time.perf_counter() - self.start
+        if elapsed < self.delay and not self.shown:
+            return
+        self.shown = True
+        width = 30
+        filled = int(width * self.done / max(self.total, 1))
+        eta = elapsed / self.done * (self.total - self.done) if self.done else float("nan")
+        self.stream.write(f"\r{self.label} [{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total}"
+                          f"  {elapsed:.1f} s, ~{eta:.0f} s left ")
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.shown:
+            self.stream.write("\n")
+            self.stream.flush()
 
 
 class Executor(Protocol):
@@ -21,7 +62,14 @@ class SerialExecutor:
     name = "serial"
 
     def map(self, fn, items):
-        return [fn(x) for x in items]
+        items = list(items)
+        bar = Progress(len(items))
+        out = []
+        for x in items:
+            out.append(fn(x))
+            bar.update()
+        bar.close()
+        return out
 
 
 class ProcessExecutor:
@@ -35,10 +83,16 @@ class ProcessExecutor:
     def map(self, fn, items):
         items = list(items)
         if len(items) <= 1 or self.workers == 1:
-            return [fn(x) for x in items]
+            return SerialExecutor().map(fn, items)
         chunk = max(1, len(items) // (4 * self.workers))
+        bar = Progress(len(items))
+        out = []
         with ProcessPoolExecutor(max_workers=min(self.workers, len(items))) as pool:
-            return list(pool.map(fn, items, chunksize=chunk))
+            for r in pool.map(fn, items, chunksize=chunk):
+                out.append(r)
+                bar.update()
+        bar.close()
+        return out
 
 
 class DaskExecutor:
@@ -65,11 +119,22 @@ class DaskExecutor:
                             where="--executor") from None
         if self.scheduler:
             with Client(self.scheduler) as client:
-                return client.gather(client.map(fn, items, pure=False))
+                return self._run(client, fn, items)
         n = self.workers or os.cpu_count() or 1
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
                 Client(cluster) as client:
-            return client.gather(client.map(fn, items, pure=False))
+            return self._run(client, fn, items)
+
+    @staticmethod
+    def _run(client, fn, items):
+        from dask.distributed import as_completed
+
+        futures = client.map(fn, items, pure=False)
+        bar = Progress(len(items))
+        for _ in as_completed(futures):
+            bar.update()
+        bar.close()
+        return client.gather(futures)
 
 
 EXECUTORS: dict[str, Callable[..., Executor]] = {

@@ -1,0 +1,95 @@
+"""The freefall, fig-s12 and stability-map experiments end to end (small, fast settings)."""
+import math
+
+import pandas as pd
+import pytest
+
+import beerepro
+
+FAST_S12 = {"sweep.frequency": [5, 10], "calibration_grid": 2, "trace_duration": "0.5 s", "fixed_duration": "0.5 s",
+            "stroke_amplitude_max": "30 deg", "wing_span_max": "12 mm"}
+
+
+@pytest.fixture(scope="module")
+def s12(tmp_path_factory):
+    return beerepro.run("fig-s12", FAST_S12, results=tmp_path_factory.mktemp("s12"))
+
+
+def _verdict(out, cid):
+    c = out.claims.set_index("claim_id")
+    return c.loc[cid, "verdict"], c.loc[cid, "computed_value"]
+
+
+def test_fig_s12_table_and_claims(s12):
+    t = s12.tables["pitch_vs_frequency"]
+    for col in ("frequency_hz", "pitch_amplitude_deg", "pitch_bias_deg", "status"):
+        assert col in t
+    assert list(t["frequency_hz"]) == [5, 10]
+    assert list(t["status"]) == ["periodic", "periodic"]
+    # the model as printed: amplitude nearly independent of f, bias about asin(-τo / F l) ≈ -14.5°
+    assert t["pitch_amplitude_deg"].iloc[0] == pytest.approx(17.71, abs=0.02)
+    assert t["pitch_bias_deg"].iloc[1] == pytest.approx(-15.0, abs=0.1)
+    v, x = _verdict(s12, "s7-factor-three")
+    assert v == "discrepancy" and x == pytest.approx(1.0, abs=0.01)
+    v, x = _verdict(s12, "s7-buoyancy-fraction")
+    assert v == "erratum" and x == pytest.approx(0.2e-3 / (175e-6 * 9.8), rel=1e-4)
+    assert _verdict(s12, "s7-factor-three-calibrated")[0] == "discrepancy"
+    c = s12.claims.set_index("claim_id")
+    assert c.loc["s7-factor-three-calibrated", "basis"] == "calibrated"
+    assert c.loc["s7-factor-three", "basis"] == "paper"
+    assert _verdict(s12, "s7-bias-nonzero")[0] == "reproduced"
+    # text and caption contradict each other: exactly one of them can hold
+    assert s12.values["text_direction_holds"] + s12.values["caption_direction_holds"] == 1
+
+
+def test_fig_s12_torque_limited_sweep(s12):
+    t = s12.tables["pitch_vs_frequency_torque_limited"]
+    assert list(t["stroke_amplitude_deg"]) == pytest.approx([60, 30])
+    a = t["pitch_amplitude_deg"].to_numpy()
+    assert a[0] / a[1] == pytest.approx(2.0, rel=0.02)
+
+
+def test_fig_s12_readings(s12):
+    r = s12.tables["factor_of_three_readings"].set_index("reading")
+    tl = [k for k in r.index if k.startswith("steady state, torque-limited")][0]
+    assert r.loc[tl, "ratio"] == pytest.approx(2.0, rel=0.02)
+    assert s12.values["torque_limited_ratio"] == pytest.approx(2.0, rel=0.02)
+
+
+def test_freefall_claims_and_errata(tmp_path):
+    out = beerepro.run("freefall", {"n_points": 300, "eq57_decay_times": 0.5, "duration": "0.5 s"}, results=tmp_path)
+    c = out.claims.set_index("claim_id")
+    for cid in ("s7-lyapunov-decreasing", "s7-eq56", "s7-nonlinear-energy", "s7-eq57-closed-form"):
+        assert c.loc[cid, "verdict"] == "reproduced", cid
+    errata = [i for i in c.index if i.startswith("s7-eq58")]
+    assert len(errata) == 6 and set(c.loc[errata, "verdict"]) == {"erratum"}
+    assert out.values["eq57_max_error"] < 1e-9
+    assert out.values["decay_rate"] == pytest.approx(out.values["alpha2"] / (2 * 8e-9), rel=1e-6)
+
+
+def test_stability_map_marks_a_failing_point_and_keeps_the_rest(tmp_path):
+    # τ_o = 2e-6 N·m exceeds F_b,b l = 4e-7 N·m: that point has no orbit and tumbles
+    out = beerepro.run("stability-map", {"sweep.frequency": [5, 10], "sweep.stroke_amplitude": ["30 deg"],
+                                         "sweep.bias_torque": ["1e-7 N*m", "2e-6 N*m"]}, results=tmp_path)
+    t = out.tables["stability_map"]
+    assert len(t) == 4
+    assert list(t["status"]) == ["periodic", "tumbling", "periodic", "tumbling"]
+    assert list(t["upright_stable"]) == [True, False, True, False]
+    assert math.isnan(t["pitch_amplitude_deg"].iloc[1])
+    assert t["pitch_amplitude_deg"].iloc[2] == pytest.approx(17.73, abs=0.02)
+    assert any("tumbling" in n for n in out.result.notes)
+    csv = pd.read_csv(tmp_path / "stability-map" / "tables" / "stability_map.csv")
+    assert list(csv["status"]) == list(t["status"])
+    assert (tmp_path / "stability-map" / "figures" / "stability_map.png").is_file()
+
+
+def test_a_point_that_raises_is_marked_failed_and_the_batch_survives():
+    from beerepro.analyses.swim_pitch import solve_batch
+
+    good = {"A0": 1e-9, "A1": 2e-4, "A2": 5e-8, "buoyancy_force": 0.2e-3, "buoyancy_arm": 2e-3,
+            "bias_torque": 1e-7, "wing_span": 12e-3, "mean_chord": 4.41e-3, "stroke_amplitude": math.radians(30),
+            "frequency": 10.0}
+    bad = dict(good, A0="not a number")
+    rows = solve_batch(([good, bad], {"steps_per_period": 200, "tolerance": 1e-9, "warmup_periods": 20}))
+    assert [r["status"] for r in rows] == ["periodic", "failed"]
+    assert rows[0]["pitch_amplitude_deg"] == pytest.approx(17.73, abs=0.01)
