@@ -1,0 +1,260 @@
+"""Integrating D(q) qddot + C(q, qdot) qdot + g(q) = tau (eq. 10), and summarising a run (Text S7.2).
+
+The state is y = [q, qdot] (20 values, coordinate order of eq. 9).  The hinge-pitch and stroke
+modes ring at hundreds of hertz against a stroke of ~10 Hz under water, so the default solver is
+the implicit Radau IIA method of scipy (Jacobian by finite differences); explicit RK45/DOP853 and
+LSODA can be chosen.  A run stops early (status ``tipped-over``) when |pitch| reaches 85 deg or
+|roll| 90 deg: the Euler angles of eq. 20 are singular at pitch 90 deg, and such a run has broken
+the first stability condition anyway.  A solver failure is returned as data (``status``), with
+the trajectory up to the failure, never as NaNs.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from . import blade_element as be
+from . import kernels
+from .forces import body_fluid_tau, joint_tau
+from .inertia import coriolis_vector, gravity_vector, mass_matrix_and_coriolis, mass_matrix_and_derivatives
+from .kinematics import IAL, IAR, IBL, IBR, IPHI, IPSI, ITHETA, NQ, Frames
+from .params import RobotParams
+
+METHODS = ("Radau", "BDF", "LSODA", "RK45", "DOP853")
+BACKENDS = ("auto", "numba", "numpy")
+TIP_PITCH = np.radians(85.0)
+TIP_ROLL = np.radians(90.0)
+
+
+class Model:
+    """The right-hand side of the 10-DOF model for one parameter set.
+
+    ``fluid=False`` drops every fluid load (wings and body), ``strip_loop=True`` uses the
+    strip-by-strip Python baseline for the wings (same result, slower).
+    """
+
+    def __init__(self, P: RobotParams, *, fluid: bool = True, strip_loop: bool = False, clamp_body: bool = False,
+                 backend: str = "numpy"):
+        P.validate()
+        if backend not in BACKENDS:
+            raise ValueError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+        self.P = P
+        self.clamp_body = clamp_body
+        self.fast_coriolis = True  # False: the full dD/dq Christoffel route (same result, slower)
+        if backend == "numba" and not kernels.available():
+            raise ValueError("backend 'numba' needs numba installed (pip install numba); use 'auto' or 'numpy'")
+        self.backend = "numba" if backend in ("auto", "numba") and kernels.available() and not strip_loop \
+            else "numpy"
+        self._packed = kernels.pack(P, fluid, clamp_body) if self.backend == "numba" else None
+        self.fluid = fluid and P.fluid_density > 0
+        self.strip_loop = strip_loop
+        self.st = be.strips(P)
+        self.nfev = 0
+
+    def generalized_forces(self, t, q, qd, fr=None):
+        fr = fr or Frames(q[None], self.P)
+        tau = joint_tau(q, qd, t, self.P)
+        if self.fluid:
+            if self.strip_loop:
+                tau = tau + be.wing_loads_loop(fr, qd, self.P, self.st)
+            else:
+                tau = tau + be.wing_loads(fr, qd, self.P, self.st).tau
+            tau = tau + body_fluid_tau(fr, qd, self.P)[0]
+        return tau
+
+    def acceleration(self, t, q, qd):
+        if self.fast_coriolis:
+            D, h = mass_matrix_and_coriolis(q, qd, self.P)
+        else:
+            D, dD = mass_matrix_and_derivatives(q, self.P)
+            h = coriolis_vector(dD, qd)
+        fr = Frames(q[None], self.P)
+        g = gravity_vector(q, self.P, fr)[0]
+        tau = self.generalized_forces(t, q, qd, fr)
+        if self.clamp_body:  # body held fixed (tethered): only the four wing coordinates move
+            out = np.zeros(NQ)
+            out[6:] = np.linalg.solve(D[6:, 6:], (tau - h - g)[6:])
+            return out
+        return np.linalg.solve(D, tau - h - g)
+
+    def rhs(self, t, y):
+        self.nfev += 1
+        if self._packed is not None and self.fast_coriolis:
+            return kernels.rhs(t, y, *self._packed)
+        q, qd = y[:NQ], y[NQ:]
+        return np.concatenate([qd, self.acceleration(t, q, qd)])
+
+
+@dataclass
+class SimResult:
+    t: np.ndarray                  # (n,) s
+    q: np.ndarray                  # (n, 10)
+    qd: np.ndarray                 # (n, 10)
+    status: str                    # "ok", "tipped-over", "solver-failed"
+    message: str
+    params: RobotParams
+    nfev: int = 0
+    wall_s: float = 0.0
+    method: str = "Radau"
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def t_end(self) -> float:
+        return float(self.t[-1]) if self.t.size else 0.0
+
+
+def initial_state(roll=0.0, pitch=0.0, yaw=0.0, z=0.0):
+    """At rest, wings at their neutral angles, the given attitude (rad)."""
+    q = np.zeros(NQ)
+    q[2] = z
+    q[IPHI], q[ITHETA], q[IPSI] = roll, pitch, yaw
+    return q, np.zeros(NQ)
+
+
+def simulate(P: RobotParams, duration: float, *, q0=None, qd0=None, method: str = "Radau",
+             rtol: float = 1e-6, atol: float | None = None, samples_per_period: int = 40,
+             fluid: bool = True, strip_loop: bool = False, max_step: float | None = None,
+             stop_on_tip: bool = True, clamp_body: bool = False, backend: str = "numpy") -> SimResult:
+    """Integrate from (q0, qd0) (default: upright at rest) for ``duration`` seconds.
+
+    Output is sampled ``samples_per_period`` times per flapping period (1/frequency).
+    ``backend``: ``numpy`` (the reference route), ``numba`` (compiled kernels, same equations,
+    ~10x faster) or ``auto`` (numba when installed).
+    """
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    if not duration > 0:
+        raise ValueError(f"duration must be > 0, got {duration!r}")
+    model = Model(P, fluid=fluid, strip_loop=strip_loop, clamp_body=clamp_body, backend=backend)
+    if q0 is None:
+        q0, qd0 = initial_state()
+    qd0 = np.zeros(NQ) if qd0 is None else qd0
+    y0 = np.concatenate([np.asarray(q0, float), np.asarray(qd0, float)])
+    dt = 1.0 / (P.frequency * samples_per_period)
+    n = int(np.floor(duration / dt + 1e-9))
+    t_eval = np.arange(n + 1) * dt
+    t_eval = t_eval[t_eval <= duration]
+    if t_eval[-1] < duration - 1e-12:
+        t_eval = np.append(t_eval, duration)
+    if atol is None:
+        atol = np.concatenate([np.full(3, 1e-9), np.full(7, 1e-7), np.full(3, 1e-7), np.full(7, 1e-4)])
+
+    def pitch_event(t, y):
+        return TIP_PITCH - abs(y[ITHETA])
+
+    def roll_event(t, y):
+        return TIP_ROLL - abs(y[IPHI])
+
+    pitch_event.terminal = roll_event.terminal = True
+    events = [pitch_event, roll_event] if stop_on_tip else None
+    t0 = time.perf_counter()
+    kw = {"max_step": max_step} if max_step else {}
+    try:
+        sol = solve_ivp(model.rhs, (0.0, duration), y0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
+                        events=events, **kw)
+        status_code, message = sol.status, sol.message
+        T, Y = sol.t, sol.y.T
+        if sol.status == 1:  # keep the state at which the run tipped over
+            te = [e for e in sol.t_events if e.size]
+            ye = [e for e in sol.y_events if e.size]
+            if te and (T.size == 0 or te[0][0] > T[-1]):
+                T = np.append(T, te[0][0])
+                Y = np.vstack([Y, ye[0][0]])
+    except np.linalg.LinAlgError as exc:  # a singular D: report, keep nothing past it
+        status_code, message, T, Y = -1, f"singular inertia matrix ({exc})", np.array([0.0]), y0[None]
+    wall = time.perf_counter() - t0
+    good = np.all(np.isfinite(Y), axis=1)
+    if not good.all():
+        cut = int(np.argmin(good))
+        T, Y = T[:cut], Y[:cut]
+        status_code, message = -1, "the state became non-finite; trajectory cut before it"
+    if status_code == -1:
+        status = "solver-failed"
+    elif status_code == 1:
+        status = "tipped-over"
+        message = "pitch reached 85 deg or roll 90 deg; run stopped"
+    else:
+        status = "ok"
+    return SimResult(T, Y[:, :NQ], Y[:, NQ:], status, str(message), P, model.nfev, wall, method)
+
+
+def steady_window(sim: SimResult, periods: int):
+    """Index mask of the last ``periods`` flapping periods of the run."""
+    T = 1.0 / sim.params.frequency
+    start = sim.t_end - periods * T
+    return sim.t >= start - 1e-12, start
+
+
+def summarize(sim: SimResult, steady_periods: int = 3) -> dict:
+    """The Text S7.2 summary of a run.
+
+    max_abs_pitch/roll over the whole run; pitch amplitude (half peak-to-peak) and bias (mean) of
+    body pitch over the last ``steady_periods`` periods; mean ascent speed = rise of the body COM over
+    those periods / their duration.  stable: both Text S7.2 conditions (max |pitch|, |roll| < 90 deg
+    and mean ascent speed > 0) and a complete run.
+    """
+    pitch = np.degrees(sim.q[:, ITHETA])
+    roll = np.degrees(sim.q[:, IPHI])
+    T = 1.0 / sim.params.frequency
+    enough = sim.t_end >= steady_periods * T - 1e-12 and sim.t.size > 2
+    if enough:
+        m, start = steady_window(sim, steady_periods)
+        tw, zw, pw = sim.t[m], sim.q[m, 2], pitch[m]
+        amp = 0.5 * (pw.max() - pw.min())
+        bias = float(pw.mean())
+        ascent = (np.interp(sim.t_end, tw, zw) - np.interp(start, sim.t, sim.q[:, 2])) / (sim.t_end - start)
+    else:
+        amp = bias = ascent = float("nan")
+    max_p = float(np.abs(pitch).max()) if pitch.size else float("nan")
+    max_r = float(np.abs(roll).max()) if roll.size else float("nan")
+    tipped = sim.status == "tipped-over"
+    stable = bool(sim.status == "ok" and max_p < 90 and max_r < 90 and np.isfinite(ascent) and ascent > 0)
+    return {
+        "max_abs_pitch_deg": 90.0 if tipped and max_p >= 84.9 else max_p,
+        "max_abs_roll_deg": max_r,
+        "pitch_amplitude_deg": float(amp),
+        "pitch_bias_deg": float(bias),
+        "mean_ascent_speed_mps": float(ascent),
+        "stable": stable,
+    }
+
+
+def trajectory_columns(sim: SimResult) -> dict:
+    """The trajectory table of the swim experiment (degrees for angles)."""
+    d = np.degrees
+    return {
+        "t_s": sim.t, "x_m": sim.q[:, 0], "y_m": sim.q[:, 1], "z_m": sim.q[:, 2],
+        "roll_deg": d(sim.q[:, IPHI]), "pitch_deg": d(sim.q[:, ITHETA]), "yaw_deg": d(sim.q[:, IPSI]),
+        "stroke_right_deg": d(sim.q[:, IAR]), "pitch_right_deg": d(sim.q[:, IBR]),
+        "stroke_left_deg": d(sim.q[:, IAL]), "pitch_left_deg": d(sim.q[:, IBL]),
+    }
+
+
+def cycle_mean_wing_force(sim: SimResult, periods: int = 3) -> np.ndarray:
+    """Mean world-frame fluid force of both wings over the last ``periods`` periods (N)."""
+    m, _ = steady_window(sim, periods)
+    P = sim.params
+    st = be.strips(P)
+    F = []
+    for q, qd in zip(sim.q[m], sim.qd[m]):
+        fr = Frames(q[None], P)
+        F.append(be.wing_loads(fr, qd, P, st).force.sum(axis=(0, 1)))
+    F = np.array(F)
+    tw = sim.t[m]
+    return np.trapezoid(F, tw, axis=0) / (tw[-1] - tw[0])
+
+
+def wing_loads_along(sim: SimResult) -> dict:
+    """Total wing fluid force and its torque about the body COM (eq. 42) at every output sample (world frame)."""
+    P = sim.params
+    st = be.strips(P)
+    F = np.zeros((sim.t.size, 3))
+    G = np.zeros((sim.t.size, 3))
+    for i, (q, qd) in enumerate(zip(sim.q, sim.qd)):
+        L = be.wing_loads(Frames(q[None], P), qd, P, st)
+        F[i] = L.force.sum(axis=(0, 1))
+        G[i] = be.torque_about_com(L, q[:3])
+    return {"force": F, "torque": G}

@@ -1,0 +1,125 @@
+"""The swim, swim-sweep and hover analyses on short runs (the full 2 s run lives in the benchmark)."""
+import numpy as np
+import pytest
+
+import beerepro
+from beerepro.analyses.swim import SUMMARY_COLUMNS, run_point
+from beerepro.engine.errors import SpecError
+
+FAST = {"duration": "0.1 s", "frequency": "20 Hz", "strips": 4, "steady_periods": 2, "samples_per_period": 20,
+        "backend": "numpy"}
+TRAJ = ["t_s", "x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg", "stroke_right_deg", "pitch_right_deg",
+        "stroke_left_deg", "pitch_left_deg"]
+
+
+def test_swim_tables_values_and_claims():
+    out = beerepro.run("swim", params=FAST, write=False)
+    tr, sm = out.tables["trajectory"], out.tables["summary"]
+    assert list(tr.columns) == TRAJ
+    assert list(sm.columns) == list(SUMMARY_COLUMNS)
+    assert tr["t_s"].iloc[-1] == pytest.approx(0.1)
+    assert np.all(np.isfinite(tr.to_numpy(float)))
+    # symmetric robot, symmetric drive: no roll, no yaw, no sideways drift; mirrored wings
+    assert np.abs(tr[["roll_deg", "yaw_deg"]].to_numpy()).max() < 1e-8
+    assert np.abs(tr["y_m"]).max() < 1e-12
+    assert np.allclose(tr["stroke_left_deg"], -tr["stroke_right_deg"], atol=1e-8)
+    # summary follows its definitions on the trajectory
+    last = tr[tr["t_s"] >= 0.1 - 2 / 20 - 1e-12]
+    assert sm["pitch_amplitude_deg"][0] == pytest.approx(0.5 * np.ptp(last["pitch_deg"]), rel=1e-9)
+    assert sm["pitch_bias_deg"][0] == pytest.approx(last["pitch_deg"].mean(), rel=1e-9)
+    v = sm["mean_ascent_speed_mps"][0]
+    assert v == pytest.approx((last["z_m"].iloc[-1] - last["z_m"].iloc[0]) / (2 / 20), rel=1e-6)
+    assert bool(sm["stable"][0]) == (v > 0 and sm["max_abs_pitch_deg"][0] < 90)
+    c = out.claims.set_index("claim_id")
+    assert c.loc["s5-eq12-misprint", "verdict"] == "erratum"
+    assert c.loc["s5-eq22-misprint", "verdict"] == "erratum"
+    assert c.loc["s5-eq25-misprint", "verdict"] == "erratum"
+    assert c.loc["s5-eq23-ok", "verdict"] == "reproduced"
+
+
+def test_no_fluid_no_drive_is_free_fall():
+    out = beerepro.run("swim", params=dict(FAST, fluid_density="0 kg/m^3", actuator_amplitude="0 uN*m",
+                                           gravity="9.8 m/s^2"), write=False)
+    tr = out.tables["trajectory"]
+    assert np.allclose(tr["z_m"], -0.5 * 9.8 * tr["t_s"] ** 2, rtol=1e-5, atol=1e-9)
+    assert out.tables["summary"]["stable"][0] == False  # noqa: E712 - it falls
+
+
+def test_initial_attitude_is_applied():
+    out = beerepro.run("swim", params=dict(FAST, initial_pitch="10 deg", duration="0.05 s"), write=False)
+    assert out.tables["trajectory"]["pitch_deg"].iloc[0] == pytest.approx(10.0)
+
+
+@pytest.mark.parametrize("key,value,frag", [
+    ("fluid_density", "-1 kg/m^3", "must be >= 0"),
+    ("frequency", "0 Hz", "must be > 0"),
+    ("wing_inertia_stroke", "1 mg*mm^2", "wing inertia"),
+])
+def test_bad_values_are_one_line_errors(key, value, frag):
+    with pytest.raises(SpecError, match=frag):
+        beerepro.run("swim", params=dict(FAST, **{key: value}), write=False)
+
+
+def test_sweep_point_is_executor_independent():
+    from beerepro.engine import runner
+
+    resolved = runner.prepare("swim-sweep", dict(FAST, **{"sweep.frequency": ["20 Hz"]}))
+    p = resolved.points()[0]
+    p["duration"] = 0.05
+    a = run_point((p, None))
+    assert a["status"] == "ok" and a["simulated_s"] == pytest.approx(0.05)
+    assert a["stroke_amplitude_deg"] > 1
+    import pickle
+
+    assert pickle.loads(pickle.dumps((p, None)))[0] == p  # what an executor ships
+
+
+def test_sweep_two_points_and_eq62_column():
+    out = beerepro.run("swim-sweep", params=dict(FAST, calibrate_drive=False,
+                                                 **{"sweep.frequency": ["18 Hz", "20 Hz"]}), write=False)
+    t = out.tables["sweep"]
+    assert list(t["frequency_hz"]) == [18.0, 20.0]
+    for col in ("pitch_amplitude_deg", "pitch_bias_deg", "mean_ascent_speed_mps", "stable", "status"):
+        assert col in t
+    assert "eq62_pitch_amplitude_deg" in t  # the simplified model of Text S7.2 beside it
+    assert set(out.claims["verdict"]) <= {"reproduced", "discrepancy", "not-checkable", "erratum"}
+
+
+def test_sweep_calibrated_path_runs():
+    # without gravity the wings' lift makes the robot rise, so the first drive already meets a tiny target
+    out = beerepro.run("swim-sweep", params=dict(FAST, gravity="0 m/s^2", target_ascent_speed="0.001 cm/s",
+                                                 resonant_frequency="20 Hz", **{"sweep.frequency": ["20 Hz"]}),
+                       write=False)
+    assert "sweep_calibrated" in out.tables and len(out.tables["calibration"]) >= 1
+    assert out.values["calibrated_actuator_amplitude"] == pytest.approx(28e-6)
+    c = out.claims.set_index("claim_id")
+    assert c.loc["fig-s2-speed-calibrated", "verdict"] == "not-checkable"
+    assert c.loc["fig-s2-pitch-under-5deg-calibrated", "basis"] == "calibrated"
+
+
+def test_hover_in_air_clamped_body():
+    out = beerepro.run("hover", params={"duration": "0.0189 s", "strips": 4, "steady_periods": 2, "backend": "numpy",
+                                        "samples_per_period": 20}, write=False)
+    lift = out.tables["lift"]
+    assert lift["weight_mn"][0] == pytest.approx(0.175e-3 * 9.8 * 1e3, rel=1e-9)
+    assert lift["mean_lift_mn"][0] > 0          # lift points up in air at 265 Hz
+    assert 5 < lift["stroke_amplitude_deg"][0] < 120
+    k = out.tables["kinematics"]
+    assert 0 <= k["phase"].iloc[0] < 0.1 and k["phase"].iloc[-1] == pytest.approx(1.0)
+    assert out.claims.set_index("claim_id").loc["movie-s1-lift-carries-weight", "verdict"] == "not-checkable"
+
+
+def test_calibration_bisects_to_the_target(monkeypatch):
+    import beerepro.analyses.swim as sw
+
+    def fake(job):  # ascent speed rises with the drive: v = 0.5 (A/1e-5) - 1 (m/s), zero at A = 2e-5
+        p, _ = job
+        return {"mean_ascent_speed_mps": 0.5e5 * p["actuator_amplitude"] - 1.0, "status": "ok"}
+
+    monkeypatch.setattr(sw, "run_point", fake)
+    A, row, tried = sw.calibrate_amplitude({"actuator_amplitude": 1e-5}, None, 0.02, 9.0, rel_tol=1e-3,
+                                           iterations=40)
+    assert A == pytest.approx((1.02) / 0.5e5, rel=1e-3)
+    assert row["mean_ascent_speed_mps"] == pytest.approx(0.02, rel=2e-3)
+    A2, _, _ = sw.calibrate_amplitude({"actuator_amplitude": 1e-7}, None, 0.02, 9.0, max_factor=8.0)
+    assert np.isnan(A2)  # the target is out of reach within 8x the start

@@ -1,0 +1,114 @@
+"""Blade-element strip forces (eqs. 32-42) against closed forms for a fixed body and a simple stroke."""
+import numpy as np
+import pytest
+
+from beerepro.physics.dynamics import Planform, RobotParams
+from beerepro.physics.dynamics import blade_element as be
+from beerepro.physics.dynamics.kinematics import Frames
+
+TRI = Planform((0.0, 1.0), (2.0, 0.0))  # chord 2 c_mean at the root, closing linearly at the tip
+
+
+def tri_moment(P, k):
+    """Closed form of the integral of r^k c(r) dr over the triangular planform (c = 2 c_mean (1 - s/R))."""
+    a, R, c = P.root_offset, P.wing_length, P.mean_chord
+    # r = a + s, c(s) = 2c (1 - s/R); integrate exactly with numpy's polynomial tools
+    s = np.polynomial.Polynomial([a, 1.0]) ** k * np.polynomial.Polynomial([2 * c, -2 * c / R])
+    S = s.integ()
+    return S(R) - S(0.0)
+
+
+def loads_at(P, q, qd):
+    fr = Frames(np.asarray(q, float)[None], P)
+    return be.wing_loads(fr, np.asarray(qd, float), P)
+
+
+@pytest.mark.parametrize("beta_deg", [0.0, -30.0, -60.0])
+def test_strip_sum_matches_closed_form(beta_deg):
+    P = RobotParams(planform=TRI, strips=400, fluid_density=1000.0)
+    w = 20.0  # rad/s stroke rate of the right wing, body fixed
+    q = np.zeros(10)
+    q[7] = np.radians(beta_deg)
+    qd = np.zeros(10)
+    qd[6] = w
+    L = loads_at(P, q, qd)
+    aoa = np.radians(90.0 + beta_deg)
+    cl, cd = be.coefficients(aoa, P)
+    I2 = tri_moment(P, 2)
+    F = L.force[0].sum(axis=0)
+    # leading edge of the right wing (along +y) moves along -x for a positive stroke rate
+    assert F[0] == pytest.approx(0.5 * P.fluid_density * cd * w ** 2 * I2, rel=2e-5)       # drag opposes motion
+    assert F[2] == pytest.approx(0.5 * P.fluid_density * cl * w ** 2 * I2, rel=2e-5, abs=1e-15)  # lift up
+    assert abs(F[1]) < 1e-12 * abs(F[0])
+    assert np.all(L.force[1] == 0)  # the left wing does not move
+    assert np.allclose(L.aoa[0], aoa)
+
+
+def test_stroke_torque_closed_form_vertical_wing():
+    P = RobotParams(planform=TRI, strips=400)
+    w = 15.0
+    qd = np.zeros(10)
+    qd[6] = w
+    L = loads_at(P, np.zeros(10), qd)
+    cd = P.drag_coefficient_max  # AoA = 90 deg
+    expect = -0.5 * P.fluid_density * cd * w ** 2 * tri_moment(P, 3)
+    assert L.tau[6] == pytest.approx(expect, rel=2e-5)
+    # the same force pushes the body: generalised x force = total drag
+    assert L.tau[0] == pytest.approx(L.force[0, :, 0].sum(), rel=1e-12)
+
+
+def test_no_speed_no_force_and_finite():
+    P = RobotParams()
+    L = loads_at(P, np.zeros(10), np.zeros(10))
+    assert np.all(L.force == 0) and np.all(np.isfinite(L.tau)) and np.all(L.tau == 0)
+
+
+def test_vectorised_equals_strip_loop_at_random_states():
+    P = RobotParams(strips=12)
+    rng = np.random.default_rng(3)
+    for _ in range(3):
+        q = rng.uniform(-0.8, 0.8, 10)
+        qd = rng.normal(0, 5, 10)
+        fr = Frames(q[None], P)
+        assert np.allclose(be.wing_loads(fr, qd, P).tau, be.wing_loads_loop(fr, qd, P), rtol=1e-10, atol=1e-18)
+
+
+def test_body_motion_enters_strip_velocity():
+    """A body translating along +x with wings still: every strip sees the same relative wind."""
+    P = RobotParams(planform=TRI, strips=200)
+    qd = np.zeros(10)
+    qd[0] = 0.1
+    L = loads_at(P, np.zeros(10), qd)
+    assert np.allclose(L.speed, 0.1)
+    area = P.wing_length * P.mean_chord
+    F = L.force.sum(axis=(0, 1))
+    assert F[0] == pytest.approx(-2 * 0.5 * P.fluid_density * P.drag_coefficient_max * 0.01 * area, rel=1e-4)
+
+
+def test_torque_about_com_matches_body_rotation_forces():
+    P = RobotParams()
+    rng = np.random.default_rng(5)
+    q, qd = rng.uniform(-0.5, 0.5, 10), rng.normal(0, 4, 10)
+    fr = Frames(q[None], P)
+    L = be.wing_loads(fr, qd, P)
+    G = be.torque_about_com(L, q[:3])
+    # eq. 40 projects the same forces: the Euler-angle components are a_j . Gamma (eq. 42)
+    for j in (3, 4, 5):
+        assert L.tau[j] == pytest.approx(fr.A[0, j] @ G, rel=1e-9, abs=1e-18)
+
+
+def test_centre_of_pressure_eq41():
+    assert be.cop_fraction(np.pi / 4, 5.0) == pytest.approx(0.375)
+    assert be.cop_fraction(0.0, 50.0) == pytest.approx(0.25)
+    assert be.cop_fraction(np.pi / 2, 50.0) == pytest.approx(0.5)
+
+
+@pytest.mark.parametrize("span,chord,msg", [
+    ((0.0, 0.5, 1.0), (1.0, 1.0, 0.5), "does not close"),
+    ((0.0, 0.7, 0.6, 1.0), (1.0, 1.0, 1.0, 0.0), "increase"),
+    ((0.1, 1.0), (1.0, 0.0), "from 0"),
+    ((0.0, 1.0), (-1.0, 0.0), ">= 0"),
+])
+def test_bad_planforms_rejected(span, chord, msg):
+    with pytest.raises(ValueError, match=msg):
+        Planform(span, chord).validate()
