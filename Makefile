@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MPLBACKEND := Agg
 
-.PHONY: install test all-figures report bench clean distclean
+.PHONY: install test all-figures report check-claims bench clean distclean
 
 $(BIN)/python:
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found (set PYTHON=...)" >&2; exit 2; }
@@ -29,6 +29,11 @@ all-figures: $(STAMP)
 report: $(STAMP)
 	$(BIN)/beerepro run --all
 	$(BIN)/beerepro report
+
+# every shipped experiment rerun in a scratch folder; exits 1 if a verdict moved from the baseline
+check-claims: $(STAMP)
+	@d=$$(mktemp -d) && $(BIN)/beerepro run --all --executor process --results $$d && \
+	  $(BIN)/beerepro report --results $$d --strict; rc=$$?; rm -rf $$d; exit $$rc
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py
