@@ -53,7 +53,7 @@ def collect(results_root: Path) -> tuple[pd.DataFrame, list[str], list]:
         if not f.is_file():
             missing.append(spec.id)
             continue
-        df = pd.read_csv(f, keep_default_na=False)
+        df = pd.read_csv(f, keep_default_na=False, dtype=str)
         df.insert(0, "experiment", spec.id)
         frames.append(df)
     claims = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(
@@ -114,8 +114,9 @@ def render(root: Path, claims: pd.DataFrame, missing: list[str], specs) -> str:
         if len(bad):
             L += ["## Findings: where the recomputation and the paper part", ""]
             for r in bad.itertuples():
+                u = "" if r.unit in ("1", "") else f" {r.unit}"
                 L.append(f"- **{r.experiment} / {r.claim_id}** ({r.verdict}, basis {r.basis}): {r.claim} "
-                         f"Paper {r.paper_value} {r.unit}, computed {r.computed_value} {r.unit}. {r.note}".rstrip())
+                         f"Paper {r.paper_value}{u}, computed {r.computed_value}{u}. {r.note}".rstrip())
             L.append("")
     by_id = {s.id: s for s in specs}
     for exp, df in claims.groupby("experiment", sort=False):
