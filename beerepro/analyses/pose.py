@@ -82,7 +82,7 @@ def load_frame_images(ctx, pattern: str, frame_numbers: list[int]) -> dict:
         if not path.is_file():
             raise SpecError(f"frame image not found: {path}", key="frame_image")
         try:
-            out[fr] = mpimg.imread(path)
+            out[fr] = mpimg.imread(ctx.depends_on_file(path))
         except Exception as exc:  # a non-image file
             raise SpecError(f"cannot read {path} as an image ({exc})", key="frame_image") from None
     return out

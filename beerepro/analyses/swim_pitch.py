@@ -315,7 +315,7 @@ def _fig_traces(result: Result, f_lo, f_hi, pair):
         ax.axhline(b, color="k", lw=0.6, ls=":")
         ax.axhspan(b - a, b + a, color="0.85", lw=0, zorder=0)
         ax.set_xlabel("time (s)")
-        ax.set_title(f"{f:g} Hz, from rest; grey: steady orbit ±{a:.2f}° about {b:.2f}°", loc="right")
+        ax.set_title(f"{f:g} Hz from rest; grey band: steady orbit\n±{a:.2f}° about {b:.2f}°", fontsize=7)
         figs.panel_label(ax, letter)
     axes[0].set_ylabel("body pitch θ (deg)")
     return fig

@@ -36,6 +36,7 @@ class Context:
         self.data = data
         self.executor = executor
         self.user_fit = resolved.user_fit
+        self.extra_files: dict[str, str] = {}
 
     def points(self) -> list[dict[str, Any]]:
         return self.resolved.points()
@@ -51,6 +52,16 @@ class Context:
 
     def input_path(self, name: str) -> Path:
         return self.resolved.inputs[name]
+
+    def depends_on_file(self, path: Path) -> Path:
+        """Record a file the analysis reads besides its declared inputs (e.g. a frame image).
+
+        Its SHA-256 goes into the manifest, and a later run is "up to date" only
+        while every such file is unchanged.  Returns ``path``.
+        """
+        path = Path(path)
+        self.extra_files[str(path)] = data_mod.file_digest(path)
+        return path
 
     def data_error(self, input_name: str, message: str, *, key: str | None = None) -> SpecError:
         """A user error about a data input, located at its file (raise it)."""
@@ -146,6 +157,7 @@ def execute(resolved: spec_mod.Resolved, *, results_root: Path | None = None, fo
         "inputs": {n: {"path": str(p), "sha256": digests[n], "basis": resolved.input_basis[n]}
                    for n, p in resolved.inputs.items()},
         "user_fit": resolved.user_fit,
+        "extra_files": ctx.extra_files,
         "executor": getattr(executor, "name", type(executor).__name__),
         "versions": provenance.versions(),
         "git": provenance.git_state(),

@@ -138,6 +138,14 @@ def up_to_date(outdir: Path, cache_key: str) -> bool:
     m = read_manifest(outdir)
     if not m or m.get("cache_key") != cache_key:
         return False
+    from .data import file_digest
+
+    for path, digest in (m.get("extra_files") or {}).items():  # files an analysis read on its own
+        try:
+            if file_digest(Path(path)) != digest:
+                return False
+        except OSError:
+            return False
     return all((Path(outdir) / rel).is_file() for rel in m.get("outputs", []))
 
 

@@ -167,3 +167,24 @@ def test_text_params_and_shipped_only_claims(tmp_path):
     r = runner.prepare(p, user_fit=False)
     r.user_fit = True
     assert len(runner.execute(r, write=False).claims) == 0  # skipped on a user's fit
+
+
+def test_extra_files_read_by_an_analysis_invalidate_the_cache(tmp_path, results):
+    side = tmp_path / "side.txt"
+    side.write_text("one")
+
+    from beerepro.engine.registry import Text
+
+    @analysis("test-extra-file", params={"path": Text("f")})
+    def _t(ctx):
+        res = Result()
+        res.add_value("n", float(len(ctx.depends_on_file(ctx.p["path"]).read_text())), "1")
+        return res
+
+    p = tmp_path / "x.yaml"
+    p.write_text(f"id: x\ntitle: t\nsource: {{section: s}}\nanalysis: test-extra-file\nparams: {{path: '{side}'}}\n")
+    assert beerepro.run(p, results=results).status == "ran"
+    assert beerepro.run(p, results=results).status == "up-to-date"
+    side.write_text("three")
+    out = beerepro.run(p, results=results)
+    assert out.status == "ran" and out.values["n"] == 5.0
