@@ -129,13 +129,17 @@ def _backend(p: dict) -> str:
     return p["backend"]
 
 
+def _simulate_from(p: dict, P: RobotParams, backend: str, **extra):
+    """One run from the initial attitude in ``p`` with the solver settings in ``p``."""
+    q0, qd0 = initial_state(p["initial_roll"], p["initial_pitch"], p["initial_yaw"])
+    return simulate(P, p["duration"], q0=q0, qd0=qd0, method=p["solver"], rtol=p["rtol"],
+                    samples_per_period=p["samples_per_period"], backend=backend, **extra)
+
+
 def run_point(job) -> dict:
     """One swimming run from rest (module level, so every sweep executor can ship it)."""
     p, planform = job
-    P = robot_params(p, planform)
-    q0, qd0 = initial_state(p["initial_roll"], p["initial_pitch"], p["initial_yaw"])
-    sim = simulate(P, p["duration"], q0=q0, qd0=qd0, method=p["solver"], rtol=p["rtol"],
-                   samples_per_period=p["samples_per_period"], backend=p["backend"])
+    sim = _simulate_from(p, robot_params(p, planform), p["backend"])
     row = {"frequency_hz": p["frequency"]}
     row.update(summarize(sim, p["steady_periods"]))
     m = sim.t >= sim.t_end - p["steady_periods"] / p["frequency"] - 1e-12
@@ -253,9 +257,7 @@ def swim(ctx) -> Result:
     p = ctx.p
     pf = _planform(ctx)
     P = _checked_params(p, pf)
-    q0, qd0 = initial_state(p["initial_roll"], p["initial_pitch"], p["initial_yaw"])
-    sim = simulate(P, p["duration"], q0=q0, qd0=qd0, method=p["solver"], rtol=p["rtol"],
-                   samples_per_period=p["samples_per_period"], backend=_backend(p))
+    sim = _simulate_from(p, P, _backend(p))
     summ = summarize(sim, p["steady_periods"])
     res = Result()
     res.add_table("trajectory", pd.DataFrame(trajectory_columns(sim)))
@@ -565,9 +567,7 @@ def hover(ctx) -> Result:
     p = ctx.p
     pf = _planform(ctx)
     P = _checked_params(p, pf)
-    q0, qd0 = initial_state(p["initial_roll"], p["initial_pitch"], p["initial_yaw"])
-    sim = simulate(P, p["duration"], q0=q0, qd0=qd0, method=p["solver"], rtol=p["rtol"],
-                   samples_per_period=p["samples_per_period"], clamp_body=p["clamp_body"], backend=_backend(p))
+    sim = _simulate_from(p, P, _backend(p), clamp_body=p["clamp_body"])
     K = p["steady_periods"]
     if sim.status != "ok" or sim.t_end < K / p["frequency"]:
         raise SpecError(f"the hover run did not reach {K} full periods ({sim.status}: {sim.message})",
