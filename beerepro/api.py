@@ -1,16 +1,82 @@
-"""The Python API: what the CLI and notebooks call.
+"""The Python API: what the CLI, notebooks and scripts call.
 
 >>> import beerepro
 >>> r = beerepro.run("fig-s4", params={"surface_tension": "72.8 mN/m"}, write=False)
 >>> r.tables["capillary_limit"].head()            # doctest: +SKIP
+
+Every command of the ``beerepro`` CLI is a thin function over one call here.
+Errors are :class:`beerepro.errors.SpecError`; those about a value given at
+run time carry the parameter's name (``exc.param``) and ``exc.origin``, so
+each front end can name it the way its user wrote it.
+
+Imports are lazy: ``import beerepro`` loads neither numpy nor pandas, and a
+run loads only the analysis it needs.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
-from .engine import runner, spec as spec_mod
-from .engine.sweep import get_executor
+from .errors import SpecError
+
+__all__ = ["SpecError", "run", "run_many", "fit", "fit_options", "show", "report", "experiments", "generate",
+           "calibrate", "figures", "results_root"]
+
+def _wire() -> None:
+    """Hand the engine its loader: built-in analyses from the catalogue, plug-ins from entry points."""
+    from . import analyses
+    from .engine import registry
+
+    registry.set_loader(analyses.load, analyses.names)
+
+
+_wire()  # cheap: neither module imports numpy, pandas or any analysis
+
+
+def _engine():
+    from .engine import runner
+
+    return runner
+
+
+@dataclass(frozen=True)
+class ExperimentInfo:
+    id: str
+    title: str
+    source: str
+    analysis: str
+    takes_data: bool
+    path: Path
+
+
+def experiments() -> list[ExperimentInfo]:
+    """The shipped experiments (``experiments/*.yaml``), by id."""
+    from .engine import spec as spec_mod
+
+    out = []
+    for path in spec_mod.all_spec_paths():
+        s, _, _ = spec_mod.load(path)
+        out.append(ExperimentInfo(s.id, s.title, s.source.text(), s.analysis, bool(s.inputs), path))
+    return out
+
+
+def results_root(results: str | Path | None = None) -> Path:
+    """Where results go: ``results`` if given, else the default root."""
+    if results is not None:
+        return Path(results)
+    return _engine().default_results_root()
+
+
+def show(ref: str | Path, params: dict[str, Any] | None = None):
+    """The resolved experiment (parameters in SI, assumptions, inputs) without running it."""
+    return _engine().prepare(ref, params)
+
+
+def _executor(executor: str, workers: int | None, scheduler: str | None):
+    from .engine.sweep import get_executor
+
+    return get_executor(executor, workers=workers, scheduler=scheduler)
 
 
 def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str | Path | None = None,
@@ -23,9 +89,35 @@ def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str |
     Returns a :class:`~beerepro.engine.runner.RunOutcome` with ``.tables``,
     ``.values`` and ``.claims``.
     """
+    runner = _engine()
     resolved = runner.prepare(ref, params)
-    ex = get_executor(executor, workers=workers, scheduler=scheduler)
+    ex = _executor(executor, workers, scheduler)
     return runner.execute(resolved, results_root=results, force=force, executor=ex, write=write)
+
+
+def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None, *,
+             results: str | Path | None = None, force: bool = False, executor: str = "serial",
+             workers: int | None = None, scheduler: str | None = None) -> Iterator:
+    """Run several experiments (``None``: every shipped one), yielding each outcome as it finishes.
+
+    Everything is resolved first, so a bad name or value stops before anything is written.
+    """
+    runner = _engine()
+    if refs is None:
+        if params:
+            raise SpecError("overrides apply to named experiments, not to all of them", param="params",
+                            origin="option")
+        refs = [e.id for e in experiments()]
+    prepared = [runner.prepare(r, params) for r in refs]
+    ex = _executor(executor, workers, scheduler)
+    for resolved in prepared:
+        yield runner.execute(resolved, results_root=results, force=force, executor=ex)
+
+
+def fit_options(name: str) -> tuple[dict, dict]:
+    """The data inputs and the parameters that ``fit(name, ...)`` takes: ``({input: Input}, {param: Param})``."""
+    r = _engine().prepare(name)
+    return dict(r.analysis.inputs), dict(r.analysis.params)
 
 
 def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None = None, *,
@@ -36,15 +128,63 @@ def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None 
     Results go to ``results/user/NAME/`` unless ``results`` is given
     (then ``results/NAME/``); claims carry basis ``user-data``.
     """
+    if not inputs:
+        ins, _ = fit_options(name)
+        raise SpecError(f"give your data file(s): {', '.join(ins) or 'this experiment takes no data'}",
+                        param=next(iter(ins), "data"), origin="input")
+    runner = _engine()
     resolved = runner.prepare(name, params, {k: Path(v) for k, v in inputs.items()}, user_fit=True)
     return runner.execute(resolved, results_root=results, force=force, write=write)
 
 
-def show(ref: str | Path, params: dict[str, Any] | None = None) -> spec_mod.Resolved:
-    return runner.prepare(ref, params)
-
-
 def report(results: str | Path | None = None, *, strict: bool = False, update_baseline: bool = False):
+    """Gather every shipped experiment's claims into ``REPORT.md`` (see :mod:`beerepro.engine.report`)."""
+    _engine()
     from .engine import report as report_mod
 
     return report_mod.build(Path(results) if results else None, strict=strict, update_baseline=update_baseline)
+
+
+def generate(name: str, out: str | Path | None = None, seed: int | None = None) -> Path:
+    """Rewrite a shipped synthetic data set with its seeded generator; return the file written."""
+    from . import synthetic
+
+    return synthetic.generate(name, out=Path(out) if out is not None else None, seed=seed)
+
+
+CALIBRATABLE = ("fig-s12",)
+
+
+def calibrate(ref: str | Path, params: dict[str, Any] | None = None, *, target: float = 3.0,
+              grid: int | None = None, results: str | Path | None = None, write: bool = True):
+    """Search the unstated parameters of eq. 62 (fig-s12) for the paper's factor ``target``.
+
+    Returns ``(text, summary)``; with ``write`` the report and summary are also written to
+    ``RESULTS/ID/calibration/``.
+    """
+    resolved = show(ref, params)
+    if resolved.analysis.name not in CALIBRATABLE:
+        raise SpecError(f"calibrate supports {', '.join(CALIBRATABLE)}, not {resolved.id!r}",
+                        param="experiment", origin="option")
+    if not target > 0:
+        raise SpecError("must be positive", param="target", origin="option")
+    from .analyses.text_s7_eq62 import calibration_report
+
+    text, summary = calibration_report(resolved.params, target=target, grid=grid)
+    if write:
+        import json
+
+        out = results_root(results) / resolved.id / "calibration"
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "calibration.txt").write_text(text.rstrip() + "\n", encoding="utf-8")
+        (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n",
+                                          encoding="utf-8")
+    return text, summary
+
+
+def figures(ref: str, *, results: str | Path | None = None) -> list[Path]:
+    """Redraw the figures of experiment ``ref`` from its stored results (no recomputation)."""
+    _engine()
+    from .engine import figures_io
+
+    return figures_io.redraw(results_root(results) / str(ref), str(ref))

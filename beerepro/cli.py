@@ -1,4 +1,9 @@
-"""The `beerepro` command line: parse, call the API, print.  No physics here."""
+"""The `beerepro` command line: parse, call :mod:`beerepro.api`, print.  No physics, no engine.
+
+Errors raised below carry parameter names; :func:`user_errors` renders a
+value given at run time as the flag the user typed (``--set NAME`` or
+``--exit-time``) and prints one line with exit status 2.
+"""
 from __future__ import annotations
 
 import functools
@@ -7,7 +12,8 @@ from pathlib import Path
 
 import click
 
-from .engine.errors import SpecError
+from . import api
+from .api import SpecError
 
 EPILOG_RUN = """\b
 Examples:
@@ -18,6 +24,17 @@ Examples:
   beerepro run --all
 """
 
+# how this invocation's run-time values were given: parameter name -> flag as typed
+_FLAGS: dict[str, str] = {}
+
+
+def _face(origin: str, param: str) -> str:
+    if param in _FLAGS:
+        return _FLAGS[param]
+    if origin == "override":
+        return f"--set {param}"
+    return f"--{param.replace('_', '-')}"
+
 
 def user_errors(fn):
     """Turn a user mistake into one line on stderr and exit status 2."""
@@ -27,19 +44,38 @@ def user_errors(fn):
         try:
             return fn(*a, **kw)
         except SpecError as exc:
-            click.echo(f"error: {exc.one_line()}", err=True)
+            click.echo(f"error: {exc.one_line(_face)}", err=True)
             sys.exit(2)
+        finally:
+            _FLAGS.clear()
 
     return wrapper
 
 
-def _overrides(pairs) -> dict:
-    from .engine.spec import parse_override
+def parse_assignment(text: str, flag: str = "--set") -> tuple[str, object]:
+    """``KEY=VALUE`` as typed after ``--set``; VALUE is read as YAML (numbers, lists, unit strings)."""
+    key, eq, val = text.partition("=")
+    key = key.strip()
+    if not eq or not key:
+        raise SpecError("expected KEY=VALUE", where=flag, key=text)
+    return key, parse_value(val, f"{flag} {key}")
 
+
+def parse_value(text: str, where: str):
+    import yaml
+
+    try:
+        return yaml.safe_load(text) if text.strip() else ""
+    except yaml.YAMLError:
+        raise SpecError(f"cannot parse value {text!r}", where=where) from None
+
+
+def _overrides(pairs) -> dict:
     out = {}
     for text in pairs:
-        k, v = parse_override(text)
+        k, v = parse_assignment(text)
         out[k] = v
+        _FLAGS[k] = f"--set {k}"
     return out
 
 
@@ -49,6 +85,21 @@ set_option = click.option("--set", "sets", multiple=True, metavar="KEY=VALUE",
 results_option = click.option("--results", "results", type=click.Path(file_okay=False, path_type=Path),
                               default=None, help="Results root; outputs go to DIR/ID/ (default: ./results).")
 force_option = click.option("--force", is_flag=True, help="Rerun even if the results are up to date.")
+executor_options = [
+    click.option("--executor", type=click.Choice(["serial", "process", "dask"]), default="serial",
+                 show_default=True,
+                 help="How sweep points are run: in this process, a local process pool, or a Dask cluster."),
+    click.option("--workers", type=click.IntRange(min=1), default=None,
+                 help="Processes for --executor process / a local Dask cluster (default: all cores)."),
+    click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
+                 help="Dask scheduler address (with --executor dask; default: start a local cluster)."),
+]
+
+
+def with_executor(fn):
+    for opt in reversed(executor_options):
+        fn = opt(fn)
+    return fn
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]},
@@ -73,12 +124,9 @@ def list_cmd():
     Example:
       beerepro list
     """
-    from .engine import spec as spec_mod
-
-    for path in spec_mod.all_spec_paths():
-        s, _, _ = spec_mod.load(path)
-        fit = "  [fit]" if s.inputs else ""
-        click.echo(f"{s.id:<20} {s.source.text():<45} {s.title}{fit}")
+    for e in api.experiments():
+        fit = "  [fit]" if e.takes_data else ""
+        click.echo(f"{e.id:<20} {e.source:<45} {e.title}{fit}")
 
 
 @main.command()
@@ -92,31 +140,22 @@ def show(experiment, sets):
     Example:
       beerepro show fig-s4 --set contact_angle="30 deg"
     """
-    from . import api
-
     r = api.show(experiment, _overrides(sets))
     s = r.spec
-    click.echo(f"{s.id}: {s.title}\nsource: {s.source.text()}\nanalysis: {s.analysis}\nspec: {r.path}\n")
+    click.echo(f"{s.id}: {s.title}\nsource: {s.source.text()}\nanalysis: {r.analysis.name}\nspec: {r.path}\n")
     click.echo("parameters:")
     for name in r.params:
-        tag = ""
-        if name in r.overrides:
-            tag = " [--set]"
+        tag = " [--set]" if name in r.overrides else ""
         if name in s.assumptions:
             a = s.assumptions[name]
             rng = f" range {a.range[0]} – {a.range[1]};" if a.range else ""
             click.echo(f"  {name:<26} {r.describe_param(name):<20} ASSUMPTION{tag}:{rng} source: {a.source}")
         else:
-            doc = r.analysis.params[name].doc
-            click.echo(f"  {name:<26} {r.describe_param(name):<20} {doc}{tag}")
+            click.echo(f"  {name:<26} {r.describe_param(name):<20} {r.analysis.params[name].doc}{tag}")
     if r.sweep:
         click.echo("sweep:")
-        for k, v in r.sweep.items():
-            decl = r.analysis.params[k]
-            from .engine.units import from_si
-
-            vals = [f"{from_si(x, decl.unit):g}" if decl.kind == "quantity" else str(x) for x in v]
-            click.echo(f"  {k}: [{', '.join(vals)}] {decl.unit if decl.kind == 'quantity' else ''}")
+        for k in r.sweep:
+            click.echo(f"  {k}: {r.describe_sweep(k)}")
     if r.inputs:
         click.echo("inputs:")
         for k, p in r.inputs.items():
@@ -128,9 +167,9 @@ def _print_outcome(out):
     if out.status == "up-to-date":
         click.echo(f"{out.id}: up to date ({out.outdir}); use --force to rerun")
         return
-    c = out.claims
-    counts = ", ".join(f"{n} {v}" for v, n in c["verdict"].value_counts().items()) if c is not None and len(c) else "no claims"
-    click.echo(f"{out.id}: done in {out.wall_time_s:.2f} s -> {out.outdir}  ({counts})")
+    counts = out.verdict_counts()
+    text = ", ".join(f"{n} {v}" for v, n in counts.items()) if counts else "no claims"
+    click.echo(f"{out.id}: done in {out.wall_time_s:.2f} s -> {out.outdir}  ({text})")
 
 
 @main.command(epilog=EPILOG_RUN)
@@ -139,40 +178,55 @@ def _print_outcome(out):
 @set_option
 @results_option
 @force_option
-@click.option("--executor", type=click.Choice(["serial", "process", "dask"]), default="serial", show_default=True,
-              help="How sweep points are run: in this process, a local process pool, or a Dask cluster.")
-@click.option("--workers", type=click.IntRange(min=1), default=None,
-              help="Processes for --executor process / a local Dask cluster (default: all cores).")
-@click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
-              help="Dask scheduler address (with --executor dask; default: start a local cluster).")
+@with_executor
 @user_errors
 def run(experiments, run_all, sets, results, force, executor, workers, scheduler):
     """Run experiments by id (experiments/ID.yaml) or by path to a spec file."""
-    from .engine import spec as spec_mod
-
-    if run_all:
-        if experiments:
-            raise click.UsageError("give experiment ids or --all, not both")
-        experiments = [p.stem for p in spec_mod.all_spec_paths()]
-    if not experiments:
+    if run_all and experiments:
+        raise click.UsageError("give experiment ids or --all, not both")
+    if not run_all and not experiments:
         raise click.UsageError("name an experiment (see `beerepro list`) or use --all")
     ov = _overrides(sets)
-    # resolve everything first so a bad name or value stops before anything is written
-    from .engine import runner
-
-    prepared = [runner.prepare(e, ov if not run_all else None) for e in experiments]
     if run_all and ov:
         raise click.UsageError("--set applies to named experiments, not to --all")
-    from .engine.sweep import get_executor
+    for out in api.run_many(None if run_all else list(experiments), ov, results=results, force=force,
+                            executor=executor, workers=workers, scheduler=scheduler):
+        _print_outcome(out)
 
-    ex = get_executor(executor, workers=workers, scheduler=scheduler)
-    for r in prepared:
-        _print_outcome(runner.execute(r, results_root=results, force=force, executor=ex))
+
+def _fit_extra(name: str, tokens: list[str], inputs: dict, ov: dict) -> None:
+    """``--NAME VALUE`` / ``--NAME=VALUE`` options of ``fit``: an input file or a parameter of NAME."""
+    in_decl, par_decl = api.fit_options(name)
+    i = 0
+    while i < len(tokens):
+        tok = tokens[i]
+        if not tok.startswith("--"):
+            raise SpecError(f"unexpected argument {tok!r}", where="command line")
+        key, eq, val = tok[2:].partition("=")
+        if not eq:
+            if i + 1 >= len(tokens):
+                raise SpecError(f"option {tok} needs a value", where="command line")
+            val = tokens[i + 1]
+            i += 1
+        i += 1
+        pname = key.replace("-", "_")
+        flag = f"--{key}"
+        if pname in in_decl:
+            inputs[pname] = Path(val)
+            _FLAGS[pname] = flag
+        elif pname in par_decl:
+            ov[pname] = parse_value(val, flag)
+            _FLAGS[pname] = flag
+        else:
+            names = [f"--{n.replace('_', '-')}" for n in list(in_decl) + list(par_decl)]
+            raise SpecError(f"no such option for {name}; it takes {', '.join(names)}", where="command line",
+                            key=tok)
 
 
 @main.command(context_settings={"ignore_unknown_options": True, "allow_extra_args": True},
               epilog="\b\nExamples:\n  beerepro fit plate-resistance --data my_sweeps.csv\n"
-                     "  beerepro fit plate-resistance --data my.csv --set onset_voltage=\"1.8 V\" --results out/")
+                     "  beerepro fit plate-resistance --data my.csv --set onset_method=linear-above "
+                     "--results out/\n  beerepro fit water-momentum --pressure trace.csv --exit-time 1.1ms")
 @click.argument("name")
 @click.option("--data", "data", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="The data file for an experiment with one input named `data`.")
@@ -189,45 +243,13 @@ def fit(ctx, name, data, sets, results, force):
     to results/user/NAME/ (or DIR/NAME/ with --results) and the claims carry
     basis user-data; they stay out of the paper's report.
     """
-    from . import api
-    from .engine import runner
-
     inputs: dict[str, Path] = {}
     if data is not None:
         inputs["data"] = data
-    extra = list(ctx.args)
+        _FLAGS["data"] = "--data"
     ov = _overrides(sets)
-    spec_res = runner.prepare(name)  # to know the names
-    i = 0
-    while i < len(extra):
-        tok = extra[i]
-        if not tok.startswith("--"):
-            raise SpecError(f"unexpected argument {tok!r}", where="command line")
-        key, eq, val = tok[2:].partition("=")
-        if not eq:
-            if i + 1 >= len(extra):
-                raise SpecError(f"option {tok} needs a value", where="command line")
-            val = extra[i + 1]
-            i += 1
-        i += 1
-        pname = key.replace("-", "_")
-        if pname in spec_res.analysis.inputs:
-            inputs[pname] = Path(val)
-        elif pname in spec_res.analysis.params:
-            import yaml
-
-            try:
-                ov[pname] = yaml.safe_load(val)
-            except yaml.YAMLError:
-                ov[pname] = val
-        else:
-            names = [f"--{n.replace('_', '-')}" for n in list(spec_res.analysis.inputs) + list(spec_res.analysis.params)]
-            raise SpecError(f"no such option for {name}; it takes {', '.join(names)}", where="command line", key=tok)
-    if not inputs:
-        opts = ", ".join(f"--{n.replace('_', '-')} FILE" for n in spec_res.analysis.inputs) or "no data"
-        raise SpecError(f"give your data file(s): {opts}", where="command line")
-    out = api.fit(name, inputs, ov, results=results, force=force)
-    _print_outcome(out)
+    _fit_extra(name, list(ctx.args), inputs, ov)
+    _print_outcome(api.fit(name, inputs, ov, results=results, force=force))
 
 
 @main.command()
@@ -243,8 +265,6 @@ def report(results, strict, update_baseline):
       beerepro run --all && beerepro report
       beerepro report --strict
     """
-    from . import api
-
     out = api.report(results, strict=strict, update_baseline=update_baseline)
     counts = out.claims["verdict"].value_counts().to_dict() if len(out.claims) else {}
     click.echo(f"report: {out.path}  ({len(out.claims)} claims: " +
@@ -260,6 +280,21 @@ def report(results, strict, update_baseline):
 
 
 @main.command()
+@click.argument("experiment")
+@results_option
+@user_errors
+def figures(experiment, results):
+    """Redraw an experiment's figures from its stored results (results/ID/), without recomputing.
+
+    \b
+    Example:
+      beerepro figures fig-s4
+    """
+    for p in api.figures(experiment, results=results):
+        click.echo(f"wrote {p}")
+
+
+@main.command()
 @click.argument("name")
 @click.option("--out", "out", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Where to write the CSV (default: the shipped file in experiments/data/).")
@@ -272,26 +307,49 @@ def generate(name, out, seed):
     Example:
       beerepro generate plate-resistance --out /tmp/plates.csv --seed 7
     """
-    from . import synthetic
-
-    path = synthetic.generate(name, out=out, seed=seed)
-    click.echo(f"wrote {path}")
+    click.echo(f"wrote {api.generate(name, out=out, seed=seed)}")
 
 
-def _add_extension_commands() -> None:
-    """Commands contributed by modules of beerepro.commands (each defines ``command``)."""
-    import importlib
-    import pkgutil
+@main.command()
+@click.argument("experiment")
+@set_option
+@click.option("--target", type=float, default=3.0, show_default=True,
+              help="Amplitude ratio between the low and the high frequency to search for.")
+@click.option("--grid", type=click.IntRange(2, 60), default=None,
+              help="Grid points per searched axis (default: the spec's calibration_grid).")
+@click.option("--json", "as_json", is_flag=True, help="Print the summary as JSON instead of text.")
+@results_option
+@user_errors
+def calibrate(experiment, sets, target, grid, as_json, results):
+    """Search the unstated (R, R', α0) of fig-s12 for the factor of three in pitch amplitude between
+    5 and 10 Hz, report what was found or the closest ratio, its sensitivity to each, and the
+    other readings (stroke falling with frequency, fixed-length simulation from rest).
+    The report is also written to results/fig-s12/calibration/.
 
-    from . import commands
+    \b
+    Examples:
+      beerepro calibrate fig-s12
+      beerepro calibrate fig-s12 --set A2="1e-7 kg*m^2" --grid 15
+    """
+    _FLAGS.update(experiment="EXPERIMENT", target="--target")
+    text, summary = api.calibrate(experiment, _overrides(sets), target=target, grid=grid, results=results)
+    if as_json:
+        import json
 
-    for m in sorted(x.name for x in pkgutil.iter_modules(commands.__path__)):
-        if not m.startswith("_"):
-            mod = importlib.import_module(f"{commands.__name__}.{m}")
-            main.add_command(mod.command)
+        click.echo(json.dumps(summary, indent=2, default=float))
+    else:
+        click.echo(text)
 
 
-_add_extension_commands()
+def _add_plugin_commands() -> None:
+    """Commands of other packages, from the ``beerepro.commands`` entry-point group (click commands)."""
+    from importlib.metadata import entry_points
+
+    for ep in entry_points(group="beerepro.commands"):
+        main.add_command(ep.load(), ep.name)
+
+
+_add_plugin_commands()
 
 if __name__ == "__main__":  # pragma: no cover
     main()

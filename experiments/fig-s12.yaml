@@ -2,7 +2,7 @@
 id: fig-s12
 title: Swimming pitch amplitude and bias against flapping frequency
 source: {section: Text S7.2, figure: "Fig. S12 D-F", equation: "eqs. 59-62"}
-analysis: swim-pitch
+analysis: fig-s12
 description: >
   Eq. 62 with the printed coefficients, driven by α = α0 sin(2π f t). The periodic
   response is found by shooting on the one-period map (Newton with the monodromy

@@ -2,7 +2,7 @@
 id: fig-s4
 title: Capillary limit on the gas-chamber height
 source: {section: Text S2, figure: Fig. S4B, equation: "h = 2γ cos θc / (ρw g r)"}
-analysis: capillary-limit
+analysis: fig-s4
 params:
   surface_tension: {value: 24.3 mN/m, symbol: γ, source: Table S2 (soapy water)}
   water_density: {value: 1000 kg/m^3, symbol: ρw, source: "not stated; fresh water (997 kg/m^3 at 25 °C changes h by 0.3 %)"}

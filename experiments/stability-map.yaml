@@ -2,7 +2,7 @@
 id: stability-map
 title: Upright stability map of the swimming pitch model
 source: {section: Text S7.2, figure: "Fig. S12 F (extended)", equation: "eq. 62, criterion max |pitch| < 90°"}
-analysis: swim-stability-map
+analysis: stability-map
 description: >
   The steady periodic response of eq. 62 (shooting, Floquet-checked) over a grid of
   flapping frequency and stroke amplitude α0; a point is upright-stable when its

@@ -2,7 +2,7 @@
 id: surface-tension
 title: Surface-tension budget of the balance beams at water exit
 source: {section: Text S3, figure: Movie S7, equation: "eq. 6, F_surf = -2γL"}
-analysis: surface-tension-budget
+analysis: surface-tension
 description: >
   Movie S7 states that the net surface-tension force on the beams exceeds the
   robot's maximum lift by 2.1 times. With eq. 6 and Table S2 this implies a

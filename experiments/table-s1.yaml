@@ -2,7 +2,7 @@
 id: table-s1
 title: Mass budget of the robot's components
 source: {section: Table S1, table: Table S2}
-analysis: mass-budget
+analysis: table-s1
 fit: true
 params:
   hover_robot_mass: {value: 175 mg, source: Movie S1 legend}

@@ -2,7 +2,7 @@
 id: text-s1
 title: Electrolysis energy budget of one take-off
 source: {section: Text S1, equation: "E_meas = ∫ v i dt ≈ V·I·T"}
-analysis: electrolysis-energy
+analysis: text-s1
 description: >
   Chamber volume -> moles of water split (ideal gas) -> ideal energy n·ΔH ->
   Faraday charge -> measured energy V·I·T -> efficiency -> battery mass ->

@@ -1,13 +1,20 @@
-"""The shared figure style (journal-like) and saving PNG + PDF."""
+"""The shared figure style (journal-like) and saving PNG + PDF.
+
+matplotlib is imported on the first figure drawn, not when this module is.
+"""
 from __future__ import annotations
 
 import contextlib
 from pathlib import Path
 
-import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
 
 STYLE = {
     "font.size": 8,
@@ -39,13 +46,13 @@ DOUBLE = 7.0
 
 @contextlib.contextmanager
 def style():
-    with plt.rc_context(STYLE):
+    with _plt().rc_context(STYLE):
         yield
 
 
 def new(nrows: int = 1, ncols: int = 1, *, width: float = SINGLE, height: float | None = None, **kw):
     with style():
-        fig, axes = plt.subplots(nrows, ncols, figsize=(width, height or width * 0.75 * nrows / ncols),
+        fig, axes = _plt().subplots(nrows, ncols, figsize=(width, height or width * 0.75 * nrows / ncols),
                                  constrained_layout=True, **kw)
     return fig, axes
 
@@ -68,5 +75,5 @@ def save(fig, directory: Path, name: str) -> list[Path]:
         pdf = directory / f"{name}.pdf"
         fig.savefig(pdf, metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
         out += [png, pdf]
-    plt.close(fig)
+    _plt().close(fig)
     return out

@@ -1,39 +1,37 @@
-"""Registry of analyses: ``@analysis("name", params=..., inputs=...)``.
+"""Registry of analyses and their figures.
 
-An analysis declares the parameters it takes (with their unit, so the
-engine can check dimensions and convert to SI) and the data inputs it reads
-(with their required columns).  The function itself receives a
-:class:`~beerepro.engine.runner.Context` and returns a
-:class:`~beerepro.engine.result.Result`; it never sees YAML, files or the CLI.
+An analysis declares its parameters as a frozen dataclass (fields with
+:mod:`beerepro.params` metadata: unit, bounds, symbol), the data inputs it
+reads (with their required columns), and the figures drawn from its stored
+tables::
+
+    @analysis("fig-s4", params=Fig4Params)
+    def fig_s4(ctx) -> Result: ...          # ctx.params is a Fig4Params
+
+    @figure("fig-s4")
+    def fig_s4b_capillary_limit(stored): ...  # stored.tables, .values, .params
+
+The engine never imports an analysis itself.  The layer above it (the API)
+hands it a *loader*: a function that imports the module defining a named
+analysis (built-in ones from the catalogue in :mod:`beerepro.analyses`,
+plug-ins from the ``beerepro.analyses`` entry-point group), so only the
+analysis that runs is loaded.
 """
 from __future__ import annotations
 
-import importlib
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
+from ..params import Param, declarations
 
-@dataclass(frozen=True)
-class Param:
-    """Declaration of one parameter an analysis accepts.
-
-    kind: ``quantity`` (float with ``unit``), ``int``, ``bool``, ``choice`` or ``text``.
-    ``min``/``max`` are in SI (for quantities) and inclusive.
-    ``unit`` is also the unit used when showing the value to a person.
-    """
-
-    kind: str = "quantity"
-    unit: str = "1"
-    min: float | None = None
-    max: float | None = None
-    choices: tuple[str, ...] = ()
-    doc: str = ""
-    exclusive_min: bool = False
+__all__ = ["Param", "Q", "Int", "Choice", "Bool", "Text", "Input", "AnalysisDef", "analysis", "figure", "get",
+           "names", "set_loader"]
 
 
 def Q(unit: str, doc: str = "", *, min: float | None = None, max: float | None = None,
       positive: bool = False) -> Param:
-    """A physical quantity parameter (``positive`` means strictly > 0)."""
+    """A physical quantity parameter (``positive`` means strictly > 0).  Prefer dataclass fields."""
     if positive:
         return Param("quantity", unit, 0.0, max, (), doc, exclusive_min=True)
     return Param("quantity", unit, min, max, (), doc)
@@ -52,7 +50,6 @@ def Bool(doc: str = "") -> Param:
 
 
 def Text(doc: str = "", *, allow_empty: bool = False) -> Param:
-    """A free-text parameter (a point name, a file pattern).  Numbers given in YAML are kept as text."""
     return Param("text", "1", 0.0 if allow_empty else 1.0, None, (), doc)
 
 
@@ -74,33 +71,74 @@ class AnalysisDef:
     params: dict[str, Param]
     inputs: dict[str, Input] = field(default_factory=dict)
     doc: str = ""
+    params_type: type | None = None  # the dataclass the analysis receives as ctx.params
+    figures: dict[str, Callable[[Any], Any]] = field(default_factory=dict)
+    module: str = ""
+
+    def build_params(self, values: dict[str, Any]):
+        """The typed parameters (``params_type`` instance) from SI ``values``; the dict if untyped."""
+        if self.params_type is None:
+            return dict(values)
+        from ..params import build
+
+        return build(self.params_type, values)
 
 
 _REGISTRY: dict[str, AnalysisDef] = {}
+_FIGURES: dict[str, dict[str, Callable]] = {}
+_LOADER: Callable[[str], str] | None = None
+_LISTER: Callable[[], Sequence[str]] | None = None
 
 
-def analysis(name: str, *, params: dict[str, Param], inputs: dict[str, Input] | None = None):
-    """Register ``func`` as the analysis ``name``."""
+def analysis(name: str, *, params, inputs: dict[str, Input] | None = None):
+    """Register ``func`` as the analysis ``name``.
+
+    ``params`` is a dataclass whose fields declare the parameters (preferred),
+    or a ``{name: Param}`` dict.
+    """
+    if isinstance(params, dict):
+        decls, ptype = dict(params), None
+    elif dataclasses.is_dataclass(params):
+        decls, ptype = declarations(params), params
+    else:
+        raise TypeError("params must be a dataclass or a dict of Param")
 
     def deco(func):
         if name in _REGISTRY and _REGISTRY[name].func is not func:
             raise RuntimeError(f"analysis {name!r} registered twice")
-        _REGISTRY[name] = AnalysisDef(name, func, dict(params), dict(inputs or {}),
-                                      (func.__doc__ or "").strip())
+        figs = _FIGURES.setdefault(name, {})
+        _REGISTRY[name] = AnalysisDef(name, func, decls, dict(inputs or {}), (func.__doc__ or "").strip(), ptype,
+                                      figs, func.__module__)
         return func
 
     return deco
 
 
-def _load_all() -> None:
-    importlib.import_module("beerepro.analyses")
+def figure(analysis_name: str, name: str | None = None):
+    """Register a figure of ``analysis_name``, drawn from stored results; saved as ``name`` (default: the
+    function's name).  The function takes a :class:`~beerepro.engine.stored.Stored` and returns a figure."""
+
+    def deco(func):
+        _FIGURES.setdefault(analysis_name, {})[name or func.__name__] = func
+        return func
+
+    return deco
+
+
+def set_loader(loader: Callable[[str], str], lister: Callable[[], Sequence[str]]) -> None:
+    """Install how analyses are found: ``loader(name)`` imports the module that registers ``name``
+    and returns its canonical name (raising KeyError if there is none); ``lister()`` names every
+    analysis that can be loaded."""
+    global _LOADER, _LISTER
+    _LOADER, _LISTER = loader, lister
 
 
 def get(name: str) -> AnalysisDef:
-    _load_all()
+    if name not in _REGISTRY and _LOADER is not None:
+        name = _LOADER(name)
     return _REGISTRY[name]
 
 
 def names() -> Sequence[str]:
-    _load_all()
-    return sorted(_REGISTRY)
+    listed = set(_LISTER()) if _LISTER is not None else set()
+    return sorted(listed | set(_REGISTRY))

@@ -19,18 +19,20 @@ from .sweep import Executor, SerialExecutor
 
 
 class Context:
-    """What an analysis sees: SI parameters, sweep points, data tables, a seeded RNG.
+    """What an analysis sees: typed SI parameters, sweep points, data tables, a seeded RNG.
 
-    ``ctx.p`` (alias ``ctx.params``) maps names to SI floats / ints / strings.
-    ``ctx.points()`` gives the sweep grid as full parameter dicts;
+    ``ctx.params`` is the analysis's params dataclass, every field in SI
+    (for an analysis still declared with a dict, the dict itself).
+    ``ctx.p`` is the same as a plain ``{name: SI value}`` dict.
+    ``ctx.points()`` gives the sweep grid as full parameter sets (dataclasses, or dicts);
     ``ctx.map(fn, items)`` runs ``fn`` over them on the chosen executor.
     ``ctx.basis(input)`` is ``synthetic``/``paper``/``user-data`` for a data input.
     """
 
     def __init__(self, resolved: spec_mod.Resolved, data: dict, executor: Executor):
         self.resolved = resolved
-        self.params = dict(resolved.params)
-        self.p = self.params
+        self.p = dict(resolved.params)
+        self.params = resolved.analysis.build_params(self.p)
         self.sweep = resolved.sweep
         self.seed = resolved.seed
         self.data = data
@@ -38,8 +40,9 @@ class Context:
         self.user_fit = resolved.user_fit
         self.extra_files: dict[str, str] = {}
 
-    def points(self) -> list[dict[str, Any]]:
-        return self.resolved.points()
+    def points(self) -> list[Any]:
+        build = self.resolved.analysis.build_params
+        return [build(p) for p in self.resolved.points()]
 
     def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]:
         return self.executor.map(fn, list(items))
@@ -90,6 +93,13 @@ class RunOutcome:
     def claims(self):
         return self.result.claims
 
+    def verdict_counts(self) -> dict[str, int]:
+        """``{verdict: number of claims}``, most common first."""
+        c = self.result.claims
+        if c is None or not len(c):
+            return {}
+        return {str(k): int(v) for k, v in c["verdict"].value_counts().items()}
+
 
 def default_results_root() -> Path:
     return spec_mod.experiments_dir().parent / "results"
@@ -130,9 +140,12 @@ def execute(resolved: spec_mod.Resolved, *, results_root: Path | None = None, fo
     try:
         result = resolved.analysis.func(ctx)
     except SpecError as exc:
-        if exc.where is None:  # an analysis-level check on the params: point at the spec
-            exc.where = str(resolved.path)
-            exc.args = (exc.one_line(),)
+        if exc.where is None and exc.origin is None:  # an analysis-level check on the params
+            if exc.param and exc.param in resolved.overrides:
+                exc.origin = "override"  # the value came from the caller, not the spec
+                exc.args = (exc.one_line(),)
+            else:
+                exc.locate(str(resolved.path))
         raise
     if not isinstance(result, Result):
         raise TypeError(f"analysis {resolved.analysis.name!r} returned {type(result).__name__}, not Result")
@@ -164,7 +177,8 @@ def execute(resolved: spec_mod.Resolved, *, results_root: Path | None = None, fo
         "started_utc": started.isoformat(timespec="seconds"),
         "wall_time_s": round(time.perf_counter() - t0, 4),
     }
-    store.write_result(result, outdir, manifest, f"{resolved.id}: {resolved.spec.title}")
+    store.write_result(result, outdir, manifest, f"{resolved.id}: {resolved.spec.title}",
+                       figures=resolved.analysis.figures, build_params=resolved.analysis.build_params)
     return RunOutcome(resolved.id, "ran", outdir, result, resolved, wall)
 
 

@@ -2,7 +2,7 @@
 
 Loading keeps the YAML line of every key, so each mistake is reported as
 ``file:line: key: what is wrong``.  Resolution merges ``params`` and
-``assumptions`` (one namespace), applies ``--set`` overrides, checks every
+``assumptions`` (one namespace), applies run-time overrides, checks every
 name and dimension against the analysis's declaration, and converts to SI.
 """
 from __future__ import annotations
@@ -19,7 +19,8 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from . import registry
-from .errors import SpecError
+from .errors import SpecError, override_error
+_SpecError = SpecError
 from .units import UnitError, from_si, parse_quantity, to_si
 
 # --------------------------------------------------------------------- YAML with lines
@@ -273,7 +274,7 @@ class Resolved:
         """JSON-safe description of everything that determines the result."""
         return {
             "id": self.spec.id,
-            "analysis": self.spec.analysis,
+            "analysis": self.analysis.name,
             "params": self.params,
             "sweep": self.sweep,
             "seed": self.seed,
@@ -286,6 +287,12 @@ class Resolved:
     def spec_hash(self) -> str:
         blob = json.dumps(self.canonical(), sort_keys=True, default=str).encode()
         return hashlib.sha256(blob).hexdigest()
+
+    def describe_sweep(self, name: str) -> str:
+        decl = self.analysis.params[name]
+        if decl.kind == "quantity":
+            return f"[{', '.join(f'{from_si(x, decl.unit):g}' for x in self.sweep[name])}] {decl.unit}"
+        return f"[{', '.join(str(x) for x in self.sweep[name])}]"
 
     def describe_param(self, name: str) -> str:
         decl = self.analysis.params[name]
@@ -300,7 +307,14 @@ def _where(path: Path, lines, loc) -> str:
     return f"{path}:{line}" if line else str(path)
 
 
-def _convert(name: str, raw: Any, decl: registry.Param, where: str, key: str) -> Any:
+def _convert(name: str, raw: Any, decl: registry.Param, where: str | None, key: str) -> Any:
+    """Check ``raw`` against ``decl`` and convert it to SI.  ``where`` is None for a run-time override."""
+
+    def SpecError(message, *, where, key):  # noqa: N802 - locate the error, or name the override
+        if where is None:
+            return override_error(message, key)
+        return _SpecError(message, where=where, key=key)
+
     if decl.kind == "quantity":
         try:
             v = to_si(raw, decl.unit)
@@ -353,7 +367,8 @@ def _expand_sweep(name, entry, decl, where, key) -> list[Any]:
         b = _convert(name, entry.stop, decl, where, key + ".stop")
         if entry.spacing == "log":
             if a <= 0 or b <= 0:
-                raise SpecError("log spacing needs positive start and stop", where=where, key=key)
+                msg = "log spacing needs positive start and stop"
+                raise override_error(msg, key) if where is None else SpecError(msg, where=where, key=key)
             vals = np.geomspace(a, b, entry.num)
         else:
             vals = np.linspace(a, b, entry.num)
@@ -361,23 +376,9 @@ def _expand_sweep(name, entry, decl, where, key) -> list[Any]:
     if not isinstance(entry, list):
         entry = [entry]
     if not entry:
-        raise SpecError("a sweep needs at least one point", where=where, key=key)
+        msg = "a sweep needs at least one point"
+        raise override_error(msg, key) if where is None else SpecError(msg, where=where, key=key)
     return [_convert(name, v, decl, where, f"{key}[{i}]") for i, v in enumerate(entry)]
-
-
-def parse_override(text: str) -> tuple[str, Any]:
-    """``KEY=VALUE`` from ``--set``; VALUE is parsed as YAML."""
-    if "=" not in text:
-        raise SpecError("expected KEY=VALUE", where="--set", key=text)
-    key, _, val = text.partition("=")
-    key = key.strip()
-    if not key:
-        raise SpecError("expected KEY=VALUE", where="--set", key=text)
-    try:
-        value = yaml.safe_load(val) if val.strip() else ""
-    except yaml.YAMLError:
-        raise SpecError(f"cannot parse value {val!r}", where="--set", key=key) from None
-    return key, value
 
 
 def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str, Any] | None = None,
@@ -413,10 +414,9 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
         k: (v, _where(path, lines, ("sweep", k)), f"sweep.{k}") for k, v in spec.sweep.items()}
     seed = spec.seed
     for key, value in overrides.items():
-        where = f"--set {key}"
         if key == "seed":
             if isinstance(value, bool) or not isinstance(value, int):
-                raise SpecError(f"seed must be a whole number, got {value!r}", where="--set", key="seed")
+                raise override_error(f"seed must be a whole number, got {value!r}", "seed")
             seed = value
         elif key.startswith("sweep."):
             name = key[len("sweep."):]
@@ -424,14 +424,14 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
                 try:
                     value = SweepRange(**value)
                 except ValidationError as exc:
-                    raise SpecError(exc.errors()[0]["msg"], where="--set", key=key) from None
-            sweep_raw[name] = (value, "--set", key)
+                    raise override_error(exc.errors()[0]["msg"], key) from None
+            sweep_raw[name] = (value, None, key)
         else:
-            raw[key] = (value, "--set", key)
+            raw[key] = (value, None, key)
     for name, (_, where, key) in list(raw.items()) + list(sweep_raw.items()):
         if name not in adef.params:
-            raise SpecError(f"unknown parameter for analysis {adef.name!r}; known: {', '.join(sorted(adef.params))}",
-                            where=where, key=key)
+            msg = f"unknown parameter for analysis {adef.name!r}; known: {', '.join(sorted(adef.params))}"
+            raise override_error(msg, key) if where is None else SpecError(msg, where=where, key=key)
     missing = [n for n in adef.params if n not in raw]
     if missing:
         raise SpecError(f"missing parameter(s) {', '.join(missing)} (give them under params: or assumptions:)",
@@ -446,7 +446,7 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
     for name in given:
         if name not in adef.inputs:
             raise SpecError(f"this experiment takes no input {name!r}; inputs: {', '.join(adef.inputs) or 'none'}",
-                            where="command line", key=name)
+                            param=name, origin="input")
     for name in adef.inputs:
         if name in given:
             ipaths[name] = Path(given[name])
@@ -468,8 +468,10 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
                             key=f"inputs.{name}")
     for name, p in ipaths.items():
         if not p.is_file():
-            where = "command line" if name in given else _where(path, lines, ("inputs", name, "path"))
-            raise SpecError(f"data file not found: {p}", where=where, key=f"inputs.{name}.path" if name not in given else f"--{name.replace('_', '-')}")
+            if name in given:
+                raise SpecError(f"data file not found: {p}", param=name, origin="input")
+            raise SpecError(f"data file not found: {p}", where=_where(path, lines, ("inputs", name, "path")),
+                            key=f"inputs.{name}.path")
     # claims must name values; that can only be checked after the run, but
     # their units can be checked now
     for i, c in enumerate(spec.claims):

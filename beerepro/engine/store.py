@@ -78,8 +78,25 @@ def recover(outdir: Path) -> None:
             shutil.rmtree(p, ignore_errors=True)
 
 
-def write_result(result: Result, outdir: Path, manifest: dict, title: str) -> list[str]:
-    """Write ``result`` to ``outdir`` atomically; return the relative paths written."""
+def draw_figures(directory: Path, figures: dict, stored) -> list[str]:
+    """Draw every figure function over ``stored`` into ``directory``; return the file names written."""
+    written = []
+    for name, fn in figures.items():
+        with figs.style():
+            fig = fn(stored)
+        written += [p.name for p in figs.save(fig, directory, name)]
+    return written
+
+
+def write_result(result: Result, outdir: Path, manifest: dict, title: str, *, figures: dict | None = None,
+                 build_params=None) -> list[str]:
+    """Write ``result`` to ``outdir`` atomically; return the relative paths written.
+
+    The tables and values are written first; ``figures`` (``{name: fn(Stored)}``) are then drawn from
+    what was written, read back, so a figure shows only what the results folder holds.
+    """
+    from .stored import Stored
+
     outdir = Path(outdir)
     outdir.parent.mkdir(parents=True, exist_ok=True)
     recover(outdir)
@@ -97,11 +114,14 @@ def write_result(result: Result, outdir: Path, manifest: dict, title: str) -> li
             written.append("claims.csv")
         (tmp / "notes.md").write_text(_render_notes(result, title), encoding="utf-8")
         written.append("notes.md")
-        for name, builder in result.figures.items():
+        for name, builder in result.figures.items():  # legacy closures over the analysis's locals
             with figs.style():
                 fig = builder(result)
             for p in figs.save(fig, tmp / "figures", name):
                 written.append(f"figures/{p.name}")
+        if figures:
+            stored = Stored.read(tmp, build_params, manifest=manifest)
+            written += [f"figures/{n}" for n in draw_figures(tmp / "figures", figures, stored)]
         manifest = dict(manifest, outputs=sorted(written))
         (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True, default=str) + "\n",
                                            encoding="utf-8")

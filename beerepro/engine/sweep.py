@@ -116,7 +116,7 @@ class DaskExecutor:
             from .errors import SpecError
 
             raise SpecError("the dask executor needs dask[distributed]: pip install 'beerepro[dask]'",
-                            where="--executor") from None
+                            param="executor", origin="option") from None
         if self.scheduler:
             with Client(self.scheduler) as client:
                 return self._run(client, fn, items)
@@ -149,9 +149,10 @@ def get_executor(name: str = "serial", *, workers: int | None = None, scheduler:
     from .errors import SpecError
 
     if name not in EXECUTORS:
-        raise SpecError(f"unknown executor {name!r}; choose one of {', '.join(EXECUTORS)}", where="--executor")
+        raise SpecError(f"unknown executor {name!r}; choose one of {', '.join(EXECUTORS)}", param="executor",
+                        origin="option")
     if scheduler and name != "dask":
-        raise SpecError("--scheduler goes with --executor dask", where="--scheduler")
+        raise SpecError("a scheduler address goes with the dask executor", param="scheduler", origin="option")
     if name == "serial":
         return SerialExecutor()
     if name == "process":

@@ -84,7 +84,7 @@ def test_stability_map_marks_a_failing_point_and_keeps_the_rest(tmp_path):
 
 
 def test_a_point_that_raises_is_marked_failed_and_the_batch_survives():
-    from beerepro.analyses.swim_pitch import solve_batch
+    from beerepro.analyses.text_s7_eq62 import solve_batch
 
     good = {"A0": 1e-9, "A1": 2e-4, "A2": 5e-8, "buoyancy_force": 0.2e-3, "buoyancy_arm": 2e-3,
             "bias_torque": 1e-7, "wing_span": 12e-3, "mean_chord": 4.41e-3, "stroke_amplitude": math.radians(30),

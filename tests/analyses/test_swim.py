@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import beerepro
-from beerepro.analyses.swim import SUMMARY_COLUMNS, run_point
+from beerepro.analyses.text_s5_swim import SUMMARY_COLUMNS, run_point
 from beerepro.engine.errors import SpecError
 
 FAST = {"duration": "0.1 s", "frequency": "20 Hz", "strips": 4, "steady_periods": 2, "samples_per_period": 20,
@@ -110,7 +110,7 @@ def test_hover_in_air_clamped_body():
 
 
 def test_calibration_bisects_to_the_target(monkeypatch):
-    import beerepro.analyses.swim as sw
+    import beerepro.analyses.text_s5_swim as sw
 
     def fake(job):  # ascent speed rises with the drive: v = 0.5 (A/1e-5) - 1 (m/s), zero at A = 2e-5
         p, _ = job

@@ -137,16 +137,25 @@ def test_overrides_with_units_and_sweeps(tmp_path):
     ({"seed": "x"}, "seed"),
 ])
 def test_bad_overrides(tmp_path, ov, frag):
-    msg = _error(tmp_path, GOOD, ov)
-    assert frag in msg and "--set" in msg
+    p = _spec(tmp_path, GOOD)
+    with pytest.raises(SpecError) as e:
+        runner.prepare(p, ov)
+    key = next(iter(ov))
+    # the engine names the parameter, never a command-line flag; each face renders it
+    assert e.value.origin == "override" and e.value.param == key
+    assert frag in e.value.one_line() and f"params[{key!r}]" in e.value.one_line()
+    assert "--set" not in e.value.one_line()
+    assert e.value.one_line(lambda origin, name: f"--set {name}").startswith(f"--set {key}: ")
 
 
-def test_parse_override():
-    assert spec_mod.parse_override("a=1") == ("a", 1)
-    assert spec_mod.parse_override("a=72.8 mN/m") == ("a", "72.8 mN/m")
-    assert spec_mod.parse_override("sweep.f=[5, 10]") == ("sweep.f", [5, 10])
+def test_parse_assignment():
+    from beerepro.cli import parse_assignment
+
+    assert parse_assignment("a=1") == ("a", 1)
+    assert parse_assignment("a=72.8 mN/m") == ("a", "72.8 mN/m")
+    assert parse_assignment("sweep.f=[5, 10]") == ("sweep.f", [5, 10])
     with pytest.raises(SpecError):
-        spec_mod.parse_override("novalue")
+        parse_assignment("novalue")
 
 
 def test_unknown_experiment_lists_known():

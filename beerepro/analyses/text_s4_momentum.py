@@ -9,7 +9,7 @@ from ..engine.errors import SpecError
 from ..engine.registry import Choice, Input, Int, Q, analysis
 from ..engine.result import Result
 from ..physics import takeoff as tk
-from .pressure import TRACE, calibrated_basis, use_optional
+from .text_s4_pressure import TRACE, calibrated_basis, use_optional
 
 TERMS = ("explosion", "viscous", "drag", "surface_tension", "gravity")
 # masses compared in tables/mass_sensitivity.csv (kg): Table S2; the hovering robot (Movie S1);

@@ -8,7 +8,7 @@ from ..engine.result import Result
 from ..physics.mass import Component, total_mass
 
 
-@analysis("mass-budget", params={
+@analysis("table-s1", params={
     "hover_robot_mass": Q("mg", "robot mass in Movie S1 / the main text", positive=True),
     "model_robot_mass": Q("mg", "robot mass m in Table S2", positive=True),
 }, inputs={"data": Input(("component", "quantity", "mass_mg_low", "mass_mg_high"), text=("component",))})

@@ -121,7 +121,7 @@ def _pair(p: dict, f_low: float, f_high: float, **kw) -> st.SteadyState:
                            warmup_periods=p["warmup_periods"], record=True)
 
 
-@analysis("swim-pitch", params={
+@analysis("fig-s12", params={
     **MODEL_PARAMS,
     **SOLVER_PARAMS,
     "robot_mass": Q("mg", "robot mass (weight for the buoyancy fraction)", positive=True),
@@ -347,7 +347,7 @@ def _fig_sweep(result: Result):
 # --------------------------------------------------------------------- stability map
 
 
-@analysis("swim-stability-map", params={**MODEL_PARAMS, **SOLVER_PARAMS,
+@analysis("stability-map", params={**MODEL_PARAMS, **SOLVER_PARAMS,
                                         "max_pitch": Q("deg", "Text S7.2 criterion: max |pitch| below this",
                                                        positive=True)})
 def stability_map(ctx) -> Result:

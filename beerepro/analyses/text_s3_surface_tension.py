@@ -26,7 +26,7 @@ def _point(p: dict) -> dict:
     }
 
 
-@analysis("surface-tension-budget", params={
+@analysis("surface-tension", params={
     "surface_tension": Q("mN/m", "γ of the soapy water (Table S2)", positive=True),
     "beam_length": Q("mm", "balance beam length L (Table S2)", positive=True),
     "beam_count": Int("beams whose contact lines pull at once", min=1, max=8),

@@ -11,7 +11,7 @@ from ..physics import electrolysis as el
 CURRENT_MODELS = ("faraday", "ohmic", "ohmic-onset")
 
 
-@analysis("electrolysis-energy", params={
+@analysis("text-s1", params={
     "chamber_volume": Q("mm^3", "gas chamber volume (Text S1)", positive=True),
     "gas_temperature": Q("K", "temperature of the collected gas ('standard')", positive=True),
     "gas_pressure": Q("Pa", "pressure of the collected gas ('standard')", positive=True),

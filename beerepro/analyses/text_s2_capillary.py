@@ -1,0 +1,77 @@
+"""Text S2 / Fig. S4 B: the capillary limit on the chamber height (experiment ``fig-s4``)."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pandas as pd
+
+from ..engine.errors import SpecError
+from ..engine.registry import analysis
+from ..engine.result import Result
+from ..params import integer, quantity
+from ..physics import capillary as cap
+from ..plots import text_s2_capillary as _figures  # noqa: F401  (registers the figure)
+
+
+@dataclass(frozen=True)
+class Fig4Params(cap.CapillaryParams):
+    radius_min: float = quantity("um", "smallest radius plotted", positive=True)
+    radius_max: float = quantity("um", "largest radius plotted", positive=True)
+    n_points: int = integer("points on the h(r) curve", min=2, max=100000)
+
+
+FLUID_COLUMNS = {  # FluidLimit field -> (column, factor from SI)
+    "surface_tension": ("surface_tension_mn_per_m", 1e3),
+    "max_radius": ("max_radius_at_contact_angle_um", 1e6),
+    "max_radius_wetting": ("max_radius_wetting_um", 1e6),
+    "backsolved_contact_angle": ("backsolved_contact_angle_deg", 180 / np.pi),
+    "max_height_at_opening": ("max_height_at_opening_mm", 1e3),
+    "largest_contact_angle_for_opening": ("largest_contact_angle_for_opening_deg", 180 / np.pi),
+}
+
+
+@analysis("fig-s4", params=Fig4Params)
+def fig_s4(ctx) -> Result:
+    """h(r) = 2γ cos θc/(ρ g r) over the opening radius; θc back-solved from the paper's 500 µm bound."""
+    p: Fig4Params = ctx.params
+    if p.radius_min >= p.radius_max:
+        raise SpecError("radius_min must be smaller than radius_max", key="radius_min", param="radius_min")
+    sol = cap.solve(p)
+    soapy, clean = sol.soapy, sol.clean
+    r = np.geomspace(p.radius_min, p.radius_max, p.n_points)
+    rho, g = p.water_density, p.gravity
+    res = Result()
+    res.add_table("capillary_limit", pd.DataFrame({
+        "radius_um": r * 1e6,
+        "max_height_mm": cap.max_chamber_height(r, soapy.surface_tension, p.contact_angle, rho, g) * 1e3,
+        "max_height_clean_mm": cap.max_chamber_height(r, clean.surface_tension, p.contact_angle, rho, g) * 1e3,
+        "max_height_backsolved_mm": cap.max_chamber_height(r, soapy.surface_tension, soapy.backsolved_contact_angle,
+                                                           rho, g) * 1e3,
+    }))
+    rows = []
+    for fl in sol.fluids:
+        d = asdict(fl)
+        rows.append({"fluid": fl.fluid, **{col: d[k] * f for k, (col, f) in FLUID_COLUMNS.items()}})
+    res.add_table("fluids", pd.DataFrame(rows))
+    res.add_value("backsolved_contact_angle_soapy", soapy.backsolved_contact_angle, "rad")
+    res.add_value("backsolved_contact_angle_clean", clean.backsolved_contact_angle, "rad")
+    res.add_value("max_radius_backsolved", cap.max_opening_radius(p.chamber_height, soapy.surface_tension,
+                                                                  soapy.backsolved_contact_angle, rho, g), "m",
+                  description="round trip of the back-solve")
+    res.add_value("max_radius", soapy.max_radius, "m")
+    res.add_value("max_radius_wetting", soapy.max_radius_wetting, "m")
+    res.add_value("stated_bound_physically_possible", float(sol.stated_bound_possible), "1")
+    res.add_value("max_height_at_opening", soapy.max_height_at_opening, "m")
+    res.add_value("opening_satisfies_constraint", float(sol.opening_holds), "1")
+    res.add_value("largest_contact_angle_for_opening", soapy.largest_contact_angle_for_opening, "rad")
+    deg = np.degrees
+    res.notes.append(
+        f"With θc = {deg(p.contact_angle):g}° the soapy-water bound for h = {p.chamber_height * 1e3:g} mm is "
+        f"r < {soapy.max_radius * 1e6:.0f} µm; the paper's {p.stated_max_radius * 1e6:g} µm "
+        f"needs θc = {deg(soapy.backsolved_contact_angle):.1f}° (soapy) or "
+        f"{deg(clean.backsolved_contact_angle):.1f}° (clean).")
+    res.notes.append(
+        f"The chosen {p.opening_radius * 1e6:g} µm opening holds up to {soapy.max_height_at_opening * 1e3:.0f} mm, "
+        f"and stays safe for any θc below {deg(soapy.largest_contact_angle_for_opening):.1f}° in soapy water.")
+    return res
