@@ -39,43 +39,7 @@ def cross(a, b):
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
-def _rot(a, axis):
-    a = np.asarray(a)
-    c, s = np.cos(a), np.sin(a)
-    R = np.zeros(a.shape + (3, 3), dtype=np.result_type(a.dtype, float))
-    i, j = [(1, 2), (2, 0), (0, 1)][axis]
-    R[..., axis, axis] = 1.0
-    R[..., i, i] = c
-    R[..., j, j] = c
-    R[..., i, j] = -s
-    R[..., j, i] = s
-    return R
-
-
-def rot_x(a):
-    """Rotation by a about x, shape a.shape + (3, 3)."""
-    return _rot(a, 0)
-
-
-def rot_y(a):
-    return _rot(a, 1)
-
-
-def rot_z(a):
-    return _rot(a, 2)
-
-
-def body_rotation(phi, theta, psi):
-    """R_b = R_psi R_theta R_phi (eq. 20)."""
-    return rot_z(psi) @ rot_y(theta) @ rot_x(phi)
-
-
-def euler_from_rotation(R):
-    """(phi, theta, psi) of R = R_z(psi) R_y(theta) R_x(phi), theta in [-pi/2, pi/2]."""
-    theta = -np.arcsin(np.clip(R[..., 2, 0], -1, 1))
-    phi = np.arctan2(R[..., 2, 1], R[..., 2, 2])
-    psi = np.arctan2(R[..., 1, 0], R[..., 0, 0])
-    return phi, theta, psi
+from ..rotations import body_rotation, euler_from_rotation, rot_x, rot_y, rot_z  # noqa: E402,F401
 
 
 class Frames:
