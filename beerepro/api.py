@@ -90,6 +90,10 @@ def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str |
     ``.values`` and ``.claims``.
     """
     runner = _engine()
+    if write and not force:
+        quick = runner.quick_up_to_date(ref, params, results_root=results)
+        if quick is not None:
+            return quick
     resolved = runner.prepare(ref, params)
     ex = _executor(executor, workers, scheduler)
     return runner.execute(resolved, results_root=results, force=force, executor=ex, write=write)
@@ -108,10 +112,17 @@ def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None
             raise SpecError("overrides apply to named experiments, not to all of them", param="params",
                             origin="option")
         refs = [e.id for e in experiments()]
-    prepared = [runner.prepare(r, params) for r in refs]
-    ex = _executor(executor, workers, scheduler)
-    for resolved in prepared:
-        yield runner.execute(resolved, results_root=results, force=force, executor=ex)
+    todo = []
+    for r in refs:
+        quick = None if force else runner.quick_up_to_date(r, params, results_root=results)
+        todo.append(quick if quick is not None else runner.prepare(r, params))
+    ex = None
+    for item in todo:
+        if isinstance(item, runner.RunOutcome):
+            yield item
+            continue
+        ex = ex or _executor(executor, workers, scheduler)
+        yield runner.execute(item, results_root=results, force=force, executor=ex)
 
 
 def fit_options(name: str) -> tuple[dict, dict]:
@@ -133,7 +144,12 @@ def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None 
         raise SpecError(f"give your data file(s): {', '.join(ins) or 'this experiment takes no data'}",
                         param=next(iter(ins), "data"), origin="input")
     runner = _engine()
-    resolved = runner.prepare(name, params, {k: Path(v) for k, v in inputs.items()}, user_fit=True)
+    paths = {k: Path(v) for k, v in inputs.items()}
+    if write and not force:
+        quick = runner.quick_up_to_date(name, params, paths, user_fit=True, results_root=results)
+        if quick is not None:
+            return quick
+    resolved = runner.prepare(name, params, paths, user_fit=True)
     return runner.execute(resolved, results_root=results, force=force, write=write)
 
 

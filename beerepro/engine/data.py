@@ -70,12 +70,7 @@ def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataF
     return df
 
 
-def file_digest(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
+from .provenance import file_digest  # noqa: E402,F401  (kept here for its users)
 
 
 def write_csv_with_header(df: pd.DataFrame, path: Path, header: list[str]) -> None:

@@ -13,6 +13,15 @@ PACKAGE_ROOT = Path(__file__).resolve().parents[1]
 LIBS = ("numpy", "scipy", "pandas", "matplotlib", "pint", "pydantic", "click", "PyYAML")
 
 
+def file_digest(path: Path) -> str:
+    """SHA-256 of a file's bytes."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
 @lru_cache(maxsize=1)
 def source_hash() -> str:
     """SHA-256 over every .py file of the package (names and bytes)."""

@@ -1,21 +1,28 @@
-"""Resolve params + overrides -> cache key -> call the analysis -> store."""
+"""Resolve params + overrides -> cache key -> call the analysis -> store.
+
+Two cache keys guard a result.  The *quick key* hashes what the caller
+gave (the spec file's bytes, the overrides, the user's input paths) with the
+package source; it lets an up-to-date run answer without importing pint,
+pydantic, pandas or the analysis.  The full *cache key* hashes the resolved
+spec (every value in SI) and is checked before any computation.
+"""
 from __future__ import annotations
 
 import hashlib
+import json
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Any, Callable, Iterable
+from typing import TYPE_CHECKING, Any, Callable, Iterable
 
-import numpy as np
-
-from . import claims as claims_mod
-from . import data as data_mod
-from . import provenance, spec as spec_mod, store
+from . import provenance, store
 from .errors import SpecError
-from .result import Result
-from .sweep import Executor, SerialExecutor
+
+if TYPE_CHECKING:  # pragma: no cover
+    from . import spec as spec_mod
+    from .result import Result
+    from .sweep import Executor
 
 
 class Context:
@@ -50,7 +57,9 @@ class Context:
     def basis(self, input_name: str) -> str:
         return self.resolved.input_basis[input_name]
 
-    def rng(self) -> np.random.Generator:
+    def rng(self):
+        import numpy as np
+
         return np.random.default_rng(self.seed)
 
     def input_path(self, name: str) -> Path:
@@ -63,7 +72,9 @@ class Context:
         while every such file is unchanged.  Returns ``path``.
         """
         path = Path(path)
-        self.extra_files[str(path)] = data_mod.file_digest(path)
+        from .provenance import file_digest
+
+        self.extra_files[str(path)] = file_digest(path)
         return path
 
     def data_error(self, input_name: str, message: str, *, key: str | None = None) -> SpecError:
@@ -76,9 +87,15 @@ class RunOutcome:
     id: str
     status: str  # "ran" or "up-to-date"
     outdir: Path | None
-    result: Result
-    resolved: spec_mod.Resolved
+    _result: Any  # a Result, or None until read back from outdir (an up-to-date run)
+    resolved: Any = None  # the Resolved spec (None when the quick key answered)
     wall_time_s: float = 0.0
+
+    @property
+    def result(self) -> "Result":
+        if self._result is None:
+            self._result = store.load_result(self.outdir)
+        return self._result
 
     # conveniences for notebooks
     @property
@@ -102,11 +119,15 @@ class RunOutcome:
 
 
 def default_results_root() -> Path:
-    return spec_mod.experiments_dir().parent / "results"
+    from .locate import experiments_dir
+
+    return experiments_dir().parent / "results"
 
 
-def cache_key(resolved: spec_mod.Resolved) -> tuple[str, dict]:
-    digests = {name: data_mod.file_digest(p) for name, p in resolved.inputs.items()}
+def cache_key(resolved: "spec_mod.Resolved") -> tuple[str, dict]:
+    from .provenance import file_digest
+
+    digests = {name: file_digest(p) for name, p in resolved.inputs.items()}
     h = hashlib.sha256()
     h.update(resolved.spec_hash().encode())
     for name in sorted(digests):
@@ -115,7 +136,74 @@ def cache_key(resolved: spec_mod.Resolved) -> tuple[str, dict]:
     return h.hexdigest(), digests
 
 
-def load_inputs(resolved: spec_mod.Resolved) -> dict:
+def quick_key(spec_path: Path, overrides: dict | None, inputs: dict | None, user_fit: bool) -> str:
+    """Hash of what the caller gave: spec bytes, overrides, input paths, package source."""
+    blob = json.dumps({
+        "spec": str(Path(spec_path).resolve()),
+        "spec_sha256": hashlib.sha256(Path(spec_path).read_bytes()).hexdigest(),
+        "overrides": overrides or {},
+        "inputs": {k: str(Path(v).resolve()) for k, v in (inputs or {}).items()},
+        "user_fit": bool(user_fit),
+        "source": provenance.source_hash(),
+    }, sort_keys=True, default=str)
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def _spec_id(path: Path) -> str | None:
+    """The ``id:`` of a spec file, read cheaply (None if it cannot be read)."""
+    import yaml
+
+    try:
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    except (OSError, UnicodeError, yaml.YAMLError):
+        return None
+    sid = data.get("id") if isinstance(data, dict) else None
+    return sid if isinstance(sid, str) else None
+
+
+def outdir_for(root: Path, spec_id: str, user_fit: bool, results_root: Path | None) -> Path:
+    return root / (Path("user") / spec_id if (user_fit and results_root is None) else Path(spec_id))
+
+
+def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = None, user_fit: bool = False,
+                     results_root: Path | None = None) -> RunOutcome | None:
+    """The stored outcome if the results for exactly this request are up to date, else None.
+
+    Never raises for a bad request: anything unusual falls through to the full resolution.
+    """
+    from .locate import find_spec
+
+    try:
+        path = find_spec(ref)
+    except SpecError:
+        return None
+    spec_id = _spec_id(path)
+    if not spec_id:
+        return None
+    root = Path(results_root) if results_root is not None else default_results_root()
+    outdir = outdir_for(root, spec_id, user_fit, results_root)
+    m = store.read_manifest(outdir)
+    try:
+        if not m or m.get("quick_key") != quick_key(path, overrides, inputs, user_fit):
+            return None
+    except OSError:
+        return None
+    from .provenance import file_digest
+
+    for entry in (m.get("inputs") or {}).values():
+        try:
+            if file_digest(Path(entry["path"])) != entry["sha256"]:
+                return None
+        except (OSError, KeyError, TypeError):
+            return None
+    if not store.up_to_date(outdir, m.get("cache_key")):
+        return None
+    return RunOutcome(spec_id, "up-to-date", outdir, None)
+
+
+def load_inputs(resolved: "spec_mod.Resolved") -> dict:
+    from . import data as data_mod
+
     out = {}
     for name, path in resolved.inputs.items():
         decl = resolved.analysis.inputs[name]
@@ -124,15 +212,18 @@ def load_inputs(resolved: spec_mod.Resolved) -> dict:
     return out
 
 
-def execute(resolved: spec_mod.Resolved, *, results_root: Path | None = None, force: bool = False,
-            executor: Executor | None = None, write: bool = True) -> RunOutcome:
+def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, force: bool = False,
+            executor: "Executor | None" = None, write: bool = True) -> RunOutcome:
+    from . import claims as claims_mod
+    from .result import Result
+    from .sweep import SerialExecutor
+
     executor = executor or SerialExecutor()
     root = Path(results_root) if results_root is not None else default_results_root()
-    sub = Path("user") / resolved.id if (resolved.user_fit and results_root is None) else Path(resolved.id)
-    outdir = root / sub
+    outdir = outdir_for(root, resolved.id, resolved.user_fit, results_root)
     key, digests = cache_key(resolved)
     if write and not force and store.up_to_date(outdir, key):
-        return RunOutcome(resolved.id, "up-to-date", outdir, store.load_result(outdir), resolved)
+        return RunOutcome(resolved.id, "up-to-date", outdir, None, resolved)
     data = load_inputs(resolved)
     started = datetime.now(timezone.utc)
     t0 = time.perf_counter()
@@ -161,6 +252,7 @@ def execute(resolved: spec_mod.Resolved, *, results_root: Path | None = None, fo
         "spec_file": str(resolved.path),
         "spec_hash": resolved.spec_hash(),
         "cache_key": key,
+        "quick_key": resolved.quick_key,
         "source_hash": provenance.source_hash(),
         "params_si": {n: {"value": v, "unit": provenance_unit(resolved, n)} for n, v in resolved.params.items()},
         "assumptions": sorted(resolved.spec.assumptions),
@@ -182,7 +274,7 @@ def execute(resolved: spec_mod.Resolved, *, results_root: Path | None = None, fo
     return RunOutcome(resolved.id, "ran", outdir, result, resolved, wall)
 
 
-def provenance_unit(resolved: spec_mod.Resolved, name: str) -> str:
+def provenance_unit(resolved: "spec_mod.Resolved", name: str) -> str:
     from .units import si_unit
 
     decl = resolved.analysis.params[name]
@@ -190,8 +282,12 @@ def provenance_unit(resolved: spec_mod.Resolved, name: str) -> str:
 
 
 def prepare(ref: str | Path, overrides: dict[str, Any] | None = None, inputs: dict[str, Path] | None = None,
-            user_fit: bool = False) -> spec_mod.Resolved:
+            user_fit: bool = False) -> "spec_mod.Resolved":
+    from . import spec as spec_mod
+
     spec, path, lines = spec_mod.load(ref)
     if user_fit and not spec.inputs and not inputs:
-        raise SpecError(f"experiment {spec.id!r} takes no data; use `beerepro run {spec.id}`", where=str(path))
-    return spec_mod.resolve(spec, path, lines, overrides, inputs, user_fit)
+        raise SpecError(f"experiment {spec.id!r} takes no data; run it without data instead", where=str(path))
+    resolved = spec_mod.resolve(spec, path, lines, overrides, inputs, user_fit)
+    resolved.quick_key = quick_key(path, overrides, inputs, user_fit)
+    return resolved

@@ -253,6 +253,7 @@ class Resolved:
     overrides: dict[str, Any] = field(default_factory=dict)
     lines: dict[tuple, int] = field(default_factory=dict)
     user_fit: bool = False
+    quick_key: str = ""  # hash of the request as given (see runner.quick_key)
 
     @property
     def id(self) -> str:
@@ -490,40 +491,10 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
 
 # --------------------------------------------------------------------- locating specs
 
-EXPERIMENTS_DIR_ENV = "BEEREPRO_EXPERIMENTS"
-
-
-def experiments_dir() -> Path:
-    import os
-
-    env = os.environ.get(EXPERIMENTS_DIR_ENV)
-    if env:
-        return Path(env)
-    here = Path(__file__).resolve().parents[2] / "experiments"
-    if here.is_dir():
-        return here
-    return Path.cwd() / "experiments"
-
-
-def find_spec(ref: str | Path) -> Path:
-    """An experiment id (``fig-s4``) or a path to a YAML spec file."""
-    p = Path(ref)
-    if p.suffix in (".yaml", ".yml") or p.exists():
-        if not p.is_file():
-            raise SpecError("no such spec file", where=str(p))
-        return p
-    cand = experiments_dir() / f"{ref}.yaml"
-    if cand.is_file():
-        return cand
-    known = ", ".join(sorted(x.stem for x in experiments_dir().glob("*.yaml")))
-    raise SpecError(f"no experiment {str(ref)!r}; known: {known}", where=str(experiments_dir()))
+from .locate import EXPERIMENTS_DIR_ENV, all_spec_paths, experiments_dir, find_spec  # noqa: E402,F401
 
 
 def load(ref: str | Path) -> tuple[Spec, Path, dict[tuple, int]]:
     path = find_spec(ref)
     data, lines = load_yaml(path)
     return parse_spec(data, lines, path), path, lines
-
-
-def all_spec_paths() -> list[Path]:
-    return sorted(experiments_dir().glob("*.yaml"))

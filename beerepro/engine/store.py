@@ -22,20 +22,24 @@ import shutil
 import uuid
 from pathlib import Path
 
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from . import figures as figs
-from .result import Result, Value
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd
+
+    from .result import Result
 
 CSV_KW = dict(index=False, float_format="%.10g", lineterminator="\n")
 
 
-def write_csv(df: pd.DataFrame, path: Path) -> None:
+def write_csv(df: "pd.DataFrame", path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     df.to_csv(path, **CSV_KW)
 
 
-def _render_notes(result: Result, title: str) -> str:
+def _render_notes(result: "Result", title: str) -> str:
     out = [f"# {title}", ""]
     for n in result.notes:
         out += [f"- {n}"]
@@ -88,7 +92,7 @@ def draw_figures(directory: Path, figures: dict, stored) -> list[str]:
     return written
 
 
-def write_result(result: Result, outdir: Path, manifest: dict, title: str, *, figures: dict | None = None,
+def write_result(result: "Result", outdir: Path, manifest: dict, title: str, *, figures: dict | None = None,
                  build_params=None) -> list[str]:
     """Write ``result`` to ``outdir`` atomically; return the relative paths written.
 
@@ -158,7 +162,7 @@ def up_to_date(outdir: Path, cache_key: str) -> bool:
     m = read_manifest(outdir)
     if not m or m.get("cache_key") != cache_key:
         return False
-    from .data import file_digest
+    from .provenance import file_digest
 
     for path, digest in (m.get("extra_files") or {}).items():  # files an analysis read on its own
         try:
@@ -169,8 +173,12 @@ def up_to_date(outdir: Path, cache_key: str) -> bool:
     return all((Path(outdir) / rel).is_file() for rel in m.get("outputs", []))
 
 
-def load_result(outdir: Path) -> Result:
+def load_result(outdir: Path) -> "Result":
     """Read a stored result back (tables, values, claims; figures stay on disk)."""
+    import pandas as pd
+
+    from .result import Result, Value
+
     outdir = Path(outdir)
     res = Result()
     for p in sorted((outdir / "tables").glob("*.csv")):

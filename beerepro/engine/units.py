@@ -11,11 +11,25 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import Any
 
-import pint
 
-ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
-ureg.formatter.default_format = "~"
-Q_ = ureg.Quantity
+@lru_cache(maxsize=1)
+def _reg():
+    """The pint registry, built on first use (importing pint and building it costs ~0.3 s)."""
+    import pint
+
+    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+    ureg.formatter.default_format = "~"
+    return ureg
+
+
+def Q_(*args):  # noqa: N802 - pint's usual name
+    return _reg().Quantity(*args)
+
+
+def __getattr__(name: str):
+    if name == "ureg":
+        return _reg()
+    raise AttributeError(name)
 
 
 class UnitError(ValueError):
@@ -23,8 +37,8 @@ class UnitError(ValueError):
 
 
 @lru_cache(maxsize=None)
-def _unit(text: str) -> pint.Unit:
-    return ureg.parse_units(text)
+def _unit(text: str):
+    return _reg().parse_units(text)
 
 
 def si_unit(unit: str) -> str:
@@ -52,8 +66,8 @@ def _pretty_map() -> dict[str, str]:
     return out
 
 
-def _pretty_si(units: pint.Unit) -> str:
-    dim = str(ureg.Quantity(1.0, units).dimensionality)
+def _pretty_si(units) -> str:
+    dim = str(Q_(1.0, units).dimensionality)
     pretty = _pretty_map()
     if dim in pretty:
         return pretty[dim]
@@ -66,10 +80,13 @@ def dimension_of(unit: str) -> str:
     return str(Q_(1.0, _unit(unit)).dimensionality)
 
 
-def parse_quantity(value: Any) -> pint.Quantity:
+def parse_quantity(value: Any):
     """A pint quantity from a number (dimensionless) or a string with units."""
     if isinstance(value, bool):
         raise UnitError(f"expected a number or a quantity string, got {value!r}")
+    import pint
+
+    ureg = _reg()
     if isinstance(value, (int, float)):
         return Q_(float(value), ureg.dimensionless)
     if isinstance(value, str):

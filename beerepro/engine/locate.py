@@ -1,0 +1,38 @@
+"""Where specs are: an experiment id or a path to a YAML file (standard library only, for a quick start)."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from .errors import SpecError
+
+
+EXPERIMENTS_DIR_ENV = "BEEREPRO_EXPERIMENTS"
+
+
+def experiments_dir() -> Path:
+    env = os.environ.get(EXPERIMENTS_DIR_ENV)
+    if env:
+        return Path(env)
+    here = Path(__file__).resolve().parents[2] / "experiments"
+    if here.is_dir():
+        return here
+    return Path.cwd() / "experiments"
+
+
+def find_spec(ref: str | Path) -> Path:
+    """An experiment id (``fig-s4``) or a path to a YAML spec file."""
+    p = Path(ref)
+    if p.suffix in (".yaml", ".yml") or p.exists():
+        if not p.is_file():
+            raise SpecError("no such spec file", where=str(p))
+        return p
+    cand = experiments_dir() / f"{ref}.yaml"
+    if cand.is_file():
+        return cand
+    known = ", ".join(sorted(x.stem for x in experiments_dir().glob("*.yaml")))
+    raise SpecError(f"no experiment {str(ref)!r}; known: {known}", where=str(experiments_dir()))
+
+
+def all_spec_paths() -> list[Path]:
+    return sorted(experiments_dir().glob("*.yaml"))
