@@ -101,10 +101,11 @@ def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str |
 
 def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None, *,
              results: str | Path | None = None, force: bool = False, executor: str = "serial",
-             workers: int | None = None, scheduler: str | None = None) -> Iterator:
+             workers: int | None = None, scheduler: str | None = None, on_start=None) -> Iterator:
     """Run several experiments (``None``: every shipped one), yielding each outcome as it finishes.
 
     Everything is resolved first, so a bad name or value stops before anything is written.
+    ``on_start(id)``, if given, is called as each experiment that needs computing starts.
     """
     runner = _engine()
     if refs is None:
@@ -122,6 +123,8 @@ def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None
             yield item
             continue
         ex = ex or _executor(executor, workers, scheduler)
+        if on_start is not None:
+            on_start(item.id)
         yield runner.execute(item, results_root=results, force=force, executor=ex)
 
 
@@ -136,8 +139,8 @@ def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None 
     """Run the fit experiment ``name`` on the user's own data files.
 
     ``inputs`` maps the spec's input names (``data``, ``pressure``...) to files.
-    Results go to ``results/user/NAME/`` unless ``results`` is given
-    (then ``results/NAME/``); claims carry basis ``user-data``.
+    Results go to ``ROOT/user/NAME/`` (ROOT: ``results`` if given, else the default root), never to
+    the shipped reproduction's ``ROOT/NAME/``; claims carry basis ``user-data``.
     """
     if not inputs:
         ins, _ = fit_options(name)

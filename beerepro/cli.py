@@ -26,6 +26,8 @@ Examples:
 
 # how this invocation's run-time values were given: parameter name -> flag as typed
 _FLAGS: dict[str, str] = {}
+# the experiment being computed, for the message on Ctrl-C
+_RUNNING: list[str] = []
 
 
 def _face(origin: str, param: str) -> str:
@@ -46,8 +48,13 @@ def user_errors(fn):
         except SpecError as exc:
             click.echo(f"error: {exc.one_line(_face)}", err=True)
             sys.exit(2)
+        except KeyboardInterrupt:
+            which = f" of {_RUNNING[-1]}" if _RUNNING else ""
+            click.echo(f"interrupted; previous results{which} kept", err=True)
+            sys.exit(130)
         finally:
             _FLAGS.clear()
+            _RUNNING.clear()
 
     return wrapper
 
@@ -190,7 +197,7 @@ def run(experiments, run_all, sets, results, force, executor, workers, scheduler
     if run_all and ov:
         raise click.UsageError("--set applies to named experiments, not to --all")
     for out in api.run_many(None if run_all else list(experiments), ov, results=results, force=force,
-                            executor=executor, workers=workers, scheduler=scheduler):
+                            executor=executor, workers=workers, scheduler=scheduler, on_start=_RUNNING.append):
         _print_outcome(out)
 
 
@@ -240,7 +247,7 @@ def fit(ctx, name, data, sets, results, force):
 
     Each input of the spec is its own option (--data FILE, --pressure FILE, ...);
     any parameter can be given as --NAME VALUE as well as with --set. Results go
-    to results/user/NAME/ (or DIR/NAME/ with --results) and the claims carry
+    to results/user/NAME/ (or DIR/user/NAME/ with --results) and the claims carry
     basis user-data; they stay out of the paper's report.
     """
     inputs: dict[str, Path] = {}
@@ -249,6 +256,7 @@ def fit(ctx, name, data, sets, results, force):
         _FLAGS["data"] = "--data"
     ov = _overrides(sets)
     _fit_extra(name, list(ctx.args), inputs, ov)
+    _RUNNING.append(f"user/{name}")
     _print_outcome(api.fit(name, inputs, ov, results=results, force=force))
 
 

@@ -11,7 +11,7 @@ from . import spec as spec_mod
 from .claims import BASIS_ORDER, VERDICTS
 from .errors import SpecError
 from .runner import default_results_root
-from .store import read_manifest, write_csv
+from .store import lock, read_manifest, recover, write_csv
 
 BASELINE_NAME = "claims-baseline.csv"
 
@@ -49,6 +49,9 @@ def collect(results_root: Path) -> tuple[pd.DataFrame, list[str], list]:
     for path in spec_mod.all_spec_paths():
         spec, _, _ = spec_mod.load(path)
         specs.append(spec)
+        if (results_root / spec.id).exists() or any(results_root.glob(f".{spec.id}.*")):
+            with lock(results_root / spec.id):
+                recover(results_root / spec.id)
         f = results_root / spec.id / "claims.csv"
         if not f.is_file():
             missing.append(spec.id)

@@ -161,8 +161,9 @@ def _spec_id(path: Path) -> str | None:
     return sid if isinstance(sid, str) else None
 
 
-def outdir_for(root: Path, spec_id: str, user_fit: bool, results_root: Path | None) -> Path:
-    return root / (Path("user") / spec_id if (user_fit and results_root is None) else Path(spec_id))
+def outdir_for(root: Path, spec_id: str, user_fit: bool, results_root: Path | None = None) -> Path:
+    """``ROOT/ID``, or ``ROOT/user/ID`` for a fit on the user's data (whatever the root)."""
+    return root / (Path("user") / spec_id if user_fit else Path(spec_id))
 
 
 def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = None, user_fit: bool = False,
@@ -183,6 +184,9 @@ def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = N
     root = Path(results_root) if results_root is not None else default_results_root()
     outdir = outdir_for(root, spec_id, user_fit, results_root)
     m = store.read_manifest(outdir)
+    if m is not None:
+        with store.lock(outdir):
+            store.recover(outdir)  # tidy what killed runs left, even when nothing needs running
     try:
         if not m or m.get("quick_key") != quick_key(path, overrides, inputs, user_fit):
             return None
@@ -222,8 +226,15 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
     root = Path(results_root) if results_root is not None else default_results_root()
     outdir = outdir_for(root, resolved.id, resolved.user_fit, results_root)
     key, digests = cache_key(resolved)
-    if write and not force and store.up_to_date(outdir, key):
-        return RunOutcome(resolved.id, "up-to-date", outdir, None, resolved)
+    if write:
+        store.check_replaceable(outdir)  # before computing: never find out after a long run
+        fresh = False
+        if outdir.parent.is_dir():  # else there is nothing to check or tidy, and nothing is created
+            with store.lock(outdir):
+                store.recover(outdir)
+                fresh = not force and store.up_to_date(outdir, key)
+        if fresh:
+            return RunOutcome(resolved.id, "up-to-date", outdir, None, resolved)
     data = load_inputs(resolved)
     started = datetime.now(timezone.utc)
     t0 = time.perf_counter()

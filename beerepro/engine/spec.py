@@ -11,6 +11,7 @@ import copy
 import hashlib
 import itertools
 import json
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Union
@@ -165,6 +166,24 @@ class SweepRange(_Strict):
     spacing: Literal["linear", "log"] = "linear"
 
 
+ID_PATTERN = re.compile(r"[a-z0-9][a-z0-9-]*")
+ID_MAX = 100
+#: names the results folder uses for itself: a spec may not take them as its id
+RESERVED_IDS = frozenset({"user", "runs", "report", "tmp"})
+
+
+def check_id(v: str) -> str:
+    """An experiment id names a folder under results/: lower-case letters, digits and hyphens."""
+    if not isinstance(v, str) or not ID_PATTERN.fullmatch(v):
+        raise ValueError("an id is lower-case letters, digits and hyphens, starting with a letter or digit "
+                         "(such as fig-s4)")
+    if len(v) > ID_MAX:
+        raise ValueError(f"an id has at most {ID_MAX} characters")
+    if v in RESERVED_IDS:
+        raise ValueError(f"{v!r} is reserved for the results folder's own use; choose another id")
+    return v
+
+
 class Spec(_Strict):
     id: str
     title: str
@@ -182,9 +201,7 @@ class Spec(_Strict):
     @field_validator("id")
     @classmethod
     def _id(cls, v):
-        if not v or any(c in v for c in "/\\ ") or v.startswith("."):
-            raise ValueError("an id is a plain name such as fig-s4 (no spaces or slashes)")
-        return v
+        return check_id(v)
 
 
 def _param_entry(raw: Any) -> ParamEntry:

@@ -16,6 +16,7 @@ untouched.
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -56,6 +57,53 @@ def _pid_alive(pid: int) -> bool:
     except PermissionError:
         return True
     return True
+
+
+@contextlib.contextmanager
+def lock(outdir: Path):
+    """An exclusive lock on one experiment's results folder (``.ID.lock`` beside it), across processes.
+
+    Held around the up-to-date check and around the swap, so concurrent writers of the same
+    experiment never see each other's half-swapped folders.  Where ``fcntl`` is missing the
+    lock is a no-op (the swap below still never loses a complete folder).
+    """
+    outdir = Path(outdir)
+    outdir.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        import fcntl
+    except ImportError:  # pragma: no cover - not POSIX
+        yield
+        return
+    fd = os.open(outdir.parent / f".{outdir.name}.lock", os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)
+
+
+def check_replaceable(outdir: Path) -> Path:
+    """The real folder results will be written to; refuses to replace anything beerepro did not write.
+
+    A symlinked ``results/ID`` that points to a beerepro folder is followed (the link stays).
+    """
+    from .errors import SpecError
+
+    outdir = Path(outdir)
+    if outdir.is_symlink():
+        target = outdir.resolve()
+        if not target.is_dir():
+            raise SpecError("is a symbolic link to something that is not a folder; remove it or choose another "
+                            "results folder", where=str(outdir))
+        outdir = target
+    if outdir.exists():
+        if not outdir.is_dir():
+            raise SpecError("exists and is not a folder; beerepro will not replace it", where=str(outdir))
+        if not (outdir / "manifest.json").is_file() and any(outdir.iterdir()):
+            raise SpecError("exists but holds no beerepro manifest.json: it is not a results folder beerepro "
+                            "wrote, and will not be replaced; move it away or choose another results folder",
+                            where=str(outdir))
+    return outdir
 
 
 def recover(outdir: Path) -> None:
@@ -101,9 +149,8 @@ def write_result(result: "Result", outdir: Path, manifest: dict, title: str, *, 
     """
     from .stored import Stored
 
-    outdir = Path(outdir)
+    outdir = check_replaceable(outdir)
     outdir.parent.mkdir(parents=True, exist_ok=True)
-    recover(outdir)
     tmp = outdir.parent / f".{outdir.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
     tmp.mkdir()
     try:
@@ -129,25 +176,42 @@ def write_result(result: "Result", outdir: Path, manifest: dict, title: str, *, 
         manifest = dict(manifest, outputs=sorted(written))
         (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True, default=str) + "\n",
                                            encoding="utf-8")
-        _swap(tmp, outdir)
+        with lock(outdir):
+            recover(outdir)
+            check_replaceable(outdir)
+            _swap(tmp, outdir)
         return written
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
 
 
-def _swap(tmp: Path, outdir: Path) -> None:
-    old = None
-    if outdir.exists():
-        old = outdir.parent / f".{outdir.name}.old-{uuid.uuid4().hex[:8]}"
-        os.replace(outdir, old)
+def _swap(tmp: Path, outdir: Path, attempts: int = 5) -> None:
+    """Put ``tmp`` in place of ``outdir``; the old folder is removed only once the new one is in.
+
+    If another writer (one not holding the lock) puts a folder at ``outdir`` between the two
+    renames, that folder is moved aside in turn and the swap tried again.
+    """
+    olds = []
     try:
-        os.replace(tmp, outdir)
+        for _ in range(attempts):
+            if outdir.exists():
+                old = outdir.parent / f".{outdir.name}.old-{uuid.uuid4().hex[:8]}"
+                os.replace(outdir, old)
+                olds.append(old)
+            try:
+                os.replace(tmp, outdir)
+                break
+            except OSError:
+                if not outdir.exists():
+                    raise
+        else:
+            raise OSError(f"could not swap results into {outdir}")
     except BaseException:
-        if old is not None:
-            os.replace(old, outdir)
+        if olds and not outdir.exists():
+            os.replace(olds.pop(), outdir)
         raise
-    if old is not None:
+    for old in olds:
         shutil.rmtree(old, ignore_errors=True)
 
 

@@ -50,7 +50,7 @@ class Stored:
         vp = d / "values.csv"
         if vp.is_file():
             for row in pd.read_csv(vp, keep_default_na=False).itertuples(index=False):
-                values[str(row.name)] = float(row.value)
+                values[str(row.name)] = float(row.value) if str(row.value) != "" else float("nan")
                 units[str(row.name)] = str(row.unit)
         si = {k: v["value"] for k, v in (manifest.get("params_si") or {}).items()}
         params = build_params(si) if build_params else si

@@ -93,9 +93,11 @@ def test_fit_on_user_data(cli, tmp_path):
     out = tmp_path / "out"
     r = cli.invoke(main, ["fit", "plate-resistance", "--data", str(user), "--results", str(out)])
     assert r.exit_code == 0, r.output
-    c = pd.read_csv(out / "plate-resistance" / "claims.csv")
+    # a fit writes under user/ even with --results: it never replaces the shipped reproduction's folder
+    assert not (out / "plate-resistance").exists()
+    c = pd.read_csv(out / "user" / "plate-resistance" / "claims.csv")
     assert (c.set_index("claim_id").loc["s1-r59", "basis"]) == "user-data"
-    mf = pd.read_csv(out / "plate-resistance" / "tables" / "model_fit.csv")
+    mf = pd.read_csv(out / "user" / "plate-resistance" / "tables" / "model_fit.csv")
     assert set(mf["model"]) == {"proportional", "affine"}
     assert list(mf.columns) == ["model", "parameter", "value", "stderr", "unit"]
     r = cli.invoke(main, ["fit", "plate-resistance", "--data", str(user), "--results", str(out),

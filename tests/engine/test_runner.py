@@ -96,7 +96,8 @@ def test_failed_run_leaves_previous_results_untouched(tmp_path, results, where):
         beerepro.run(_explode_spec(tmp_path, where), results=results)
     after = {p: p.read_bytes() for p in (results / "surface-tension").rglob("*") if p.is_file()}
     assert after == before
-    assert [p.name for p in results.iterdir()] == ["surface-tension"]  # no temp folders left behind
+    # no temp folders left behind (the hidden lock file of the folder stays)
+    assert sorted(p.name for p in results.iterdir() if not p.name.endswith(".lock")) == ["surface-tension"]
 
 
 def test_user_error_writes_nothing(results):
@@ -144,7 +145,7 @@ def test_leftovers_of_a_killed_run_are_tidied(results):
     store.recover(results / "table-s1")
     assert (results / "table-s1" / "claims.csv").is_file()
     assert not dead.exists()
-    assert sorted(p.name for p in results.iterdir()) == ["table-s1"]
+    assert sorted(p.name for p in results.iterdir() if not p.name.endswith(".lock")) == ["table-s1"]
 
 
 def test_text_params_and_shipped_only_claims(tmp_path):
