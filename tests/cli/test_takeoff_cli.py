@@ -114,3 +114,15 @@ def test_missing_column(cli, tmp_path):
 def test_bad_parameter_value(cli, tmp_path):
     _bad(cli, tmp_path, ["fit", "water-momentum", "--pressure", str(OPENINGS), "--exit-time", "3 m"],
          "dimension")
+
+
+def test_errors_name_the_option_the_user_typed(cli, tmp_path):
+    msg = _bad(cli, tmp_path, ["fit", "water-momentum", "--pressure", str(OPENINGS), "--velocity-profile",
+                               "trajectory"], "needs a trajectory input")
+    assert msg.startswith("error: --velocity-profile:"), msg
+    t = np.arange(0, 3e-3, 1 / 9500)
+    traj = tmp_path / "traj.csv"
+    pd.DataFrame({"t_s": t, "z_m": 3.0 * t}).to_csv(traj, index=False)
+    msg = _bad(cli, tmp_path, ["fit", "water-momentum", "--pressure", str(OPENINGS), "--reference-trajectory",
+                               str(traj)], "needs a reference pressure trace")
+    assert msg.startswith("error: --reference-trajectory:"), msg

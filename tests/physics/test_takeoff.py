@@ -216,3 +216,110 @@ def test_exit_time_outside_the_trace_is_an_error():
     u = tk.velocity_profile("constant", exit_time=3e-3, exit_speed=1.0)
     with pytest.raises(ValueError, match="outside the trace"):
         tk.impulse_budget(t, np.ones_like(t), u, exit_time=3e-3, exit_speed=1.0, mass=1e-4, **PHYS)
+
+
+# ----------------------------------------------------------------------------- the solve() of each experiment
+
+from beerepro.physics.takeoff import momentum as mom  # noqa: E402
+from beerepro.physics.takeoff import pressure as pp  # noqa: E402
+from beerepro.physics.takeoff import speed as sp  # noqa: E402
+
+SPEED = sp.TakeoffSpeedParams(clearance_height=1e-5, fit_window=5e-3, gravity=9.8, air_density=0.0,
+                              drag_coefficient=1.0, frontal_area=94e-6, body_mass=170e-6, bootstrap_samples=500,
+                              confidence=0.9)
+
+
+def _trial(name, group, vx, vz):
+    t = np.arange(0, 10e-3, 1e-4)
+    return sp.Trial(name, group, t, vx * t, vz * t - 4.9 * t ** 2)
+
+
+def test_speed_solve_hand_worked_groups_and_reductions():
+    trials = [_trial("a1", "x-sealed", -0.2, 2.0), _trial("a2", "x-sealed", 0.2, 3.0),
+              _trial("b1", "x-openings", 0.1, 1.0)]
+    sol = sp.solve(SPEED, trials, np.random.default_rng(0))
+    assert sol.group_order == ["x-sealed", "x-openings"]
+    a = sol.group("x-sealed")
+    # the window opens after a 10 µm rise, so the speeds are those at t_c (vz - g t_c), close to the launch values
+    assert a.n_trials == 2 and a.vx_abs_mean == pytest.approx(0.2, abs=1e-9)
+    assert a.vz_mean == pytest.approx(2.5, abs=1e-3) and a.vz_std == pytest.approx(np.sqrt(0.5), abs=1e-3)
+    assert sol.group("x-openings").single and np.isnan(sol.group("x-openings").vz_std)
+    assert sol.group("nothing") is None
+    assert [(r.from_group, r.to_group, r.axis) for r in sol.reductions] == [
+        ("x-sealed", "x-openings", "horizontal"), ("x-sealed", "x-openings", "vertical")]
+    assert sol.reductions[0].reduction_pct == pytest.approx(50.0, abs=1e-6)  # |vx| 0.2 -> 0.1
+    assert sol.reductions[1].reduction_pct == pytest.approx(60.0, abs=0.1)  # vz 2.5 -> 1.0
+    assert all(r.one_trial_group for r in sol.reductions)
+    assert sol.pooled_vz_over_vx("x-") == pytest.approx((2.0 + 3.0 + 1.0) / 3 / (0.5 / 3), rel=1e-2)
+    assert np.isnan(sol.pooled_vz_over_vx("chamber"))
+    assert sol.drag_per_mass == 0.0 and sol.max_drag_correction_vz == 0.0
+
+
+def test_speed_solve_names_the_trial_that_cannot_be_fitted():
+    bad = sp.Trial("T9", "g", np.arange(3) * 1e-4, np.zeros(3), np.zeros(3))
+    with pytest.raises(tk.DataError, match="trial T9: a trajectory needs at least 4 points"):
+        sp.solve(SPEED, [_trial("a1", "g", 0.1, 2.0), bad], np.random.default_rng(0))
+    assert sp.comparison_pairs(["a", "b", "c"]) == [("a", "b"), ("a", "c")]
+    assert sp.comparison_pairs(["r-sealed", "c-sealed", "c-openings"]) == [("c-sealed", "c-openings")]
+
+
+PRESSURE = pp.PressureParams(ignition_time=0.0, rise_fraction=0.05, noise_factor=5.0, smooth_window=0.0,
+                             exit_time=1.1e-3, reference_exit_time=2.3e-3)
+
+
+def test_pressure_solve_impulse_before_exit_of_a_triangle():
+    t = np.arange(-1e-3, 3e-3, 1e-6)
+    p = np.interp(t, [-1, 0.3e-3, 0.35e-3, 1.35e-3, 1.5e-3, 9], [0, 0, 5e4, 0, -1e3, -1e3]) + 100.0
+    r = pp.solve(PRESSURE, t, p, 1.1e-3)
+    assert r.events.baseline == pytest.approx(100.0)
+    # the triangle up to 1.1 ms: all of it less the tail from 1.1 to 1.35 ms (0.25 ms at slope -5e4/1e-3)
+    full, tail = 0.5 * 5e4 * 1.05e-3, 0.5 * 0.25e-3 * (5e4 * 0.25)
+    assert r.impulse_before_exit == pytest.approx(full - tail, rel=1e-6)
+    assert r.negative_before_exit is False
+    assert pp.solve(PRESSURE, t, p, 2.3e-3).negative_before_exit is True
+    none = pp.solve(PRESSURE, t, p, 0.0)
+    assert none.negative_before_exit is None and np.isnan(none.impulse_before_exit)
+    assert pp.peak_reduction_factor(r, r) == 1.0 and pp.pulse_width_increase(r, r) == 0.0
+    with pytest.raises(tk.DataError, match="outside the trace") as exc:
+        pp.solve(PRESSURE, t, p, 5e-3)
+    assert exc.value.signal == "time"
+
+
+MOMENTUM = mom.MomentumParams(exit_time=1.1e-3, exit_speed=3.0, robot_mass=170e-6, stated_water_momentum=2e-3,
+                              reference_exit_time=2.3e-3, reference_exit_speed=1.0, reference_robot_mass=170e-6,
+                              reference_stated_water_momentum=7e-3, ignition_time=0.0, velocity_profile="auto",
+                              trajectory_smoothing=5, **PHYS)
+
+
+def test_stated_balance_from_the_papers_numbers():
+    st = mom.stated_balance(MOMENTUM.case())
+    assert st.momentum_fraction == pytest.approx(0.51 / 2.51)
+    assert st.mean_explosion_force == pytest.approx(2.51e-3 / 1.1e-3)
+    assert st.mass_for_10pct == pytest.approx(2e-3 / 27)
+    # at that mass the robot carries exactly 10 %
+    assert mom.stated_robot_fraction(MOMENTUM.case(), st.mass_for_10pct) == pytest.approx(0.1)
+    assert mom.stated_balance(MOMENTUM.case(reference=True)).momentum_fraction == pytest.approx(0.17 / 7.17)
+
+
+def test_solve_case_balances_and_mass_rows():
+    t = np.linspace(-0.2e-3, 3e-3, 32001)
+    p = np.where(t >= 0, 2e5 * np.exp(-t / 0.3e-3), 0.0) - np.where(t > 2e-3, 1e3, 0.0)  # the pulse ends at 2 ms
+    c = mom.solve_case(MOMENTUM, MOMENTUM.case(), t, p)
+    assert c.used == "impulse" and set(c.budgets) == set(tk.PROFILES)
+    b = c.budget
+    assert b.net_impulse == pytest.approx(b.robot_momentum + b.water_momentum)
+    assert c.eq8_exit_speed == pytest.approx((b.terms["explosion"] - b.water_momentum) / 170e-6)
+    lo, hi = c.profile_spread
+    assert lo <= b.water_momentum <= hi
+    # p_w falls by Δm (v_exit + g t_exit) from one mass to the next
+    w = {r.mass: r.budget.water_momentum for r in c.masses}
+    assert w[170e-6] - w[195e-6] == pytest.approx(25e-6 * (3 + 9.8 * 1.1e-3), rel=1e-9)
+    assert c.mean_explosion_force_first_ms == pytest.approx(94e-6 * 2e5 * 0.3e-3 * (1 - np.exp(-1 / 0.3)) / 1e-3,
+                                                            rel=1e-5)
+    u = mom.trajectory_profile(t[t >= 0], 3.0 * t[t >= 0], smoothing=5, exit_time=1.1e-3)
+    ct = mom.solve_case(MOMENTUM, MOMENTUM.case(), t, p, trajectory=u)
+    assert ct.used == "trajectory" and ct.budgets["trajectory"].terms["drag"] == pytest.approx(
+        c.budgets["constant"].terms["drag"], rel=1e-3)
+    with pytest.raises(tk.DataError, match="before the exit time"):
+        mom.trajectory_profile(t[:100], t[:100], smoothing=5, exit_time=1.1e-3)
+    assert mom.chosen_profile("auto", False) == "impulse" and mom.chosen_profile("linear", True) == "linear"
