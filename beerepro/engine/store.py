@@ -250,7 +250,7 @@ def load_result(outdir: Path) -> "Result":
     vals = outdir / "values.csv"
     if vals.is_file():
         for row in pd.read_csv(vals, keep_default_na=False).itertuples(index=False):
-            res.values[row.name] = Value(float(row.value), str(row.unit))
+            res.values[row.name] = Value(float(row.value) if str(row.value) != "" else float("nan"), str(row.unit))
     cl = outdir / "claims.csv"
     if cl.is_file():
         res.claims = pd.read_csv(cl, keep_default_na=False)

@@ -37,14 +37,14 @@ def test_fit_water_momentum_with_units_and_trajectory(cli, tmp_path):
     r = cli.invoke(main, ["fit", "water-momentum", "--pressure", str(OPENINGS), "--exit-time", "1.1ms",
                           "--exit-speed", "3", "--trajectory", str(traj), "--results", str(res)])
     assert r.exit_code == 0, r.output
-    b = pd.read_csv(res / "water-momentum" / "tables" / "impulse_budget.csv")
+    b = pd.read_csv(res / "user" / "water-momentum" / "tables" / "impulse_budget.csv")
     assert list(b["term"]) == ["explosion", "viscous", "drag", "surface_tension", "gravity"]
     # the trajectory moves at 3 m/s throughout: drag = -½ ρ C_D v² A_t t_exit
     assert b.set_index("term").loc["drag", "impulse_n_s"] == pytest.approx(-0.5 * 998 * 9 * 94e-6 * 1.1e-3, rel=1e-3)
-    v = pd.read_csv(res / "water-momentum" / "values.csv").set_index("name")["value"]
+    v = pd.read_csv(res / "user" / "water-momentum" / "values.csv").set_index("name")["value"]
     assert v["net_impulse"] == pytest.approx(v["robot_momentum"] + v["water_momentum"])
     assert v["robot_momentum"] == pytest.approx(170e-6 * 3)
-    c = pd.read_csv(res / "water-momentum" / "claims.csv")
+    c = pd.read_csv(res / "user" / "water-momentum" / "claims.csv")
     assert set(c.loc[c.claim_id == "s4-pw-openings-2", "basis"]) == {"user-data"}
 
 
@@ -52,12 +52,12 @@ def test_fit_pressure_and_takeoff_speed(cli, tmp_path):
     res = tmp_path / "out"
     r = cli.invoke(main, ["fit", "pressure", "--data", str(_good_trace(tmp_path / "p.csv")), "--results", str(res)])
     assert r.exit_code == 0, r.output
-    ev = pd.read_csv(res / "pressure" / "tables" / "pressure_events.csv")
+    ev = pd.read_csv(res / "user" / "pressure" / "tables" / "pressure_events.csv")
     assert list(ev.columns[1:4]) == ["event", "label", "t_s"] and "pressure_pa" in ev.columns
-    assert (res / "pressure" / "figures" / "fig_s7ab_pressure.png").is_file()
+    assert (res / "user" / "pressure" / "figures" / "fig_s7ab_pressure.png").is_file()
     r = cli.invoke(main, ["fit", "takeoff-speed", "--data", str(TRACKS), "--results", str(res)])
     assert r.exit_code == 0, r.output
-    assert (res / "takeoff-speed" / "tables" / "group_stats.csv").is_file()
+    assert (res / "user" / "takeoff-speed" / "tables" / "group_stats.csv").is_file()
 
 
 def _bad(cli, tmp_path, args, frag):
