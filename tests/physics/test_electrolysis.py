@@ -59,3 +59,45 @@ def test_resistance_models():
     assert el.resistance_proportional(0.1e-3, 0.1e-3, 295e3) == pytest.approx(59.0)
     assert el.resistance_affine(0.2e-3, 0.2e-3, 20.0, 195e3) == pytest.approx(98.0)
     assert math.isclose(el.resistance_proportional(0.2e-3, 0.2e-3, 1.0) / el.resistance_proportional(0.1e-3, 0.1e-3, 1.0), 2.0)
+
+
+def _energy_params(**kw):
+    base = dict(chamber_volume=450e-9, gas_temperature=273.15, gas_pressure=101325.0, enthalpy=286e3,
+                voltage=7.5, fill_time=120.0, plate_resistance=98.0, onset_voltage=1.23, current_model="faraday",
+                battery_energy_density=1.8e6, hover_power=0.3, paper_measured_energy=16.0)
+    base.update(kw)
+    return el.EnergyParams(**base)
+
+
+def test_energy_solve_by_hand():
+    sol = el.solve(_energy_params())
+    n = 101325.0 * 300e-9 / (el.GAS_CONSTANT * 273.15)
+    assert sol.water_moles == pytest.approx(n)
+    assert sol.ideal_energy == pytest.approx(n * 286e3)
+    assert sol.faraday_charge == pytest.approx(2 * el.FARADAY * n)
+    assert [r.model for r in sol.readings] == ["faraday", "ohmic", "ohmic-onset", "implied-by-paper-energy"]
+    f = sol.reading("faraday")
+    # the Faraday reading passes exactly the Faraday charge in the stated time, at 100 % Faradaic efficiency
+    assert f.charge == pytest.approx(sol.faraday_charge)
+    assert f.faradaic_efficiency == pytest.approx(1.0)
+    assert f.time_to_fill == pytest.approx(120.0)
+    assert f.energy == pytest.approx(7.5 * sol.faraday_charge)
+    ohm = sol.reading("ohmic")
+    assert ohm.current == pytest.approx(7.5 / 98)
+    assert ohm.energy == pytest.approx(7.5 ** 2 / 98 * 120)
+    assert sol.reading("ohmic-onset").current == pytest.approx((7.5 - 1.23) / 98)
+    paper = sol.paper
+    assert paper.energy == 16.0
+    assert paper.current == pytest.approx(16 / 900)
+    assert paper.faradaic_efficiency > 1.0  # the paper's 16 J needs more than 100 %
+    assert paper.battery_mass == pytest.approx(16 / 1.8e6)
+    assert paper.flight_time == pytest.approx(16 / 0.3)
+    assert sol.chosen is f
+    assert sol.voltage_efficiency == pytest.approx(sol.thermoneutral_voltage / 7.5)
+
+
+def test_energy_solve_chosen_reading_and_zero_current():
+    assert el.solve(_energy_params(current_model="ohmic")).chosen.model == "ohmic"
+    r = el.solve(_energy_params(onset_voltage=8.0)).reading("ohmic-onset")
+    assert r.current == 0.0 and math.isnan(r.faradaic_efficiency) and math.isinf(r.time_to_fill)
+    assert r.energy == 0.0 and math.isinf(r.efficiency)
