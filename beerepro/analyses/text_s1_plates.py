@@ -86,7 +86,8 @@ def plate_resistance(ctx) -> Result:
     r1, r2 = p.stated_resistance_small, p.stated_resistance_design
     res.notes.append(
         f"Under r = C(w+g) doubling w and g doubles r, so 59 Ω at 0.1 mm would give {2 * r1:.0f} Ω at 0.2 mm; "
-        f"the paper states {r2:g} Ω. The best single C misses one of them by {100 * st.proportional_worst_error:.1f} %. "
+        f"the paper states {r2:g} Ω. The best single C misses one of them by "
+        f"{100 * st.proportional_worst_error:.1f} %. "
         f"r0 + C(w+g) through both gives r0 = {st.affine_r0:.1f} Ω, C = {st.affine_C * 1e-3:.0f} Ω/mm.")
     res.notes.append(f"Per-plate fits ({p.onset_method}): R at w=g={p.small_pitch * 1e3:g} mm = "
                      f"{small.resistance:.1f} ± {small.stderr:.1f} Ω ({small.how}); at {p.design_pitch * 1e3:g} mm = "

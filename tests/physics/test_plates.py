@@ -43,8 +43,9 @@ def test_solve_recovers_an_exact_affine_law():
     assert [f.plate for f in sol.plates] == [1, 2, 3, 4]
     assert [f.resistance for f in sol.plates] == pytest.approx([59.0, 98.0, 98.0, 98.0], rel=1e-6)
     assert sol.affine.values == pytest.approx([20.0, 195e3], rel=1e-5)
-    assert sol.small == pl.PitchResistance(pytest.approx(59.0, rel=1e-6), pytest.approx(sol.plates[0].resistance_stderr),
-                                           "measured plate")
+    assert sol.small.how == "measured plate"
+    assert sol.small.resistance == pytest.approx(59.0, rel=1e-6)
+    assert sol.small.stderr == sol.plates[0].resistance_stderr
     assert sol.design.how == "measured plate"
     lo, mid, hi = sol.examples()
     assert lo.plate == 1 and hi.resistance == max(f.resistance for f in sol.plates)
