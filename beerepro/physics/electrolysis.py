@@ -191,3 +191,14 @@ def resistance_proportional(width, gap, c: float):
 def resistance_affine(width, gap, r0: float, c: float):
     """r = r0 + C (w + g): the paper's model with a constant (contact/lead) term."""
     return r0 + c * (np.asarray(width) + np.asarray(gap))
+
+
+def proportional_through(s1: float, r1: float, s2: float, r2: float) -> float:
+    """Least-squares C of r = C s through (s1, r1) and (s2, r2)."""
+    return (s1 * r1 + s2 * r2) / (s1 ** 2 + s2 ** 2)
+
+
+def affine_through(s1: float, r1: float, s2: float, r2: float) -> tuple[float, float]:
+    """(r0, C) of the line r = r0 + C s through (s1, r1) and (s2, r2)."""
+    c = (r2 - r1) / (s2 - s1)
+    return r1 - c * s1, c

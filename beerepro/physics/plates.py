@@ -15,7 +15,8 @@ import numpy as np
 
 from ..params import choice, quantity
 from . import fitting
-from .electrolysis import iv_curve, resistance_affine, resistance_proportional
+from .electrolysis import (affine_through, iv_curve, proportional_through, resistance_affine,
+                          resistance_proportional)
 
 ONSET_METHODS = ("hinge", "linear-above")
 
@@ -161,17 +162,6 @@ def resistance_at(plates: tuple[PlateFit, ...], affine: fitting.FitResult, pitch
             return PitchResistance(f.resistance, f.resistance_stderr, "measured plate")
     r0, c = affine.values
     return PitchResistance(float(resistance_affine(pitch, pitch, r0, c)), float("nan"), "affine model")
-
-
-def proportional_through(s1: float, r1: float, s2: float, r2: float) -> float:
-    """Least-squares C of r = C s through (s1, r1) and (s2, r2)."""
-    return (s1 * r1 + s2 * r2) / (s1 ** 2 + s2 ** 2)
-
-
-def affine_through(s1: float, r1: float, s2: float, r2: float) -> tuple[float, float]:
-    """(r0, C) of the line r = r0 + C s through (s1, r1) and (s2, r2)."""
-    c = (r2 - r1) / (s2 - s1)
-    return r1 - c * s1, c
 
 
 def stated_models(p: PlateParams) -> StatedModels:

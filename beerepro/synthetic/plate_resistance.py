@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 
 from ..engine.data import write_csv_with_header
-from ..physics.electrolysis import iv_curve
+from ..physics.electrolysis import affine_through, iv_curve, resistance_affine
 from . import generator
 
 LEVELS_MM = (0.10, 0.15, 0.20, 0.25, 0.30)
@@ -29,11 +29,11 @@ SEED = 20171206
 
 
 def true_resistance(width_mm: float, gap_mm: float) -> float:
+    """r0 + C (w + g) through the two anchors (C in ohm per mm)."""
     (w1, g1), r1 = (0.10, 0.10), 59.0
     (w2, g2), r2 = (0.20, 0.20), 98.0
-    c = (r2 - r1) / ((w2 + g2) - (w1 + g1))  # ohm per mm
-    r0 = r1 - c * (w1 + g1)
-    return r0 + c * (width_mm + gap_mm)
+    r0, c = affine_through(w1 + g1, r1, w2 + g2, r2)
+    return float(resistance_affine(width_mm, gap_mm, r0, c))
 
 
 def make(seed: int = SEED) -> tuple[pd.DataFrame, pd.DataFrame]:
