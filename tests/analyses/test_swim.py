@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 import beerepro
-from beerepro.analyses.text_s5_swim import SUMMARY_COLUMNS, run_point
+from beerepro.analyses.text_s5_swim import SUMMARY_COLUMNS
+from beerepro.physics.dynamics.runs import run_point
 from beerepro.engine.errors import SpecError
 
 FAST = {"duration": "0.1 s", "frequency": "20 Hz", "strips": 4, "steady_periods": 2, "samples_per_period": 20,
@@ -63,15 +64,17 @@ def test_bad_values_are_one_line_errors(key, value, frag):
 def test_sweep_point_is_executor_independent():
     from beerepro.engine import runner
 
+    from dataclasses import replace
+
     resolved = runner.prepare("swim-sweep", dict(FAST, **{"sweep.frequency": ["20 Hz"]}))
-    p = resolved.points()[0]
-    p["duration"] = 0.05
-    a = run_point((p, None))
+    p = replace(resolved.analysis.build_params(resolved.points()[0]), duration=0.05)
+    job = (p.robot_params(), p)
+    a = run_point(job)
     assert a["status"] == "ok" and a["simulated_s"] == pytest.approx(0.05)
-    assert a["stroke_amplitude_deg"] > 1
+    assert a["frequency_hz"] == 20.0 and a["stroke_amplitude_deg"] > 1
     import pickle
 
-    assert pickle.loads(pickle.dumps((p, None)))[0] == p  # what an executor ships
+    assert pickle.loads(pickle.dumps(job)) == job  # what an executor ships
 
 
 def test_sweep_two_points_and_eq62_column():
@@ -109,17 +112,56 @@ def test_hover_in_air_clamped_body():
     assert out.claims.set_index("claim_id").loc["movie-s1-lift-carries-weight", "verdict"] == "not-checkable"
 
 
-def test_calibration_bisects_to_the_target(monkeypatch):
-    import beerepro.analyses.text_s5_swim as sw
+def test_calibration_finds_the_target():
+    from beerepro.physics.dynamics import RobotParams
+    from beerepro.physics.dynamics.runs import RunSettings, calibrate_amplitude
 
-    def fake(job):  # ascent speed rises with the drive: v = 0.5 (A/1e-5) - 1 (m/s), zero at A = 2e-5
-        p, _ = job
-        return {"mean_ascent_speed_mps": 0.5e5 * p["actuator_amplitude"] - 1.0, "status": "ok"}
+    def fake(P):  # ascent speed rises with the drive: v = 0.5 (A/1e-5) - 1 (m/s), zero at A = 2e-5
+        return {"mean_ascent_speed_mps": 0.5e5 * P.actuator_amplitude - 1.0, "status": "ok"}
 
-    monkeypatch.setattr(sw, "run_point", fake)
-    A, row, tried = sw.calibrate_amplitude({"actuator_amplitude": 1e-5}, None, 0.02, 9.0, rel_tol=1e-3,
-                                           iterations=40)
-    assert A == pytest.approx((1.02) / 0.5e5, rel=1e-3)
-    assert row["mean_ascent_speed_mps"] == pytest.approx(0.02, rel=2e-3)
-    A2, _, _ = sw.calibrate_amplitude({"actuator_amplitude": 1e-7}, None, 0.02, 9.0, max_factor=8.0)
-    assert np.isnan(A2)  # the target is out of reach within 8x the start
+    s = RunSettings()
+    cal = calibrate_amplitude(RobotParams(actuator_amplitude=1e-5, frequency=9.0), s, 0.02, rel_tol=1e-3,
+                              evaluate=fake)
+    assert cal.amplitude == pytest.approx((1.02) / 0.5e5, rel=1e-3)
+    assert cal.row["mean_ascent_speed_mps"] == pytest.approx(0.02, rel=2e-3)
+    assert [a for a, _ in cal.tried[:3]] == [1e-5, 2e-5, 4e-5]  # doubled until the target is bracketed
+    assert len(cal.tried) < 10  # Brent's method, not 12 bisections
+    assert len({a for a, _ in cal.tried}) == len(cal.tried)  # no point run twice
+    cal2 = calibrate_amplitude(RobotParams(actuator_amplitude=1e-7), s, 0.02, max_factor=8.0, evaluate=fake)
+    assert np.isnan(cal2.amplitude)  # the target is out of reach within 8x the start
+    assert [a for a, _ in cal2.tried] == [1e-7, 2e-7, 4e-7, 8e-7]
+    failed = calibrate_amplitude(RobotParams(actuator_amplitude=1e-5), s, 0.02, rel_tol=1e-3,
+                                 evaluate=lambda P: dict(fake(P), status="ok" if P.actuator_amplitude > 1.5e-5
+                                                         else "tipped-over"))
+    assert failed.tried[0] == (1e-5, -np.inf)  # a failed run counts as too slow
+    assert failed.amplitude == pytest.approx(2.04e-5, rel=1e-3)
+
+
+def test_declarations_come_from_the_physics_dataclasses():
+    from beerepro.engine import registry
+    from beerepro.params import declarations
+    from beerepro.physics.dynamics.params import ModelConstants, RobotSpec
+    from beerepro.physics.dynamics.runs import RunSettings
+
+    swim = registry.get("swim")
+    assert set(swim.params) == set(declarations(RobotSpec)) | set(declarations(RunSettings))
+    assert set(declarations(ModelConstants)) < set(swim.params)
+    assert swim.params["robot_mass"].unit == "mg" and swim.params["frequency"].max == 2000.0
+    assert set(registry.get("hover").params) - set(swim.params) == {"clamp_body"}
+    assert set(registry.get("swim-sweep").params) - set(swim.params) == {
+        "low_frequency", "high_frequency", "resonant_frequency", "compare_eq62", "calibrate_drive",
+        "target_ascent_speed"}
+
+
+def test_robot_spec_builds_robot_params():
+    from beerepro.physics.dynamics.params import RobotParams, RobotSpec
+
+    spec = RobotSpec(robot_mass=175e-6, wing_mass=1e-6, body_inertia_xx=1e-9, body_inertia_yy=2e-9,
+                     body_inertia_zz=3e-9, body_area_x=1e-6, body_area_y=2e-6, body_area_z=3e-6, frequency=9.0)
+    P = spec.robot_params()
+    assert isinstance(P, RobotParams) and P.frequency == 9.0
+    assert P.body_mass == pytest.approx(173e-6) and P.total_mass == pytest.approx(175e-6)
+    assert P.body_inertia == (1e-9, 2e-9, 3e-9) and P.body_areas == (1e-6, 2e-6, 3e-6)
+    assert RobotSpec().robot_params() == RobotParams(body_mass=RobotSpec().robot_mass - 2e-6)  # same defaults
+    with pytest.raises(ValueError, match="^robot_mass must exceed"):
+        RobotSpec(robot_mass=2e-6).robot_params()

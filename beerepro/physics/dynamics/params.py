@@ -19,6 +19,8 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
+from ...params import integer, quantity
+
 
 @dataclass(frozen=True)
 class Planform:
@@ -68,54 +70,77 @@ def default_planform() -> Planform:
     return Planform((0.0, 0.2, 0.43, 0.6, 0.85, 0.95, 1.0), (0.64, 1.09, 1.22, 1.16, 0.82, 0.50, 0.0))
 
 
+Q = quantity
+
+
 @dataclass(frozen=True)
-class RobotParams:
-    """Every constant of the model (SI). Defaults: see the `assumptions` of experiments/swim.yaml."""
+class ModelConstants:
+    """The constants a spec and the model share name for name (SI), each declared once with its unit and bounds.
+
+    Defaults: see the `assumptions` of experiments/swim.yaml.  :class:`RobotParams` (what the model
+    integrates) and :class:`RobotSpec` (the robot as a spec states it) both extend it.
+    """
 
     # fluid and gravity
-    fluid_density: float = 1000.0          # rho, kg/m^3
-    gravity: float = 9.8                   # g, m/s^2 (Table S2)
+    fluid_density: float = Q("kg/m^3", "ρ: 1000 water (swimming), 1.2 air (flight)", min=0.0, symbol="ρ",
+                             default=1000.0)
+    gravity: float = Q("m/s^2", "g (Table S2)", min=0.0, symbol="g", default=9.8)
     # body (wings excluded)
+    displaced_volume: float = Q("mm^3", "V_disp of eq. 30", min=0.0, symbol="V_disp",
+                                default=43.75e-9)  # 25 % of the weight in water, Text S5.3.1
+    buoyancy_height: float = Q("mm", "centre of buoyancy above the COM", min=-20e-3, max=20e-3,
+                               default=2e-3)  # along z_b (l of eq. 62)
+    pressure_height: float = Q("mm", "centre of body drag above the COM", min=-20e-3, max=20e-3, default=2e-3)
+    body_drag_coefficient: float = Q("1", "C_d of eq. 28", min=0.0, symbol="C_d", default=1.0)  # Table S2
+    torque_coefficient: float = Q("1", "C_T of eq. 29", min=0.0, symbol="C_T", default=1.0)
+    wetted_area: float = Q("mm^2", "S_w of eq. 29 (Table S2)", min=0.0, symbol="S_w", default=180e-6)
+    moment_arm: float = Q("mm", "r of eq. 29", min=0.0, symbol="r", default=3e-3)
+    added_mass_length: float = Q("mm", "l of eq. 31", min=0.0, symbol="l", default=5e-3)  # robot width
+    # wing geometry (each wing)
+    pivot_offset: float = Q("mm", "lateral offset of each stroke pivot from the COM", min=0.0, default=1.0e-3)
+    pivot_height: float = Q("mm", "stroke pivots above the COM", min=-30e-3, max=30e-3, default=10e-3)
+    root_offset: float = Q("mm", "stroke pivot to membrane root", min=0.0, default=2.4e-3)
+    wing_length: float = Q("mm", "membrane length R", positive=True, symbol="R", default=7.8e-3)
+    mean_chord: float = Q("mm", "wing area / R", positive=True, default=2.82e-3)
+    strips: int = integer("N blade elements per wing", min=1, max=400, symbol="N", default=20)
+    # wing inertia (each wing)
+    wing_mass: float = Q("mg", "each wing with its hinge (Table S1)", positive=True, default=1e-6)
+    wing_cm_span: float = Q("mm", "wing COM from the pivot along the span", min=0.0, default=4.0e-3)
+    wing_cm_chord: float = Q("mm", "wing COM behind (below) the leading edge", min=0.0, default=0.5e-3)
+    wing_inertia_stroke: float = Q("mg*mm^2", "wing inertia about the stroke axis", positive=True,
+                                   default=21.6e-12)  # through the pivot
+    wing_inertia_pitch: float = Q("mg*mm^2", "wing inertia about the pitch axis", positive=True,
+                                  default=0.52e-12)  # the leading edge
+    actuator_inertia: float = Q("mg*mm^2", "actuator mass reflected to the stroke axis (m_a/T²)", min=0.0,
+                                default=3.5e-12)
+    # aerodynamics (eqs. 34, 35, 41)
+    lift_coefficient: float = Q("1", "C_L0 of eq. 34", min=0.0, symbol="C_L0", default=1.8)
+    drag_coefficient_min: float = Q("1", "C_D0 of eq. 35", min=0.0, symbol="C_D0", default=0.4)
+    drag_coefficient_max: float = Q("1", "C_Dmax of eq. 35", min=0.0, symbol="C_Dmax", default=3.4)
+    cop_gamma: float = Q("1", "γ of eq. 41", positive=True, symbol="γ", default=5.0)
+    wing_added_mass: float = Q("1", "factor on strip-theory wing added mass (0 = the paper's model)", min=0.0,
+                               max=10.0, default=0.0)
+    # flexures, transmission, actuator (eqs. 43-48)
+    hinge_stiffness: float = Q("uN*m/rad", "K_h of eqs. 43-44", positive=True, symbol="K_h", default=4e-6)
+    hinge_damping: float = Q("nN*m*s/rad", "D_h of eqs. 43-44", min=0.0, symbol="D_h", default=1e-9)
+    transmission_stiffness: float = Q("uN*m/rad", "K_t of eqs. 47-48", min=0.0, symbol="K_t", default=7e-5)
+    transmission_damping: float = Q("nN*m*s/rad", "D_t of eqs. 47-48", min=0.0, symbol="D_t", default=5e-9)
+    actuator_amplitude: float = Q("uN*m", "A of eqs. 45-46 (right +A, left -A); 0 = no drive", min=0.0,
+                                  symbol="A", default=2.8e-5)  # mirror-symmetric drive
+    actuator_asymmetry: float = Q("1", "(|A_l| - |A_r|)/A, a drive imbalance; 0 = symmetric", min=-1.0, max=1.0,
+                                  default=0.0)  # a manufacturing imbalance
+    frequency: float = Q("Hz", "f, drive frequency (eqs. 45-46)", positive=True, max=2000.0, symbol="f",
+                         default=10.0)
+
+
+@dataclass(frozen=True)
+class RobotParams(ModelConstants):
+    """Every constant of the model (SI): the shared constants plus the body as the equations use it."""
+
     body_mass: float = 173e-6              # kg: 175 mg robot minus two 1 mg wings (Table S1)
     body_inertia: tuple[float, float, float] = (8.1e-9, 8.0e-9, 5.4e-9)  # kg m^2 about the COM, body axes
-    displaced_volume: float = 43.75e-9     # V_disp, m^3 (25 % of the weight in water, Text S5.3.1)
-    buoyancy_height: float = 2e-3          # centre of buoyancy above the COM along z_b, m (l of eq. 62)
-    pressure_height: float = 2e-3          # centre of body drag above the COM along z_b, m
     body_areas: tuple[float, float, float] = (120e-6, 120e-6, 94e-6)  # frontal areas S_x, S_y, S_z, m^2
-    body_drag_coefficient: float = 1.0     # C_d (Table S2: C_D = 1)
-    torque_coefficient: float = 1.0        # C_T of eq. 29
-    wetted_area: float = 180e-6            # S_w of eq. 29, m^2 (Table S2)
-    moment_arm: float = 3e-3               # r of eq. 29, m
-    added_mass_length: float = 5e-3        # l of eq. 31, m (robot width)
-    # wing geometry (each wing)
-    pivot_offset: float = 1.0e-3           # lateral distance of each stroke pivot from the COM plane, m
-    pivot_height: float = 10e-3            # height of the stroke pivots above the COM, m
-    root_offset: float = 2.4e-3            # pivot to membrane root along the span, m
-    wing_length: float = 7.8e-3            # membrane length R, m
-    mean_chord: float = 2.82e-3            # area / length, m
     planform: Planform = field(default_factory=default_planform)
-    strips: int = 20                       # N blade elements per wing
-    # wing inertia (each wing)
-    wing_mass: float = 1e-6                # kg (Table S1)
-    wing_cm_span: float = 4.0e-3           # wing COM along the span from the pivot, m
-    wing_cm_chord: float = 0.5e-3          # wing COM below the leading edge, m
-    wing_inertia_stroke: float = 21.6e-12  # about the stroke axis through the pivot, kg m^2
-    wing_inertia_pitch: float = 0.52e-12   # about the pitch axis (leading edge), kg m^2
-    actuator_inertia: float = 3.5e-12      # actuator mass reflected to the stroke axis m_a/T^2, kg m^2
-    # aerodynamics (eqs. 34, 35, 41)
-    lift_coefficient: float = 1.8          # C_L0
-    drag_coefficient_min: float = 0.4      # C_D0
-    drag_coefficient_max: float = 3.4      # C_Dmax
-    cop_gamma: float = 5.0                 # gamma of eq. 41
-    wing_added_mass: float = 0.0           # factor on strip-theory wing added mass; 0 = the paper's model
-    # flexures, transmission, actuator (eqs. 43-48)
-    hinge_stiffness: float = 4e-6          # K_h, N m/rad
-    hinge_damping: float = 1e-9            # D_h, N m s/rad
-    transmission_stiffness: float = 7e-5   # K_t, N m/rad
-    transmission_damping: float = 5e-9     # D_t, N m s/rad
-    actuator_amplitude: float = 2.8e-5     # A, N m (right wing +A, left wing -A: mirror-symmetric drive)
-    actuator_asymmetry: float = 0.0        # (|A_l| - |A_r|) / A: a manufacturing imbalance, 0 = symmetric
-    frequency: float = 10.0                # f, Hz
 
     def validate(self) -> None:
         """Raise ValueError naming the first constant that makes no physical sense."""
@@ -165,3 +190,30 @@ class RobotParams:
     @classmethod
     def field_names(cls) -> tuple[str, ...]:
         return tuple(f.name for f in fields(cls))
+
+
+@dataclass(frozen=True)
+class RobotSpec(ModelConstants):
+    """The robot as a spec states it: the whole robot's mass, and body inertia and areas axis by axis."""
+
+    robot_mass: float = Q("mg", "whole robot (body + 2 wings)", positive=True, symbol="m", default=175e-6)
+    body_inertia_xx: float = Q("kg*m^2", "body inertia about x_b (roll)", positive=True, default=8.1e-9)
+    body_inertia_yy: float = Q("kg*m^2", "body inertia about y_b (pitch)", positive=True, default=8.0e-9)
+    body_inertia_zz: float = Q("kg*m^2", "body inertia about z_b (yaw)", positive=True, default=5.4e-9)
+    body_area_x: float = Q("mm^2", "frontal area normal to x_b", min=0.0, default=120e-6)
+    body_area_y: float = Q("mm^2", "frontal area normal to y_b", min=0.0, default=120e-6)
+    body_area_z: float = Q("mm^2", "frontal area normal to z_b (top plate, Table S2)", min=0.0, symbol="S_z",
+                           default=94e-6)
+
+    def robot_params(self, planform: Planform | None = None) -> RobotParams:
+        """The model's constants (body mass = robot_mass - 2 wing_mass), checked: ValueError naming the
+        first constant that makes no physical sense."""
+        if self.robot_mass <= 2 * self.wing_mass:
+            raise ValueError("robot_mass must exceed the two wings' mass (2 × wing_mass)")
+        shared = {f.name: getattr(self, f.name) for f in fields(ModelConstants)}
+        P = RobotParams(**shared, body_mass=self.robot_mass - 2 * self.wing_mass,
+                        body_inertia=(self.body_inertia_xx, self.body_inertia_yy, self.body_inertia_zz),
+                        body_areas=(self.body_area_x, self.body_area_y, self.body_area_z),
+                        planform=planform or default_planform())
+        P.validate()
+        return P

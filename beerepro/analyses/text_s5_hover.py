@@ -1,0 +1,51 @@
+"""Text S5: the 10-DOF model in air at the flight frequency (experiment ``hover``)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from ..engine.errors import SpecError
+from ..engine.registry import analysis
+from ..engine.result import Result
+from ..params import flag
+from ..physics.dynamics import runs
+from ..plots import text_s5_hover as _figures  # noqa: F401  (registers the figure)
+from .text_s5_swim import PLANFORM_INPUT, SwimParams, planform, robot
+
+
+@dataclass(frozen=True, kw_only=True)
+class HoverParams(SwimParams):
+    clamp_body: bool = flag("hold the body fixed (tethered) so only the wings move")
+
+
+@analysis("hover", params=HoverParams, inputs=PLANFORM_INPUT)
+def hover(ctx) -> Result:
+    """The same model in air at the flight frequency: wing kinematics and cycle-mean lift against the weight."""
+    p: HoverParams = ctx.params
+    P = robot(p, planform(ctx))
+    h = runs.hover(P, p, clamp_body=p.clamp_body)
+    K = p.steady_periods
+    if not h.complete:
+        raise SpecError(f"the hover run did not reach {K} full periods ({h.sim.status}: {h.sim.message})",
+                        key="duration")
+    res = Result()
+    res.add_table("kinematics", pd.DataFrame({"phase": h.phase, **{f"{k}_deg": np.degrees(v)
+                                                                    for k, v in h.wing_angles.items()}}))
+    res.add_table("lift", pd.DataFrame([{
+        "frequency_hz": p.frequency, "stroke_amplitude_deg": np.degrees(h.stroke_amplitude),
+        "hinge_pitch_amplitude_deg": np.degrees(h.hinge_pitch_amplitude), "mean_lift_mn": h.mean_lift * 1e3,
+        "weight_mn": h.weight * 1e3, "lift_to_weight": h.lift_to_weight}]))
+    res.add_value("stroke_amplitude", h.stroke_amplitude, "rad", basis="calibrated")
+    res.add_value("hinge_pitch_amplitude", h.hinge_pitch_amplitude, "rad", basis="calibrated")
+    res.add_value("mean_lift", h.mean_lift, "N", basis="calibrated")
+    res.add_value("lift_to_weight", h.lift_to_weight, "1", basis="calibrated")
+    res.add_value("lift_supports_weight", float(h.mean_lift >= h.weight), "1", basis="calibrated")
+    res.notes.append(
+        f"In a fluid of {p.fluid_density:g} kg/m³ at {p.frequency:g} Hz "
+        f"({'body clamped' if p.clamp_body else 'free body'}), over the last {K} periods: stroke "
+        f"±{np.degrees(h.stroke_amplitude):.1f}°, hinge pitch ±{np.degrees(h.hinge_pitch_amplitude):.1f}°, "
+        f"cycle-mean lift {h.mean_lift * 1e3:.3f} mN = {h.lift_to_weight:.2f}× the {P.total_mass * 1e6:.0f} mg "
+        f"weight ({h.weight * 1e3:.3f} mN).")
+    return res

@@ -1,0 +1,152 @@
+"""Text S5 / S7.2: the 10-DOF model against flapping frequency (experiment ``swim-sweep``)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pandas as pd
+
+from ..engine.registry import analysis
+from ..engine.result import Result
+from ..params import flag, quantity
+from ..physics.dynamics import runs
+from ..plots import text_s5_sweep as _figures  # noqa: F401  (registers the figures)
+from .text_s5_swim import PLANFORM_INPUT, SwimParams, planform, robot
+
+
+@dataclass(frozen=True, kw_only=True)
+class SweepParams(SwimParams):
+    low_frequency: float = quantity("Hz", "Movie S5: the previous design plunges at this frequency", positive=True)
+    high_frequency: float = quantity("Hz", "Movie S5: stable and rising at this frequency", positive=True)
+    resonant_frequency: float = quantity("Hz", "Fig. S2 / Movie S5: the new design's resonant frequency",
+                                         positive=True)
+    compare_eq62: bool = flag("set the simplified pitch model of eq. 62 (Text S7.2) beside the sweep")
+    calibrate_drive: bool = flag("also find the actuator amplitude giving target_ascent_speed at resonant_frequency "
+                                 "and repeat the sweep with it (basis: calibrated)")
+    target_ascent_speed: float = quantity("cm/s", "ascent speed the calibration aims for (Fig. S2: 2 cm/s)",
+                                          positive=True)
+
+
+def _nearest(table: pd.DataFrame, f: float) -> pd.Series:
+    i = int(np.argmin(np.abs(table["frequency_hz"].to_numpy() - f)))
+    return table.iloc[i]
+
+
+def _monotone_decreasing(y) -> bool:
+    y = np.asarray(y, float)
+    return bool(np.all(np.isfinite(y)) and np.all(np.diff(y) <= 1e-9))
+
+
+def _sweep_table(ctx, jobs) -> pd.DataFrame:
+    return pd.DataFrame(ctx.map(runs.run_point, jobs)).sort_values("frequency_hz").reset_index(drop=True)
+
+
+def _stable_list(t: pd.DataFrame) -> str:
+    return ", ".join(f"{f:g}" for f in t.loc[t["stable"], "frequency_hz"]) or "none"
+
+
+def _trends(t: pd.DataFrame, p: SweepParams) -> dict[str, tuple[float, str]]:
+    """The Movie S5 / Fig. S2 / Fig. S12 F checks of one sweep table."""
+    lo, hi, fr = (_nearest(t, f) for f in (p.low_frequency, p.high_frequency, p.resonant_frequency))
+    done = t[t["status"] == "ok"]
+    return {
+        "low_frequency_unstable": (float(not lo["stable"]), "1"),
+        "high_frequency_stable": (float(hi["stable"]), "1"),
+        "resonant_stable": (float(fr["stable"]), "1"),
+        "resonant_pitch_amplitude": (np.radians(fr["pitch_amplitude_deg"]), "rad"),
+        "resonant_ascent_speed": (fr["mean_ascent_speed_mps"], "m/s"),
+        "amplitude_falls_with_frequency": (float(_monotone_decreasing(done["pitch_amplitude_deg"])), "1"),
+        "bias_falls_with_frequency": (float(_monotone_decreasing(np.abs(done["pitch_bias_deg"]))), "1"),
+    }
+
+
+@analysis("swim-sweep", params=SweepParams, inputs=PLANFORM_INPUT)
+def swim_sweep(ctx) -> Result:
+    """Frequency sweep of the swimming model: pitch amplitude, bias, ascent speed and stability."""
+    p: SweepParams = ctx.params
+    pf = planform(ctx)
+    points = [(robot(q, pf), q) for q in ctx.points()]
+    table = _sweep_table(ctx, points)
+    P = robot(p, pf)
+    eq62 = runs.eq62_beside(np.radians(table["stroke_amplitude_deg"].to_numpy(float)),
+                            table["frequency_hz"].to_numpy(float), P) if p.compare_eq62 else None
+    if eq62 is not None:
+        amp, bias, status = eq62
+        table = pd.concat([table, pd.DataFrame({"eq62_pitch_amplitude_deg": np.degrees(amp),
+                                                "eq62_pitch_bias_deg": np.degrees(bias), "eq62_status": status})],
+                          axis=1)
+    res = Result()
+    res.add_table("sweep", table)
+    cb = "calibrated"  # the wing scale is calibrated to the hover lift (see experiments/swim.yaml)
+    trends = _trends(table, p)
+    for k in ("low_frequency_unstable", "high_frequency_stable", "resonant_stable", "resonant_pitch_amplitude",
+              "resonant_ascent_speed", "amplitude_falls_with_frequency", "bias_falls_with_frequency"):
+        res.add_value(k, *trends[k], basis=cb)
+    res.add_value("stable_points", float(table["stable"].sum()), "1")
+    if not table["stable"].any():
+        res.note_claim("movie-s5-5hz-plunges", "Only trivially: no frequency of the sweep is stable with these "
+                       "assumptions (the robot sinks at every frequency), so 5 Hz failing says nothing about frequency.")
+    if (table["mean_ascent_speed_mps"] <= 0).all():
+        for cid in ("fig-s2-stable-9hz", "fig-s2-speed-2cm-s", "movie-s5-11hz-rises"):
+            res.note_claim(cid, "The modelled wings do not lift the robot's weight net of buoyancy at any swept "
+                           "frequency: the hinge barely pitches at low frequency (angle of attack near 90°, drag "
+                           "but little lift). A larger stroke makes it rise: see the calibrated-drive claims and "
+                           "docs/dynamics.md.")
+    sim_s, wall_s = table["simulated_s"].sum(), table["wall_s"].sum()
+    res.add_value("simulated_seconds_per_wall_second", sim_s / max(wall_s, 1e-12), "1")
+    fr = _nearest(table, p.resonant_frequency)
+    res.notes.append(
+        f"{len(table)} frequencies from {table['frequency_hz'].min():g} to {table['frequency_hz'].max():g} Hz, "
+        f"{p.duration:g} s each from rest; stable at {_stable_list(table)} Hz. "
+        f"At {fr['frequency_hz']:g} Hz: pitch amplitude {fr['pitch_amplitude_deg']:.2f}°, ascent speed "
+        f"{fr['mean_ascent_speed_mps'] * 100:.2f} cm/s, stroke ±{fr['stroke_amplitude_deg']:.1f}°.")
+    if p.compare_eq62 and eq62 is None:
+        res.notes.append("The eq. 62 comparison was skipped: beerepro.physics.stability is not available.")
+    elif eq62 is not None:
+        res.notes.append("Eq. 62 (Text S7.2, printed coefficients, R = wing length, R' = mean chord) was driven "
+                         "with the stroke amplitude the 10-DOF model produced at each frequency.")
+    if p.calibrate_drive:
+        _calibrated_sweep(ctx, res, points, P, p)
+    else:
+        res.add_value("calibrated_actuator_amplitude", float("nan"), "N*m", basis="calibrated")
+        _no_calibration(res, "the calibration was switched off (calibrate_drive: false)")
+    return res
+
+
+CAL_VALUES = ("resonant_ascent_speed", "resonant_pitch_amplitude", "resonant_stable", "low_frequency_unstable",
+              "high_frequency_stable", "amplitude_falls_with_frequency", "bias_falls_with_frequency")
+CAL_UNITS = {"resonant_ascent_speed": "m/s", "resonant_pitch_amplitude": "rad"}
+
+
+def _no_calibration(res: Result, why: str) -> None:
+    for k in CAL_VALUES:
+        res.add_value(f"cal_{k}", float("nan"), CAL_UNITS.get(k, "1"), basis="calibrated")
+    for cid in ("fig-s2-speed-calibrated", "fig-s2-pitch-under-5deg-calibrated", "movie-s5-5hz-plunges-calibrated",
+                "movie-s5-11hz-rises-calibrated", "fig-s12f-amplitude-falls-calibrated"):
+        res.note_claim(cid, f"Not evaluated: {why}.")
+
+
+def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
+    target = p.target_ascent_speed
+    cal = runs.calibrate_amplitude(replace(P, frequency=p.resonant_frequency), p, target)
+    A = cal.amplitude
+    res.add_table("calibration", pd.DataFrame(cal.tried, columns=["actuator_amplitude_unm", "mean_ascent_speed_mps"])
+                  .assign(actuator_amplitude_unm=lambda d: d["actuator_amplitude_unm"] * 1e6))
+    res.add_value("calibrated_actuator_amplitude", A, "N*m", basis="calibrated")
+    if not np.isfinite(A):
+        why = (f"no actuator amplitude up to 8x {p.actuator_amplitude * 1e6:g} µN·m gives "
+               f"{target * 100:g} cm/s at {p.resonant_frequency:g} Hz")
+        res.notes.append(f"Calibration: {why}.")
+        _no_calibration(res, why)
+        return
+    t = _sweep_table(ctx, [(replace(Pq, actuator_amplitude=A), q) for Pq, q in points])
+    res.add_table("sweep_calibrated", t)
+    trends = _trends(t, p)
+    for k in CAL_VALUES:
+        res.add_value(f"cal_{k}", *trends[k], basis="calibrated")
+    fr = _nearest(t, p.resonant_frequency)
+    res.notes.append(
+        f"Calibrated drive: A = {A * 1e6:.1f} µN·m gives {fr['mean_ascent_speed_mps'] * 100:.2f} cm/s at "
+        f"{fr['frequency_hz']:g} Hz (stroke ±{fr['stroke_amplitude_deg']:.1f}°, hinge ±"
+        f"{fr['hinge_pitch_amplitude_deg']:.1f}°, pitch amplitude {fr['pitch_amplitude_deg']:.2f}°); with it the "
+        f"sweep is stable at {_stable_list(t)} Hz.")

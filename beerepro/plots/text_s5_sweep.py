@@ -1,0 +1,64 @@
+"""Text S5 / S7.2 figures of the frequency sweep (experiment ``swim-sweep``), drawn from ``results/swim-sweep/``."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..engine import figures as figs
+from ..engine.registry import figure
+
+
+@figure("swim-sweep")
+def swim_sweep(s):
+    t = s.tables["sweep"]
+    f = t["frequency_hz"]
+    fg, axes = figs.new(3, 1, width=figs.SINGLE, height=5.4, sharex=True)
+    axes[0].plot(f, t["pitch_amplitude_deg"], "o-", color="C3", label="amplitude, 10-DOF")
+    axes[0].plot(f, t["pitch_bias_deg"], "s:", color="C3", mfc="none", label="bias, 10-DOF")
+    if "eq62_pitch_amplitude_deg" in t:
+        axes[0].plot(f, t["eq62_pitch_amplitude_deg"], "-", color="0.4", label="amplitude, eq. 62")
+        axes[0].plot(f, t["eq62_pitch_bias_deg"], ":", color="0.4", label="bias, eq. 62")
+    axes[0].set_ylabel("body pitch (°)")
+    axes[0].legend(ncol=2, fontsize=6)
+    axes[1].plot(f, t["mean_ascent_speed_mps"] * 100, "o-", color="k")
+    axes[1].axhline(0, color="0.6", lw=0.6)
+    axes[1].set_ylabel("ascent speed (cm/s)")
+    st_ = t["stable"].astype(bool)
+    axes[2].plot(f[st_], np.ones(st_.sum()), "o", color="C2", label="stable")
+    axes[2].plot(f[~st_], np.zeros((~st_).sum()), "x", color="C3", label="unstable")
+    axes[2].set_yticks([0, 1], ["no", "yes"])
+    axes[2].set_ylim(-0.5, 1.5)
+    axes[2].set_ylabel("stable (Text S7.2)")
+    axes[2].set_xlabel("flapping frequency (Hz)")
+    axes[2].legend(loc="center right")
+    for ax, letter in zip(axes, "ABC"):
+        figs.panel_label(ax, letter)
+    return fg
+
+
+@figure("swim-sweep")
+def swim_sweep_calibrated(s):
+    if "sweep_calibrated" not in s.tables:  # calibration off or out of reach: say so instead of a blank file
+        fg, ax = figs.new(width=figs.SINGLE, height=1.2)
+        ax.axis("off")
+        ax.text(0.5, 0.5, "no calibrated sweep (see notes.md)", ha="center", va="center", transform=ax.transAxes)
+        return fg
+    tt = s.tables["sweep_calibrated"]
+    A = s.value("calibrated_actuator_amplitude")
+    fg, axes = figs.new(2, 1, width=figs.SINGLE, height=3.8, sharex=True)
+    axes[0].plot(tt["frequency_hz"], tt["pitch_amplitude_deg"], "o-", color="C3", label="amplitude")
+    axes[0].plot(tt["frequency_hz"], tt["pitch_bias_deg"], "s:", color="C3", mfc="none", label="bias")
+    axes[0].set_ylabel("body pitch (°)")
+    axes[0].legend(fontsize=6)
+    axes[0].set_title(f"calibrated drive A = {A * 1e6:.0f} µN·m", fontsize=7)
+    st_ = tt["stable"].astype(bool)
+    axes[1].plot(tt["frequency_hz"], tt["mean_ascent_speed_mps"] * 100, "-", color="k", lw=0.8)
+    axes[1].plot(tt["frequency_hz"][st_], tt["mean_ascent_speed_mps"][st_] * 100, "o", color="C2", label="stable")
+    axes[1].plot(tt["frequency_hz"][~st_], tt["mean_ascent_speed_mps"][~st_] * 100, "x", color="C3",
+                 label="unstable")
+    axes[1].axhline(0, color="0.6", lw=0.6)
+    axes[1].set_ylabel("ascent speed (cm/s)")
+    axes[1].set_xlabel("flapping frequency (Hz)")
+    axes[1].legend(fontsize=6)
+    for ax, letter in zip(axes, "AB"):
+        figs.panel_label(ax, letter)
+    return fg

@@ -1,0 +1,85 @@
+"""Text S5 figures of one swimming run (experiment ``swim``), drawn from ``results/swim/``."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..engine import figures as figs
+from ..engine.registry import figure
+from ..physics.dynamics.kinematics import Frames
+from ..physics.dynamics.params import Planform, RobotParams
+
+ANGLE_COLUMNS = ["roll_deg", "pitch_deg", "yaw_deg", "stroke_right_deg", "pitch_right_deg", "stroke_left_deg",
+                 "pitch_left_deg"]
+
+
+@figure("swim")
+def swim_attitude(s):
+    tr = s.tables["trajectory"]
+    fig, axes = figs.new(3, 1, width=figs.SINGLE, height=5.2, sharex=True)
+    t = tr["t_s"]
+    for col, lab, c in (("roll_deg", "roll φ", "C0"), ("pitch_deg", "pitch θ", "C3"), ("yaw_deg", "yaw ψ", "C2")):
+        axes[0].plot(t, tr[col], color=c, lw=0.9, label=lab)
+    axes[0].set_ylabel("body attitude (°)")
+    axes[0].legend(loc="upper right", ncol=3)
+    axes[1].plot(t, tr["z_m"] * 1e3, color="k", lw=1.0)
+    axes[1].set_ylabel("height of COM (mm)")
+    axes[2].plot(t, tr["stroke_right_deg"], color="C0", lw=0.8, label="stroke α_r")
+    axes[2].plot(t, tr["pitch_right_deg"], color="C1", lw=0.8, label="hinge pitch β_r")
+    axes[2].set_ylabel("right wing (°)")
+    axes[2].set_xlabel("time (s)")
+    axes[2].legend(loc="upper right", ncol=2)
+    for ax, letter in zip(axes, "ABC"):
+        figs.panel_label(ax, letter)
+    return fig
+
+
+def _sketch_points(q, P: RobotParams):
+    """Side-view (x, z) outlines of the body and both wings at state q (m)."""
+    fr = Frames(q[None], P)
+    Rb, X = fr.Rb[0], fr.X[0]
+    body = np.array([X + Rb @ np.array([0, 0, -8e-3]), X + Rb @ np.array([0, 0, P.pivot_height])])
+    s = np.array(P.planform.normalized().span)
+    c = np.array(P.planform.normalized().chord) * P.mean_chord
+    r = P.root_offset + s * P.wing_length
+    le = np.stack([np.zeros_like(r), r, np.zeros_like(r)], axis=1)
+    te = np.stack([np.zeros_like(r), r, -c], axis=1)
+    outline_local = np.vstack([le, te[::-1], le[:1]])
+    wings = [o + outline_local @ R.T for R, o in ((fr.Rr[0], fr.o_r[0]), (fr.Rl[0], fr.o_l[0]))]
+    return body, wings
+
+
+def _project(pts):
+    """Oblique view (m -> mm): x to the right, z up, the y axis drawn receding up-right."""
+    pts = np.atleast_2d(pts)
+    return (pts[:, 0] + 0.5 * pts[:, 1]) * 1e3, (pts[:, 2] + 0.3 * pts[:, 1]) * 1e3
+
+
+@figure("swim")
+def swim_sketch(s):
+    pf = s.tables["planform"]
+    P = s.params.robot_params(Planform(tuple(pf["span_fraction"]), tuple(pf["chord_fraction"])))
+    tr = s.tables["trajectory"]
+    idx = np.linspace(0, len(tr) - 1, 6).round().astype(int)
+    fig, ax = figs.new(width=figs.DOUBLE, height=2.6)
+    gap = 32e-3
+    for k, i in enumerate(idx):
+        row = tr.iloc[i]
+        ang = np.radians(row[ANGLE_COLUMNS].to_numpy(float))
+        qq = np.concatenate([[k * gap, 0.0, 0.0], ang])  # each instant drawn about its own COM
+        body, wings = _sketch_points(qq, P)
+        for w, c in zip(wings, ("C0", "C1")):
+            hx, hz = _project(w)
+            ax.fill(hx, hz, color=c, alpha=0.45, lw=0.6, ec=c)
+        bx, bz = _project(body)
+        ax.plot(bx, bz, color="k", lw=2.2, solid_capstyle="round")
+        cx, cz = _project(qq[:3])
+        ax.plot(cx, cz, "o", color="C3", ms=3, zorder=5)
+        ax.annotate(f"t = {row['t_s']:.2f} s\nz = {row['z_m'] * 1e3:.0f} mm\nθ = {row['pitch_deg']:.1f}°",
+                    (cx[0], 0), xycoords=("data", "axes fraction"), xytext=(0, 2), textcoords="offset points",
+                    ha="center", va="bottom", fontsize=6)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm; instants drawn 32 mm apart)")
+    ax.set_ylabel("z − z_COM (mm)")
+    ax.set_title("oblique view: body axis (black), COM (red), right wing (blue), left wing (orange)", pad=4)
+    ax.set_ylim(-32, 18)
+    return fig
