@@ -33,17 +33,18 @@ class Model:
     """The right-hand side of the 10-DOF model for one parameter set.
 
     ``fluid=False`` drops every fluid load (wings and body), ``strip_loop=True`` uses the
-    strip-by-strip Python baseline for the wings (same result, slower).
+    strip-by-strip Python baseline for the wings, ``fast_coriolis=False`` the full dD/dq Christoffel
+    route for C q̇ (each the same result, slower).
     """
 
     def __init__(self, P: RobotParams, *, fluid: bool = True, strip_loop: bool = False, clamp_body: bool = False,
-                 backend: str = "numpy"):
+                 backend: str = "numpy", fast_coriolis: bool = True):
         P.validate()
         if backend not in BACKENDS:
             raise ValueError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
         self.P = P
         self.clamp_body = clamp_body
-        self.fast_coriolis = True  # False: the full dD/dq Christoffel route (same result, slower)
+        self.fast_coriolis = fast_coriolis
         if backend == "numba" and not kernels.available():
             raise ValueError("backend 'numba' needs numba installed (pip install numba); use 'auto' or 'numpy'")
         self.backend = "numba" if backend in ("auto", "numba") and kernels.available() and not strip_loop \
@@ -117,18 +118,21 @@ def initial_state(roll=0.0, pitch=0.0, yaw=0.0, z=0.0):
 def simulate(P: RobotParams, duration: float, *, q0=None, qd0=None, method: str = "Radau",
              rtol: float = 1e-6, atol: float | None = None, samples_per_period: int = 40,
              fluid: bool = True, strip_loop: bool = False, max_step: float | None = None,
-             stop_on_tip: bool = True, clamp_body: bool = False, backend: str = "numpy") -> SimResult:
+             stop_on_tip: bool = True, clamp_body: bool = False, backend: str = "numpy",
+             fast_coriolis: bool = True) -> SimResult:
     """Integrate from (q0, qd0) (default: upright at rest) for ``duration`` seconds.
 
     Output is sampled ``samples_per_period`` times per flapping period (1/frequency).
     ``backend``: ``numpy`` (the reference route), ``numba`` (compiled kernels, same equations,
-    ~10x faster) or ``auto`` (numba when installed).
+    ~10x faster) or ``auto`` (numba when installed).  ``strip_loop`` and ``fast_coriolis=False`` select
+    the straightforward route of the benchmark (see :class:`Model`).
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     if not duration > 0:
         raise ValueError(f"duration must be > 0, got {duration!r}")
-    model = Model(P, fluid=fluid, strip_loop=strip_loop, clamp_body=clamp_body, backend=backend)
+    model = Model(P, fluid=fluid, strip_loop=strip_loop, clamp_body=clamp_body, backend=backend,
+                  fast_coriolis=fast_coriolis)
     if q0 is None:
         q0, qd0 = initial_state()
     qd0 = np.zeros(NQ) if qd0 is None else qd0
