@@ -29,7 +29,7 @@ def hover(ctx) -> Result:
     K = p.steady_periods
     if not h.complete:
         raise SpecError(f"the hover run did not reach {K} full periods ({h.sim.status}: {h.sim.message})",
-                        key="duration")
+                        key="duration", param="duration")
     res = Result()
     res.add_table("kinematics", pd.DataFrame({"phase": h.phase, **{f"{k}_deg": np.degrees(v)
                                                                     for k, v in h.wing_angles.items()}}))

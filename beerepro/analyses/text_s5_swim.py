@@ -14,6 +14,7 @@ import pandas as pd
 from ..engine.errors import SpecError
 from ..engine.registry import Input, analysis
 from ..engine.result import Result
+from ..params import declarations
 from ..physics.dynamics import kernels, runs
 from ..physics.dynamics.params import Planform, RobotParams, RobotSpec
 from ..physics.dynamics.runs import RunSettings
@@ -50,9 +51,12 @@ def robot(p: SwimParams, pf: Planform | None = None) -> RobotParams:
     try:
         P = p.robot_params(pf)
     except ValueError as exc:
-        raise SpecError(str(exc), key=str(exc).split(" ")[0]) from None
+        name = str(exc).split(" ")[0]  # the physics names the constant first, when there is one
+        name = name if name in declarations(type(p)) else None
+        raise SpecError(str(exc), key=name, param=name) from None
     if p.backend == "numba" and not kernels.available():
-        raise SpecError("backend numba needs numba installed (pip install numba); use auto or numpy", key="backend")
+        raise SpecError("backend numba needs numba installed (pip install numba); use auto or numpy", key="backend",
+                        param="backend")
     return P
 
 
