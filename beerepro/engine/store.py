@@ -131,12 +131,17 @@ def recover(outdir: Path) -> None:
 
 
 def draw_figures(directory: Path, figures: dict, stored) -> list[str]:
-    """Draw every figure function over ``stored`` into ``directory``; return the file names written."""
+    """Draw every figure function over ``stored`` into ``directory``; return the file names written.
+
+    A figure function returns None when its figure does not apply to these results (a panel of a
+    calibration that was not run, say); nothing is written for it then.
+    """
     written = []
     for name, fn in figures.items():
         with figs.style():
             fig = fn(stored)
-        written += [p.name for p in figs.save(fig, directory, name)]
+        if fig is not None:
+            written += [p.name for p in figs.save(fig, directory, name)]
     return written
 
 
