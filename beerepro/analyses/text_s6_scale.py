@@ -16,6 +16,7 @@ from ..engine.registry import Input, analysis
 from ..engine.result import Result
 from ..errors import SpecError
 from ..physics.tracking import scale as sc
+from ..plots import text_s6_scale as _figures  # noqa: F401  (registers the figure)
 from .text_s6_labels import LABEL_COLUMNS, read_point_pair
 
 

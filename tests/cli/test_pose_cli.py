@@ -21,12 +21,12 @@ def test_fit_pose_with_view_loss_and_scale(cli, tmp_path):
     r = cli.invoke(main, ["fit", "pose", "--labels", str(LABELS), "--geometry", str(GEOMETRY), "--scale", "0.125 mm",
                           "--view", "paper", "--loss", "paper", "--results", str(tmp_path)])
     assert r.exit_code == 0, r.output
-    t = pd.read_csv(tmp_path / "pose" / "tables" / "pose.csv")
+    t = pd.read_csv(tmp_path / "user" / "pose" / "tables" / "pose.csv")  # a fit writes under user/
     for c in ("frame", "roll_deg", "pitch_deg", "yaw_deg", "rms_residual_m", "roll_stderr_deg", "pitch_stderr_deg",
               "yaw_stderr_deg", "status"):
         assert c in t.columns
     assert set(t["status"]) <= {"ok", "ambiguous", "degenerate"}
-    a = pd.read_csv(tmp_path / "pose" / "tables" / "pitch_amplitude.csv")
+    a = pd.read_csv(tmp_path / "user" / "pose" / "tables" / "pitch_amplitude.csv")
     assert len(a) == 2 and (a["amplitude_deg"] > 0).all()
     # a different scale changes the residuals in metres but not the angles
     r = cli.invoke(main, ["fit", "pose", "--labels", str(LABELS), "--geometry", str(GEOMETRY), "--scale", "0.05 mm",
@@ -63,7 +63,7 @@ def test_fit_scale_and_runs(cli, tmp_path):
     r = cli.invoke(main, ["fit", "scale", "--labels", str(DATA / "scale_aquarium_synthetic.csv"),
                           "--known-length", "30 cm", "--results", str(tmp_path)])
     assert r.exit_code == 0, r.output
-    t = pd.read_csv(tmp_path / "scale" / "tables" / "scale.csv")
+    t = pd.read_csv(tmp_path / "user" / "scale" / "tables" / "scale.csv")
     assert len(t) == 5 and t["scale_mm_per_px"].between(0.124, 0.126).all()
     r = cli.invoke(main, ["fit", "scale", "--labels", str(DATA / "scale_aquarium_synthetic.csv"),
                           "--known-length", "0 cm", "--results", str(tmp_path / "z")])

@@ -1,8 +1,11 @@
-"""Text S6 (eqs. 49-51): rotations, Euler canonicalisation, the batched solver, ambiguity, amplitude, scale."""
+"""Text S6 (eqs. 49-51): rotations, Euler canonicalisation, the batched solver, ambiguity, amplitude, scale, solve."""
 import numpy as np
 import pytest
 
+from beerepro.physics import rotations as rot
 from beerepro.physics import tracking as tr
+
+from .pose_reference import fit_orientations_loop
 
 # a robot-like model [m]: body top, chamber corners, beam ends (not coplanar with the centroid)
 BODY = np.array([[0, 0, 13], [4.85, 4.85, -4], [-4.85, 4.85, -4], [4.85, -4.85, -9.75], [-4.85, -4.85, -9.75],
@@ -122,7 +125,7 @@ def test_vectorised_agrees_with_per_frame_scipy_loop():
     A, img = _random_case(rng, 3, 5e-5)
     for loss in ("squares", "paper"):
         fit = tr.fit_orientations(BODY, img, loss=loss, n_spread=3)
-        ref, cost = tr.fit_orientations_loop(BODY, img, loss=loss, n_spread=3)
+        ref, cost = fit_orientations_loop(BODY, img, loss=loss, n_spread=3)
         assert np.all(fit.cost <= cost * (1 + 1e-4))
         assert np.abs(tr.wrap_angle(fit.angles - ref)).max() < 1e-3
 
@@ -201,3 +204,132 @@ def test_scale_from_points():
     assert np.isclose(out["stderr"], 0.30 / 500 * (np.std([498, 502], ddof=1) / np.sqrt(2)) / 500)
     with pytest.raises(ValueError):
         tr.scale_from_points([[1, 1]], [[1, 1]], 0.3)
+
+
+# ----------------------------------------------------------------------------- rotations against scipy
+
+
+def test_rotations_match_scipy_zyx_convention():
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(21)
+    A = np.column_stack([rng.uniform(-np.pi, np.pi, 200), rng.uniform(-1.5, 1.5, 200), rng.uniform(-np.pi, np.pi, 200)])
+    ref = Rotation.from_euler("ZYX", A[:, ::-1]).as_matrix()  # intrinsic Z-Y-X = Rz(ψ) Ry(θ) Rx(φ)
+    assert np.allclose(rot.rotation_matrix(*A.T), ref, atol=1e-14)
+    assert np.allclose(rot.body_rotation(*A.T), ref, atol=1e-14)
+    for f, axis in ((rot.rot_x, "x"), (rot.rot_y, "y"), (rot.rot_z, "z")):
+        assert np.allclose(f(A[:, 0]), Rotation.from_euler(axis, A[:, :1]).as_matrix(), atol=1e-14)
+    euler = Rotation.from_matrix(ref).as_euler("ZYX")[:, ::-1]  # (roll, pitch, yaw), |pitch| <= pi/2
+    assert np.allclose(rot.euler_from_matrix(ref), euler, atol=1e-10)
+    assert np.allclose(np.stack(rot.euler_from_rotation(ref), -1), euler, atol=1e-10)
+    # complex step through the elementary rotations (what scipy cannot do)
+    h = 1e-20
+    d = rot.rot_y(0.3 + 1j * h).imag / h
+    assert np.allclose(d, [[-np.sin(0.3), 0, np.cos(0.3)], [0, 0, 0], [-np.cos(0.3), 0, -np.sin(0.3)]])
+
+
+# ----------------------------------------------------------------------------- one Procrustes, both uses
+
+
+def test_closed_form_rotation_is_exact_on_clean_data_with_and_without_centring():
+    A = np.array([[0.2, -0.4, 1.3], [2.8, 1.1, -2.0]])
+    R = tr.rotation_matrix(*A.T)
+    img = tr.project(A, BODY)
+    m = np.ones(img.shape[:2], bool)
+    assert np.allclose(tr.closed_form_rotation(BODY, img, m), R, atol=1e-12)
+    shifted = img + np.array([3e-3, -1e-3])  # an unknown image offset of the centroid
+    centre = (shifted.mean(1), np.broadcast_to(BODY.mean(0), (2, 3)))
+    assert np.allclose(tr.closed_form_rotation(BODY, shifted, m, centre=centre), R, atol=1e-12)
+    assert not np.allclose(tr.closed_form_rotation(BODY, shifted, m), R, atol=1e-3)
+
+
+# ----------------------------------------------------------------------------- spread starts only where needed
+
+
+def _synthetic_sequence(centroid):
+    from beerepro.synthetic import pose as sp
+
+    geo = sp.robot_geometry().set_index("point")
+    S = geo.loc[list(sp.LABELLED), ["x_m", "y_m", "z_m"]].to_numpy()
+    t = np.arange(600) / sp.FRAME_RATE
+    img = tr.project(sp.true_motion(t), S) + np.random.default_rng(8).normal(0, 1.5 * sp.SCALE_M_PER_PX,
+                                                                               (len(t), len(S), 2))
+    if centroid == "fitted":
+        img -= np.random.default_rng(9).normal(0, 1.5 * sp.SCALE_M_PER_PX, (len(t), 1, 2))
+    img[[7, 300], 2] = np.nan  # a few unlabelled points
+    img[100] += np.random.default_rng(10).normal(0, 40 * sp.SCALE_M_PER_PX, img[100].shape)  # a bad frame
+    return S, img
+
+
+@pytest.mark.parametrize("centroid", ["labelled", "fitted"])
+def test_flagged_spread_starts_equal_the_full_multistart(centroid):
+    S, img = _synthetic_sequence(centroid)
+    full = tr.fit_orientations(S, img, centroid=centroid, spread="all")
+    lazy = tr.fit_orientations(S, img, centroid=centroid)
+    assert full.spread.all() and 0 < lazy.spread.sum() < 0.05 * len(img)
+    assert lazy.spread[100]  # the mislabelled frame's χ² is improbable: it gets every start
+    assert np.array_equal(lazy.status, full.status)
+    # every frame: the same minimum (to the solver's tolerance); flagged frames: the same numbers exactly
+    assert np.abs(tr.wrap_angle(lazy.angles - full.angles)).max() < 1e-7
+    assert np.allclose(lazy.stderr, full.stderr, rtol=1e-6) and np.allclose(lazy.cost, full.cost, rtol=1e-9)
+    assert lazy.noise == pytest.approx(full.noise, rel=1e-9)
+    f = lazy.spread
+    for name in ("angles", "stderr", "cost", "alt_angles", "delta_chi2"):
+        assert np.array_equal(getattr(lazy, name)[f], getattr(full, name)[f], equal_nan=True), name
+    # the unsquared loss always runs every start
+    assert tr.fit_orientations(S, img[:20], centroid=centroid, loss="paper").spread.all()
+
+
+def test_flagged_spread_starts_keep_ambiguity_of_coplanar_points():
+    flat = np.array([[20, 0, 0], [-20, 0, 0], [0, 20, 0], [0, -14, 0.0]]) * 1e-3
+    A = np.array([[0.1, 0.3, 0.5], [-0.25, -0.2, 1.0]])
+    img = tr.project(A, flat) + np.random.default_rng(1).normal(0, 1e-5, (2, 4, 2))
+    lazy, full = (tr.fit_orientations(flat, img, noise=1e-5, spread=s) for s in ("flagged", "all"))
+    assert list(lazy.status) == ["ambiguous", "ambiguous"] and lazy.spread.all()
+    assert np.array_equal(lazy.angles, full.angles) and np.array_equal(lazy.alt_angles, full.alt_angles)
+
+
+def test_misfit_screen_matches_the_chi2_quantile():
+    from scipy.stats import chi2
+
+    from beerepro.physics.tracking.uncertainty import misfit
+
+    dof = np.array([3, 5, 19, 21, 60])
+    q = chi2.isf(1e-3, dof)
+    assert not misfit(0.98 * q, dof, 1e-3).any() and misfit(1.02 * q, dof, 1e-3).all()
+
+
+# ----------------------------------------------------------------------------- solve: the pose and scale experiments
+
+
+def test_pose_solve_on_the_synthetic_sequence():
+    from beerepro.synthetic import pose as sp
+
+    df, ang = sp.make_labels(seed=3, n_frames=90)
+    geo = sp.robot_geometry().set_index("point").loc[list(sp.LABELLED)]
+    names = list(geo.index)
+    frames = np.sort(df["frame"].unique())
+    cen = df[df["point"] == "centroid"].set_index("frame").loc[frames, ["u_px", "v_px"]].to_numpy()
+    px = np.stack([df[df["point"] == n].set_index("frame").loc[frames, ["u_px", "v_px"]].to_numpy() for n in names], 1)
+    p = tr.PoseParams(scale=sp.SCALE_M_PER_PX, view="paper", loss="squares", centroid="fitted", pixel_noise=0.0,
+                      frame_rate=sp.FRAME_RATE, flapping_frequency=sp.FLAP_HZ, spread_starts=8, ambiguity_chi2=9.0,
+                      min_periodic_frames=12)
+    sol = tr.solve(p, tr.PoseData(frames, cen, px, geo[["x_m", "y_m", "z_m"]].to_numpy(), tuple(names)))
+    assert sol.counts == {"ok": 90, "ambiguous": 0, "degenerate": 0}
+    assert np.allclose(sol.time, frames / sp.FRAME_RATE)
+    assert sol.pitch_amplitude == sol.periodic["amplitude"]
+    assert abs(np.degrees(sol.pitch_amplitude) - sp.PITCH_AMP_DEG) < 4 * np.degrees(sol.periodic["stderr"])
+    # the extremes are the frames of largest and smallest pitch, and the model lands on the labels
+    i, j = sol.extreme_frames
+    assert sol.fit.angles[i, 1] == np.nanmax(sol.fit.angles[:, 1]) and sol.fit.angles[j, 1] == np.nanmin(
+        sol.fit.angles[:, 1])
+    assert np.sqrt(np.nanmean(np.sum((sol.model_px - px) ** 2, -1))) < 3 * sp.PIXEL_NOISE
+    assert sol.noise_px == pytest.approx(sp.PIXEL_NOISE, rel=0.15)
+    assert (sol.point_frames == 90).all() and np.all(sol.point_rms_px < 3 * sp.PIXEL_NOISE)
+
+
+def test_scale_solve():
+    p = tr.ScaleParams(known_length=0.30, point_a="a", point_b="b")
+    out = tr.scale.solve(p, [0, 1], [[0, 0], [0, 0]], [[0, 498], [0, 502]])
+    assert out.scale == pytest.approx(0.30 / 500) and out.pixels_per_mm == pytest.approx(500 / 300)
+    assert np.allclose(out.frame_scale, [0.30 / 498, 0.30 / 502]) and list(out.frames) == [0, 1]
