@@ -154,3 +154,32 @@ def test_frame_image_is_drawn_under_the_fit(tmp_path):
     assert (out.outdir / "figures" / "fig_s11f_model_projection.png").is_file()
     with pytest.raises(SpecError, match="frame image not found"):
         beerepro.fit("pose", files, {**params, "frame_image": "frames/g{frame}.png"}, write=False)
+
+
+def test_figures_redraw_from_stored_results(tmp_path):
+    from beerepro import api
+
+    for exp, names in (("pose", ("fig_s11f_model_projection", "pose_time_series")), ("scale", ("scale_per_frame",))):
+        out = beerepro.run(exp, results=tmp_path)
+        figdir = out.outdir / "figures"
+        for n in names:
+            (figdir / f"{n}.png").unlink()
+        written = api.figures(exp, results=tmp_path)
+        assert {p.name for p in written} >= {f"{n}.png" for n in names}
+        assert all((figdir / f"{n}.png").is_file() for n in names)
+    # what the projection figure draws is in the tables: the two extreme frames, every reference point
+    proj = pd.read_csv(tmp_path / "pose" / "tables" / "projection.csv")
+    amp = pd.read_csv(tmp_path / "pose" / "tables" / "pitch_amplitude.csv").iloc[0]
+    assert list(dict.fromkeys(proj["frame"])) == [amp["frame_a"], amp["frame_b"]]
+    assert len(proj) == 2 * proj["point"].nunique() and proj["u_px"].notna().sum() == 2 * len(sp.LABELLED)
+    assert proj["model_u_px"].notna().all()  # unlabelled points of the model are drawn too
+    assert np.sqrt(np.nanmean((proj["model_u_px"] - proj["u_px"]) ** 2)) < 3 * sp.PIXEL_NOISE
+    seg = pd.read_csv(tmp_path / "pose" / "tables" / "segments.csv")
+    assert set(seg["point_a"]) <= set(proj["point"]) and len(seg) > 0
+
+
+def test_scale_errors_name_the_parameter_not_a_flag(tmp_path):
+    p = EXPERIMENTS / "data" / "scale_aquarium_synthetic.csv"
+    with pytest.raises(SpecError) as exc:
+        beerepro.fit("scale", {"labels": p}, {"point_b": "nope"}, write=False)
+    assert exc.value.param == "point_b" and "point_b" in str(exc.value) and "--" not in str(exc.value)
