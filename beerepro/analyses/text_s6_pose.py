@@ -33,6 +33,10 @@ class PoseExperimentParams(tracking.PoseParams):
                             "'frames/f{frame:05d}.png', relative to the labels file), or 'none'")
 
 
+#: where the spread starts run: "flagged" frames only (issue 9's speed item; the angles move by < 1e-7° from
+#: running them everywhere), or "all" frames (the tables of before issue 9, byte for byte)
+SPREAD = "flagged"
+
 AMPLITUDE_COLUMNS = ["method", "amplitude_deg", "stderr_deg", "frame_a", "frame_b", "pitch_a_deg", "pitch_b_deg",
                      "n_frames", "frequency_hz", "mean_pitch_deg", "fit_rms_residual_deg"]
 
@@ -46,7 +50,7 @@ def pose(ctx) -> Result:
     p: PoseExperimentParams = ctx.params
     basis = ctx.basis("labels")
     data, geo = read_pose_data(ctx)
-    sol = tracking.solve(p, data)
+    sol = tracking.solve(p, data, spread=SPREAD)
     fit, frames, cen, scale, deg = sol.fit, data.frames, data.centroid_px, p.scale, np.degrees
     res = Result()
     res.add_table("pose", pd.DataFrame({
