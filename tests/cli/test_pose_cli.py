@@ -21,7 +21,7 @@ def test_fit_pose_with_view_loss_and_scale(cli, tmp_path):
     r = cli.invoke(main, ["fit", "pose", "--labels", str(LABELS), "--geometry", str(GEOMETRY), "--scale", "0.125 mm",
                           "--view", "paper", "--loss", "paper", "--results", str(tmp_path)])
     assert r.exit_code == 0, r.output
-    t = pd.read_csv(tmp_path / "user" / "pose" / "tables" / "pose.csv")
+    t = pd.read_csv(tmp_path / "user" / "pose" / "tables" / "pose.csv")  # a fit writes under user/
     for c in ("frame", "roll_deg", "pitch_deg", "yaw_deg", "rms_residual_m", "roll_stderr_deg", "pitch_stderr_deg",
               "yaw_stderr_deg", "status"):
         assert c in t.columns
