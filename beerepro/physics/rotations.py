@@ -45,11 +45,10 @@ def body_rotation(phi, theta, psi):
 
 
 def euler_from_rotation(R):
-    """(phi, theta, psi) of R = R_z(psi) R_y(theta) R_x(phi), theta in [-pi/2, pi/2]."""
-    theta = -np.arcsin(np.clip(R[..., 2, 0], -1, 1))
-    phi = np.arctan2(R[..., 2, 1], R[..., 2, 2])
-    psi = np.arctan2(R[..., 1, 0], R[..., 0, 0])
-    return phi, theta, psi
+    """(phi, theta, psi) of R = R_z(psi) R_y(theta) R_x(phi), theta in [-pi/2, pi/2], as three arrays
+    (the unpacked form of :func:`euler_from_matrix`)."""
+    e = euler_from_matrix(R)
+    return e[..., 0], e[..., 1], e[..., 2]
 
 
 def rotation_matrix(roll, pitch, yaw) -> np.ndarray:
