@@ -1,0 +1,189 @@
+"""The schema of an experiment spec (pydantic), and its parsing with errors located by YAML line."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from .errors import SpecError
+from .yamlio import _line_for
+
+
+# --------------------------------------------------------------------- schema
+
+Scalar = Union[float, int, str, bool]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class Source(_Strict):
+    section: str
+    figure: str | None = None
+    equation: str | None = None
+    table: str | None = None
+
+    def text(self) -> str:
+        return ", ".join(x for x in (self.section, self.figure, self.table, self.equation) if x)
+
+
+class ParamEntry(_Strict):
+    value: Any
+    symbol: str | None = None
+    description: str | None = None
+    source: str | None = None
+
+
+class AssumptionEntry(_Strict):
+    value: Any
+    range: list[Any] | None = Field(default=None, min_length=2, max_length=2)
+    alternatives: list[Any] | None = None
+    source: str
+    symbol: str | None = None
+    description: str | None = None
+
+
+class InputEntry(_Strict):
+    path: str
+    synthetic: bool = False
+    generator: str | None = None
+    description: str | None = None
+
+
+class Tolerance(_Strict):
+    rel: float | None = Field(default=None, ge=0)
+    abs: float | None = Field(default=None, ge=0)
+    rounding: bool = False
+
+    def describe(self) -> str:
+        parts = []
+        if self.rel is not None:
+            parts.append(f"rel {self.rel:g}")
+        if self.abs is not None:
+            parts.append(f"abs {self.abs:g}")
+        if self.rounding:
+            parts.append("rounding")
+        return " + ".join(parts) or "exact"
+
+
+class ClaimEntry(_Strict):
+    id: str
+    claim: str
+    where: str
+    paper_value: Union[float, list[float], bool]
+    unit: str = "1"
+    computed: str
+    tolerance: Tolerance = Field(default_factory=lambda: Tolerance(rounding=True))
+    basis: Literal["paper", "synthetic", "calibrated", "user-data"] | None = None
+    mismatch: Literal["discrepancy", "erratum"] = "discrepancy"
+    verdict: Literal["not-checkable"] | None = None
+    target: bool = False
+    shipped_only: bool = False
+    depends_on: list[str] = Field(default_factory=list)
+    note: str = ""
+
+    @field_validator("paper_value")
+    @classmethod
+    def _range(cls, v):
+        if isinstance(v, list):
+            if len(v) != 2 or v[0] > v[1]:
+                raise ValueError("a range must be [low, high] with low <= high")
+        return v
+
+
+class SweepRange(_Strict):
+    start: Any
+    stop: Any
+    num: int = Field(ge=1)
+    spacing: Literal["linear", "log"] = "linear"
+
+
+ID_PATTERN = re.compile(r"[a-z0-9][a-z0-9-]*")
+ID_MAX = 100
+#: names the results folder uses for itself: a spec may not take them as its id
+RESERVED_IDS = frozenset({"user", "runs", "report", "tmp"})
+
+
+def check_id(v: str) -> str:
+    """An experiment id names a folder under results/: lower-case letters, digits and hyphens."""
+    if not isinstance(v, str) or not ID_PATTERN.fullmatch(v):
+        raise ValueError("an id is lower-case letters, digits and hyphens, starting with a letter or digit "
+                         "(such as fig-s4)")
+    if len(v) > ID_MAX:
+        raise ValueError(f"an id has at most {ID_MAX} characters")
+    if v in RESERVED_IDS:
+        raise ValueError(f"{v!r} is reserved for the results folder's own use; choose another id")
+    return v
+
+
+class Spec(_Strict):
+    id: str
+    title: str
+    source: Source
+    analysis: str
+    description: str = ""
+    params: dict[str, Any] = Field(default_factory=dict)
+    assumptions: dict[str, AssumptionEntry] = Field(default_factory=dict)
+    inputs: dict[str, InputEntry] = Field(default_factory=dict)
+    sweep: dict[str, Union[list[Any], SweepRange]] = Field(default_factory=dict)
+    seed: int = 0
+    claims: list[ClaimEntry] = Field(default_factory=list)
+    fit: bool = False
+
+    @field_validator("id")
+    @classmethod
+    def _id(cls, v):
+        return check_id(v)
+
+
+def _param_entry(raw: Any) -> ParamEntry:
+    if isinstance(raw, dict):
+        return ParamEntry(**raw)
+    return ParamEntry(value=raw)
+
+
+def parse_spec(data: Any, lines: dict[tuple, int], path: Path) -> Spec:
+    if not isinstance(data, dict):
+        raise SpecError("a spec must be a YAML mapping (id:, title:, analysis: ...)", where=str(path))
+    try:
+        spec = Spec(**data)
+        for name, raw in spec.params.items():
+            try:
+                _param_entry(raw)
+            except ValidationError as exc:
+                err = exc.errors()[0]
+                loc = ("params", name) + tuple(err["loc"])
+                raise SpecError(err["msg"], where=f"{path}:{_line_for(lines, loc)}",
+                                key=".".join(map(str, loc))) from None
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = tuple(err["loc"])
+        # pydantic puts the union branch name in loc; drop non-key parts
+        clean = tuple(x for x in loc if not (isinstance(x, str) and ("[" in x or x in
+                      ("float", "int", "str", "bool", "list[float]", "list[any]", "SweepRange",
+                       "list[Any]"))))
+        msg = err["msg"]
+        if err["type"] == "extra_forbidden":
+            msg = "unknown key"
+        elif err["type"] == "missing":
+            msg = "required key is missing"
+        line = _line_for(lines, clean)
+        where = f"{path}:{line}" if line else str(path)
+        raise SpecError(msg, where=where, key=".".join(map(str, clean)) or None) from None
+    ids = [c.id for c in spec.claims]
+    dup = {i for i in ids if ids.count(i) > 1}
+    if dup:
+        i = ids.index(sorted(dup)[0])
+        raise SpecError(f"claim id {sorted(dup)[0]!r} used twice", where=f"{path}:{_line_for(lines, ('claims', i))}",
+                        key=f"claims.{i}.id")
+    both = set(spec.params) & set(spec.assumptions)
+    if both:
+        n = sorted(both)[0]
+        raise SpecError("a name is either a param or an assumption, not both",
+                        where=f"{path}:{_line_for(lines, ('assumptions', n))}", key=f"assumptions.{n}")
+    return spec
+
+
