@@ -76,7 +76,8 @@ def swim_sweep(ctx) -> Result:
                                                 "eq62_pitch_bias_deg": np.degrees(bias), "eq62_status": status})],
                           axis=1)
     res = Result()
-    res.add_table("sweep", table)
+    res.add_timing("sweep_wall_s", float(table["wall_s"].sum()))
+    res.add_table("sweep", table.drop(columns=["wall_s"]))
     cb = "calibrated"  # the wing scale is calibrated to the hover lift (see experiments/swim.yaml)
     trends = _trends(table, p)
     for k in ("low_frequency_unstable", "high_frequency_stable", "resonant_stable", "resonant_pitch_amplitude",
@@ -93,7 +94,7 @@ def swim_sweep(ctx) -> Result:
                            "but little lift). A larger stroke makes it rise: see the calibrated-drive claims and "
                            "docs/dynamics.md.")
     sim_s, wall_s = table["simulated_s"].sum(), table["wall_s"].sum()
-    res.add_value("simulated_seconds_per_wall_second", sim_s / max(wall_s, 1e-12), "1")
+    res.add_timing("simulated_seconds_per_wall_second", sim_s / max(wall_s, 1e-12))
     fr = _nearest(table, p.resonant_frequency)
     res.notes.append(
         f"{len(table)} frequencies from {table['frequency_hz'].min():g} to {table['frequency_hz'].max():g} Hz, "
@@ -140,7 +141,7 @@ def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
         _no_calibration(res, why)
         return
     t = _sweep_table(ctx, [(replace(Pq, actuator_amplitude=A), q) for Pq, q in points])
-    res.add_table("sweep_calibrated", t)
+    res.add_table("sweep_calibrated", t.drop(columns=["wall_s"], errors="ignore"))
     trends = _trends(t, p)
     for k in CAL_VALUES:
         res.add_value(f"cal_{k}", *trends[k], basis="calibrated")

@@ -103,14 +103,14 @@ def swim(ctx) -> Result:
     res.add_value("upright", float(r.upright), "1", basis=basis,
                   description="first Text S7.2 condition only: max |pitch|, |roll| < 90 deg over a complete run")
     res.add_value("run_complete", float(sim.status == "ok"), "1")
-    res.add_value("wall_time_per_simulated_second", sim.wall_s / max(sim.t_end, 1e-12), "1")
+    res.add_timing("wall_time_per_simulated_second", sim.wall_s / max(sim.t_end, 1e-12))
     if r.mean_wing_vertical_force is not None:
         res.add_value("mean_wing_vertical_force", r.mean_wing_vertical_force, "N")
     for name, key, desc in PRINTED_VALUES:
         res.add_value(name, float(r.printed[key]), "1", description=desc)
     res.notes.append(
         f"{p.frequency:g} Hz in a fluid of {p.fluid_density:g} kg/m³ for {sim.t_end:.3g} s "
-        f"(status {sim.status}; {sim.nfev} right-hand-side evaluations, {sim.wall_s:.1f} s wall): "
+        f"(status {sim.status}; {sim.nfev} right-hand-side evaluations): "
         f"pitch amplitude {summ['pitch_amplitude_deg']:.2f}°, bias {summ['pitch_bias_deg']:.2f}°, "
         f"max |pitch| {summ['max_abs_pitch_deg']:.2f}°, max |roll| {summ['max_abs_roll_deg']:.2g}°, "
         f"mean ascent speed {summ['mean_ascent_speed_mps'] * 100:.2f} cm/s over the last {p.steady_periods} "

@@ -29,6 +29,7 @@ class Result:
     texts: dict[str, str] = field(default_factory=dict)
     claim_notes: dict[str, str] = field(default_factory=dict)
     claims: pd.DataFrame | None = None
+    timings: dict[str, float] = field(default_factory=dict)  # clock times: manifest only, never a CSV
 
     def add_value(self, name: str, value: float, unit: str = "1", *, basis: str = "paper",
                   description: str = "") -> None:
@@ -38,6 +39,10 @@ class Result:
             raise ValueError(f"value {name!r} added twice")
         v = float(value)
         self.values[name] = Value(v, unit, basis, description)
+
+    def add_timing(self, name: str, seconds: float) -> None:
+        """A clock-time measurement: it goes to the manifest, not to values.csv (same inputs, same bytes)."""
+        self.timings[name] = round(float(seconds), 6)
 
     def add_table(self, name: str, df: pd.DataFrame) -> None:
         if name in self.tables:

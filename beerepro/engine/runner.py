@@ -279,6 +279,7 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
         "git": provenance.git_state(),
         "started_utc": started.isoformat(timespec="seconds"),
         "wall_time_s": round(time.perf_counter() - t0, 4),
+        "timings": result.timings,
     }
     store.write_result(result, outdir, manifest, f"{resolved.id}: {resolved.spec.title}",
                        figures=resolved.analysis.figures, build_params=resolved.analysis.build_params)
