@@ -1,0 +1,108 @@
+"""numba-compiled RK4 over whole drive periods for eq. 62: the same arithmetic as the numpy route.
+
+:func:`.shooting.integrate_periods_numpy` with :class:`.eq62.Eq62Kernel` is the reference; this
+module runs the same RK4 stages, the same variational equations and the same operation order,
+one point at a time with its state in registers, so the per-step numpy overhead (a few dozen
+array operations per step, whatever the batch size) is gone.  Every point's arithmetic is its
+own, as in the numpy route.  ``tests/physics/test_stability.py`` requires the two routes to
+agree bit for bit.  numba is optional: :func:`available` says whether it can be used.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+try:  # pragma: no cover - depends on the installation
+    from numba import njit
+
+    _HAVE_NUMBA = True
+except ImportError:  # pragma: no cover
+    _HAVE_NUMBA = False
+
+    def njit(*a, **k):
+        def deco(f):
+            return f
+        return deco(a[0]) if a and callable(a[0]) else deco
+
+
+def available() -> bool:
+    return _HAVE_NUMBA
+
+
+@njit(cache=True)
+def _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, cs):
+    x = Ra0w * cs + Rp * om  # wing chord speed R α̇ + R' θ̇ (eq. 60)
+    ax = abs(x)
+    aw = abs(om)
+    a = -(A1 * ax * x + A2 * aw * om + Fl * np.sin(th) + tau) * invA0
+    return a, ax, aw
+
+
+@njit(cache=True)
+def _jac(A1, A2, invA0, Fl, Rp, th, ax, aw):
+    return -Fl * np.cos(th) * invA0, -(2 * A1 * ax * Rp + 2 * A2 * aw) * invA0
+
+
+@njit(cache=True)
+def integrate(th_in, om_in, A1v, A2v, invA0v, Flv, tauv, Ra0wv, Rpv, period, table, n_periods, jacobian, record):
+    """(θ, θ̇, Φ (n, 2, 2), samples (N+1, n)) after ``n_periods`` periods; Φ and samples of the last period."""
+    n = th_in.shape[0]
+    n_steps = table.shape[0]
+    th_out = np.empty(n)
+    om_out = np.empty(n)
+    phi = np.zeros((n, 2, 2))
+    samples = np.empty((n_steps + 1 if record else 0, n))
+    for i in range(n):
+        A1, A2, invA0, Fl, tau, Ra0w, Rp = A1v[i], A2v[i], invA0v[i], Flv[i], tauv[i], Ra0wv[i], Rpv[i]
+        h = period[i] / n_steps
+        th = th_in[i]
+        om = om_in[i]
+        pt0 = pt1 = po0 = po1 = 0.0
+        for per in range(n_periods):
+            last = per == n_periods - 1
+            do_j = jacobian and last
+            if do_j:
+                pt0, pt1, po0, po1 = 1.0, 0.0, 0.0, 1.0
+            if record and last:
+                samples[0, i] = th
+            for k in range(n_steps):
+                a1, ax1, aw1 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, table[k, 0])
+                t2, o2 = th + 0.5 * h * om, om + 0.5 * h * a1
+                a2, ax2, aw2 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t2, o2, table[k, 1])
+                t3, o3 = th + 0.5 * h * o2, om + 0.5 * h * a2
+                a3, ax3, aw3 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t3, o3, table[k, 2])
+                t4, o4 = th + h * o3, om + h * a3
+                a4, ax4, aw4 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t4, o4, table[k, 3])
+                if do_j:
+                    # variational equations, columns 0 (δθ0) and 1 (δθ̇0), the same RK4 stages
+                    jt, jo = _jac(A1, A2, invA0, Fl, Rp, th, ax1, aw1)
+                    l1t0, l1o0 = po0, jt * pt0 + jo * po0
+                    l1t1, l1o1 = po1, jt * pt1 + jo * po1
+                    q2t0, q2o0 = pt0 + 0.5 * h * l1t0, po0 + 0.5 * h * l1o0
+                    q2t1, q2o1 = pt1 + 0.5 * h * l1t1, po1 + 0.5 * h * l1o1
+                    jt, jo = _jac(A1, A2, invA0, Fl, Rp, t2, ax2, aw2)
+                    l2t0, l2o0 = q2o0, jt * q2t0 + jo * q2o0
+                    l2t1, l2o1 = q2o1, jt * q2t1 + jo * q2o1
+                    q3t0, q3o0 = pt0 + 0.5 * h * l2t0, po0 + 0.5 * h * l2o0
+                    q3t1, q3o1 = pt1 + 0.5 * h * l2t1, po1 + 0.5 * h * l2o1
+                    jt, jo = _jac(A1, A2, invA0, Fl, Rp, t3, ax3, aw3)
+                    l3t0, l3o0 = q3o0, jt * q3t0 + jo * q3o0
+                    l3t1, l3o1 = q3o1, jt * q3t1 + jo * q3o1
+                    q4t0, q4o0 = pt0 + h * l3t0, po0 + h * l3o0
+                    q4t1, q4o1 = pt1 + h * l3t1, po1 + h * l3o1
+                    jt, jo = _jac(A1, A2, invA0, Fl, Rp, t4, ax4, aw4)
+                    l4t0, l4o0 = q4o0, jt * q4t0 + jo * q4o0
+                    l4t1, l4o1 = q4o1, jt * q4t1 + jo * q4o1
+                    pt0 = pt0 + h / 6 * (l1t0 + 2 * l2t0 + 2 * l3t0 + l4t0)
+                    pt1 = pt1 + h / 6 * (l1t1 + 2 * l2t1 + 2 * l3t1 + l4t1)
+                    po0 = po0 + h / 6 * (l1o0 + 2 * l2o0 + 2 * l3o0 + l4o0)
+                    po1 = po1 + h / 6 * (l1o1 + 2 * l2o1 + 2 * l3o1 + l4o1)
+                th = th + h / 6 * (om + 2 * o2 + 2 * o3 + o4)
+                om = om + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+                if record and last:
+                    samples[k + 1, i] = th
+        th_out[i] = th
+        om_out[i] = om
+        if jacobian:
+            phi[i, 0, 0], phi[i, 0, 1] = pt0, pt1
+            phi[i, 1, 0], phi[i, 1, 1] = po0, po1
+    return th_out, om_out, phi, samples

@@ -1,0 +1,160 @@
+"""Text S7.2, eqs. 59–62: the simplified swimming pitch model and its periodic response.
+
+Eq. 62:  A0 θ̈ + A1 |x| x + A2 |θ̇| θ̇ + F_bb l sin θ + τ_o = 0,
+         x = R α̇ + R' θ̇,  α = α0 sin(2π f t)  (eq. 61)
+
+:class:`PitchModel` holds the coefficients (a float or an array per point), :class:`Eq62Kernel`
+is θ̈ and its derivatives for the shooting solver of :mod:`.shooting`, which finds the
+periodic orbit.  SI units: angles in rad, rates in rad/s, torques in N·m.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from ...params import integer, quantity
+from . import _eq62_rk4, shooting
+from .shooting import SteadyState
+
+
+@dataclass(frozen=True)
+class PitchModel:
+    """Coefficients of eq. 62 and the drive of eq. 61, each a float or an array (one per point)."""
+
+    A0: object = quantity("kg*m^2", "A0, pitch inertia coefficient of eq. 62", positive=True, symbol="A0")
+    A1: object = quantity("kg", "A1, wing drag coefficient of eq. 62 (½ ρw C_D S0, eq. 60)", min=0, symbol="A1")
+    A2: object = quantity("kg*m^2", "A2, body rotational drag of eq. 62 (eq. 59)", min=0, symbol="A2")
+    buoyancy_force: object = quantity("mN", "F_b,b, buoyancy force", min=0, symbol="F_b,b")
+    buoyancy_arm: object = quantity("mm", "l, centre of mass to centre of buoyancy", min=0, symbol="l")
+    bias_torque: object = quantity("N*m", "τ_o, constant pitch disturbance", symbol="τ_o")
+    wing_span: object = quantity("mm", "R of eq. 60 (set to the wing span)", positive=True, symbol="R")
+    mean_chord: object = quantity("mm", "R' of eq. 60 (set to the mean chord)", positive=True, symbol="R'")
+    stroke_amplitude: object = quantity("deg", "α0 of eq. 61", min=0, max=math.pi, symbol="α0")
+    frequency: object = quantity("Hz", "f of eq. 61", positive=True, symbol="f")
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        names = MODEL_FIELDS
+        vals = np.broadcast_arrays(*[np.atleast_1d(np.asarray(getattr(self, n), dtype=float)) for n in names])
+        return {n: np.array(v, dtype=float) for n, v in zip(names, vals)}
+
+
+#: the coefficients of eq. 62, in declaration order
+MODEL_FIELDS = tuple(f.name for f in dataclasses.fields(PitchModel))
+
+
+def stack(models: Sequence[PitchModel]) -> PitchModel:
+    """One vectorised :class:`PitchModel` from scalar ones (or anything with its fields, e.g. a
+    params dataclass that extends it), one point each."""
+    return PitchModel(**{k: np.array([float(getattr(m, k)) for m in models]) for k in MODEL_FIELDS})
+
+
+def natural_frequency(model: PitchModel) -> float:
+    """ω0 = √(F_b,b l / A0) (rad/s): above it the inertia, wing- and body-drag terms of eq. 62,
+    which all scale with f² at a fixed α0, outweigh the buoyancy restoring torque."""
+    return math.sqrt(model.buoyancy_force * model.buoyancy_arm / model.A0)
+
+
+def torque_limited_stroke(stroke_amplitude, frequency, reference_frequency):
+    """Stroke amplitude under a fixed actuator torque against quadratic wing drag (rad).
+
+    Drag torque ∝ (α0 ω)², so a fixed drive torque gives α0 ∝ 1/f:
+    α0(f) = α0(f_ref) · f_ref / f (a reading of the torque drive of Text S5, eq. 45).
+    """
+    return np.asarray(stroke_amplitude) * reference_frequency / np.asarray(frequency)
+
+
+class Eq62Kernel:
+    """θ̈ of eq. 62 and its partial derivatives, vectorised over points.
+
+    ``acc(θ, θ̇, cos ωt)`` returns (θ̈, cache); ``jac(θ, cache)`` returns (∂θ̈/∂θ, ∂θ̈/∂θ̇).
+    ``integrate_periods`` is the same RK4 compiled with numba (None without numba).
+    """
+
+    def __init__(self, arr: dict[str, np.ndarray], *, compiled: bool = True):
+        w = 2 * np.pi * arr["frequency"]
+        self.omega = w
+        self.period = 1.0 / arr["frequency"]
+        self.A1, self.A2, self.invA0 = arr["A1"], arr["A2"], 1.0 / arr["A0"]
+        self.Fl = arr["buoyancy_force"] * arr["buoyancy_arm"]
+        self.tau = arr["bias_torque"]
+        self.Ra0w = arr["wing_span"] * arr["stroke_amplitude"] * w  # R α0 ω (m/s)
+        self.Rp = arr["mean_chord"]
+        self.compiled = compiled and _eq62_rk4.available()
+
+    def acc(self, th, om, cs):
+        x = self.Ra0w * cs + self.Rp * om  # wing chord speed R α̇ + R' θ̇ (eq. 60)
+        ax, aw = np.abs(x), np.abs(om)
+        a = -(self.A1 * ax * x + self.A2 * aw * om + self.Fl * np.sin(th) + self.tau) * self.invA0
+        return a, (ax, aw)
+
+    def jac(self, th, cache):
+        ax, aw = cache
+        return (-self.Fl * np.cos(th) * self.invA0,
+                -(2 * self.A1 * ax * self.Rp + 2 * self.A2 * aw) * self.invA0)
+
+    def integrate_periods(self, th, om, n_steps: int, n_periods: int, jacobian: bool, record: bool):
+        """:func:`.shooting.integrate_periods` for this kernel, compiled (None when numba is missing)."""
+        if not self.compiled:
+            return None
+        th = np.ascontiguousarray(th, dtype=float)
+        om = np.ascontiguousarray(om, dtype=float)
+        if n_periods < 1:
+            return th.copy(), om.copy(), None, None
+        c = np.ascontiguousarray
+        th1, om1, phi, smp = _eq62_rk4.integrate(th, om, c(self.A1), c(self.A2), c(self.invA0), c(self.Fl),
+                                                 c(self.tau), c(self.Ra0w), c(self.Rp), c(self.period),
+                                                 shooting.drive_table(n_steps), int(n_periods), bool(jacobian),
+                                                 bool(record))
+        return th1, om1, (phi if jacobian else None), (smp if record else None)
+
+
+def kernel_for(model, *, compiled: bool = True):
+    """The integration kernel of a :class:`PitchModel` (any other kernel is passed through)."""
+    return Eq62Kernel(model.arrays(), compiled=compiled) if isinstance(model, PitchModel) else model
+
+
+def steady_state(model, **options) -> SteadyState:
+    """Periodic response of eq. 62 for every point of ``model`` (see :func:`.shooting.steady_state`
+    for the options and statuses); a kernel is solved as it is."""
+    return shooting.steady_state(kernel_for(model), **options)
+
+
+def simulate(model, duration: float, *, n_steps: int = 200, theta0=0.0, thetadot0=0.0):
+    """θ(t) of eq. 62 from (θ0, θ̇0) for ``duration`` s (whole periods): (t, θ), each (M, n)."""
+    return shooting.simulate(kernel_for(model), duration, n_steps=n_steps, theta0=theta0, thetadot0=thetadot0)
+
+
+def window_amplitude(model: PitchModel, duration: float, *, n_steps: int = 200):
+    """A fixed-length simulation from rest (another reading of Fig. S12 D/E).
+
+    Returns (half peak-to-peak over the whole window, over its last period, window mean) in rad.
+    """
+    t, th = simulate(model, duration, n_steps=n_steps)
+    last = th[-(n_steps + 1):]
+    return 0.5 * (th.max(0) - th.min(0)), 0.5 * (last.max(0) - last.min(0)), th.mean(0)
+
+
+# --------------------------------------------------------------------- sweeps
+
+
+@dataclass(frozen=True)
+class ShootingOptions:
+    """How the periodic orbit of eq. 62 is found (:func:`.shooting.steady_state`)."""
+
+    steps_per_period: int = integer("RK4 steps per drive period", min=20, max=20000)
+    tolerance: float = quantity("rad", "shooting tolerance on the period-to-period change of θ and θ̇/ω",
+                                positive=True)
+    warmup_periods: int = integer("periods simulated from rest before shooting", min=0, max=100000)
+
+    def solver(self) -> dict:
+        return {"n_steps": self.steps_per_period, "tol": self.tolerance, "warmup_periods": self.warmup_periods}
+
+
+def solve_points(points: Sequence[PitchModel], options: ShootingOptions, *, record: bool = False) -> SteadyState:
+    """The periodic response of eq. 62 at each of ``points`` (scalar models), solved together.
+    A point's result does not depend on the other points."""
+    return steady_state(stack(points), record=record, **options.solver())

@@ -1,0 +1,247 @@
+"""Text S7.1, eqs. 52–56: passive upright stability in unpowered free fall.
+
+Eq. 52:  I θ̈ = −c1 ż² r sin θ − c2 |θ̇| θ̇
+Eq. 54:  I θ̈ + α1 θ + α2 θ̇ = 0,  α1 = c1 ż² r,  α2 = c2 |θ̇0|
+Eq. 55:  V = ½ I θ̇² + ½ α1 θ²,   eq. 56: V̇ = −α2 θ̇²
+
+:func:`solve` runs the whole Text S7.1 check, eq. 57 (:mod:`.eq57`) included.
+Everything is SI: angles in rad, rates in rad/s, times in s, torques in N·m.
+"""
+from __future__ import annotations
+
+import cmath
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...params import integer, quantity
+from . import eq57 as e57
+
+
+def linear_coefficients(c1: float, zdot: float, r: float, c2: float, thetadot0: float) -> tuple[float, float]:
+    """α1 = c1 ż² r (N·m/rad) and α2 = c2 |θ̇0| (N·m·s/rad) of eq. 54."""
+    return c1 * zdot ** 2 * r, c2 * abs(thetadot0)
+
+
+def characteristic_roots(inertia: float, alpha1: float, alpha2: float) -> np.ndarray:
+    """Roots s of I s² + α2 s + α1 = 0 (eq. 54 with θ ∝ e^{st}), in 1/s (complex)."""
+    sq = cmath.sqrt(alpha2 ** 2 - 4 * inertia * alpha1)
+    return np.array([(-alpha2 + sq) / (2 * inertia), (-alpha2 - sq) / (2 * inertia)])
+
+
+def linear_decay_rate(inertia: float, alpha1: float, alpha2: float) -> float:
+    """Slowest decay rate −max Re(s) of eq. 54 (1/s); α2/(2I) when under-damped."""
+    return float(-max(characteristic_roots(inertia, alpha1, alpha2).real)) + 0.0  # no "-0"
+
+
+def natural_frequency(inertia: float, alpha1: float) -> float:
+    """√(α1 / I) / 2π of eq. 54 (Hz)."""
+    return math.sqrt(alpha1 / inertia) / (2 * math.pi)
+
+
+def linear_solution(t, inertia, alpha1, alpha2, theta0, thetadot0):
+    """Exact θ(t), θ̇(t) of eq. 54 from θ(0) = θ0, θ̇(0) = θ̇0 (rad, rad/s)."""
+    t = np.asarray(t, dtype=float)
+    s1, s2 = characteristic_roots(inertia, alpha1, alpha2)
+    if abs(s1 - s2) < 1e-12 * max(1.0, abs(s1)):  # critical damping
+        s = s1.real
+        c2 = thetadot0 - s * theta0
+        th = (theta0 + c2 * t) * np.exp(s * t)
+        om = (c2 + s * (theta0 + c2 * t)) * np.exp(s * t)
+        return th, om
+    k1 = (thetadot0 - s2 * theta0) / (s1 - s2)
+    k2 = theta0 - k1
+    th = k1 * np.exp(s1 * t) + k2 * np.exp(s2 * t)
+    om = k1 * s1 * np.exp(s1 * t) + k2 * s2 * np.exp(s2 * t)
+    return th.real, om.real
+
+
+def lyapunov_linear(theta, thetadot, inertia, alpha1):
+    """V = ½ I θ̇² + ½ α1 θ² of eq. 55 (J)."""
+    return 0.5 * inertia * np.asarray(thetadot) ** 2 + 0.5 * alpha1 * np.asarray(theta) ** 2
+
+
+def lyapunov_rate_linear(thetadot, alpha2):
+    """V̇ = −α2 θ̇² of eq. 56 (W)."""
+    return -alpha2 * np.asarray(thetadot) ** 2
+
+
+def energy_nonlinear(theta, thetadot, inertia, alpha1):
+    """E = ½ I θ̇² + α1 (1 − cos θ): the analogue of eq. 55 for the nonlinear eq. 52 (J)."""
+    return 0.5 * inertia * np.asarray(thetadot) ** 2 + alpha1 * (1 - np.cos(theta))
+
+
+def energy_rate_nonlinear(thetadot, c2):
+    """Ė = −c2 |θ̇| θ̇² along eq. 52 (W)."""
+    w = np.asarray(thetadot)
+    return -c2 * np.abs(w) * w ** 2
+
+
+def integrate_freefall(t, inertia, alpha1, c2, alpha2, theta0, thetadot0, *, nonlinear: bool, rtol=1e-11):
+    """Integrate eq. 52 (``nonlinear``; uses α1 = c1 ż² r and c2) or eq. 54 (uses α1, α2).
+
+    Returns (θ, θ̇) sampled at ``t`` (t[0] is the start).
+    """
+    from scipy.integrate import solve_ivp
+
+    if nonlinear:
+        def f(_, y):
+            return [y[1], (-alpha1 * math.sin(y[0]) - c2 * abs(y[1]) * y[1]) / inertia]
+    else:
+        def f(_, y):
+            return [y[1], (-alpha1 * y[0] - alpha2 * y[1]) / inertia]
+    sol = solve_ivp(f, (t[0], t[-1]), [theta0, thetadot0], t_eval=t, method="DOP853", rtol=rtol, atol=1e-14)
+    if not sol.success:  # pragma: no cover - smooth problem
+        raise RuntimeError(sol.message)
+    return sol.y[0], sol.y[1]
+
+
+def derivative(y: np.ndarray, h: float) -> np.ndarray:
+    """dy/dt on a uniform grid: five-point central differences (fourth order), second order at the ends."""
+    d = np.gradient(y, h, edge_order=2)
+    d[2:-2] = (y[:-4] - 8 * y[1:-3] + 8 * y[3:-1] - y[4:]) / (12 * h)
+    return d
+
+
+# --------------------------------------------------------------------- the Text S7.1 check as one solve
+
+#: "never increases" up to the integrator's own drift (rtol 1e-11 on θ, θ̇): largest rise / max
+DRIFT = 1e-9
+#: eq. 56 holds when the numerical dV/dt matches −α2 θ̇² to this (relative)
+EQ56_TOLERANCE = 1e-4
+
+
+@dataclass(frozen=True)
+class FreefallParams:
+    """Inputs of Text S7.1 (SI)."""
+
+    inertia: float = quantity("kg*m^2", "I, body pitch moment of inertia", positive=True, symbol="I")
+    drag_coefficient: float = quantity("kg/m", "c1, lateral drag coefficient of eq. 52", positive=True, symbol="c1")
+    moment_arm: float = quantity("mm", "r, centre of mass to centre of pressure", positive=True, symbol="r")
+    rotational_damping: float = quantity("kg*m^2", "c2, rotational drag coefficient of eq. 52", min=0, symbol="c2")
+    descent_speed: float = quantity("m/s", "ż, constant descent speed (terminal velocity) of eq. 54", positive=True,
+                                    symbol="ż")
+    gravity: float = quantity("m/s^2", "g of ż = -g t (eq. 57)", positive=True, symbol="g")
+    initial_pitch: float = quantity("deg", "θ0, pitch perturbation", min=-math.pi / 2, max=math.pi / 2, symbol="θ0")
+    initial_pitch_rate: float = quantity("deg/s", "θ̇0, pitch-rate perturbation", symbol="θ̇0")
+    duration: float = quantity("s", "length of the constant-speed simulations", positive=True)
+    eq57_decay_times: float = quantity("1", "length of the eq. 57 check in decay times 2/a", positive=True, max=50)
+    n_points: int = integer("samples per trace", min=20, max=20000)
+
+
+@dataclass(frozen=True)
+class Traces:
+    """Eqs. 52 and 54 from the perturbed start, sampled at ``t`` (SI)."""
+
+    t: np.ndarray
+    theta_linear: np.ndarray
+    thetadot_linear: np.ndarray
+    theta_nonlinear: np.ndarray
+    theta_exact: np.ndarray            # closed form of eq. 54
+    lyapunov: np.ndarray               # V of eq. 55 along eq. 54
+    lyapunov_rate_numeric: np.ndarray  # dV/dt of the numerical solution
+    lyapunov_rate_eq56: np.ndarray     # −α2 θ̇²
+    energy: np.ndarray                 # E along eq. 52
+    energy_rate: np.ndarray
+
+
+@dataclass(frozen=True)
+class Eq57Check:
+    a: float                  # 1/s
+    b: float                  # 1/s^4
+    horizon: float            # s
+    kummer: tuple[complex, complex]
+    t: np.ndarray
+    closed: np.ndarray        # rad
+    numeric: np.ndarray       # rad
+    t_early: np.ndarray       # the first ``duration`` s, for the figure
+    closed_early: np.ndarray
+    numeric_early: np.ndarray
+    max_error: float          # rad
+    peak_pitch: float         # rad, largest |θ| (small-angle validity)
+    matches: bool
+
+
+@dataclass(frozen=True)
+class FreefallResult:
+    alpha1: float                 # N·m
+    alpha2: float                 # N·m·s
+    roots: np.ndarray             # characteristic roots (1/s, complex)
+    natural_frequency: float      # Hz
+    decay_rate: float             # 1/s
+    decay_rate_fitted: float      # 1/s, from ln V of the numerical solution
+    linear_max_error: float       # rad, numerical eq. 54 against its closed form
+    lyapunov_largest_rise: float  # largest step-to-step rise of V / max V
+    eq56_relative_error: float
+    energy_largest_rise: float    # the same for E of eq. 52
+    stable_in_window: bool
+    attenuation_in_window: float  # √(V_end / V_0)
+    traces: Traces
+    eq57: Eq57Check
+    eq58: e57.Eq58Check
+
+    @property
+    def lyapunov_nonincreasing(self) -> bool:
+        return self.lyapunov_largest_rise <= DRIFT
+
+    @property
+    def eq56_holds(self) -> bool:
+        return self.eq56_relative_error < EQ56_TOLERANCE
+
+    @property
+    def energy_nonincreasing(self) -> bool:
+        return self.energy_largest_rise <= DRIFT
+
+
+def _traces(p: FreefallParams, alpha1: float, alpha2: float) -> Traces:
+    I, c2, th0, w0 = p.inertia, p.rotational_damping, p.initial_pitch, p.initial_pitch_rate
+    t = np.linspace(0.0, p.duration, p.n_points)
+    lin_th, lin_w = integrate_freefall(t, I, alpha1, c2, alpha2, th0, w0, nonlinear=False)
+    nl_th, nl_w = integrate_freefall(t, I, alpha1, c2, alpha2, th0, w0, nonlinear=True)
+    exact_th, _ = linear_solution(t, I, alpha1, alpha2, th0, w0)
+    V = lyapunov_linear(lin_th, lin_w, I, alpha1)
+    return Traces(t, lin_th, lin_w, nl_th, exact_th, V, derivative(V, t[1] - t[0]), lyapunov_rate_linear(lin_w, alpha2),
+                  energy_nonlinear(nl_th, nl_w, I, alpha1), energy_rate_nonlinear(nl_w, c2))
+
+
+def solve_eq57(p: FreefallParams, alpha2: float) -> Eq57Check:
+    """Eq. 57 (ż = −g t) in closed form against DOP853 over ``eq57_decay_times`` decay times 2/a."""
+    th0, w0 = p.initial_pitch, p.initial_pitch_rate
+    a, b = e57.eq57_coefficients(p.inertia, alpha2, p.drag_coefficient, p.gravity, p.moment_arm)
+    horizon = p.eq57_decay_times * 2.0 / a if a > 0 else p.duration
+    horizon = max(horizon, p.duration)
+    tt = np.linspace(0.0, horizon, p.n_points)
+    closed = e57.eq57_closed_form(tt, a, b, th0, w0)
+    numeric = e57.eq57_numeric(tt, a, b, th0, w0)
+    err = float(np.abs(closed - numeric).max())
+    early = np.linspace(0.0, min(horizon, p.duration), p.n_points)
+    return Eq57Check(a, b, horizon, e57.eq57_kummer_parameters(a, b), tt, closed, numeric, early,
+                     e57.eq57_closed_form(early, a, b, th0, w0), e57.eq57_numeric(early, a, b, th0, w0), err,
+                     float(np.abs(closed).max()), err < 1e-8 * max(abs(th0), 1e-3))
+
+
+def solve(p: FreefallParams) -> FreefallResult:
+    """Every number of Text S7.1: eqs. 52/54 from the perturbed start, the Lyapunov function of eqs. 55–56,
+    eq. 57 in closed form and the printed eq. 58 element by element."""
+    I = p.inertia
+    alpha1, alpha2 = linear_coefficients(p.drag_coefficient, p.descent_speed, p.moment_arm, p.rotational_damping,
+                                         p.initial_pitch_rate)
+    tr = _traces(p, alpha1, alpha2)
+    t, V, E = tr.t, tr.lyapunov, tr.energy
+    # decay rate seen in the numerical solution: V ∝ e^{-2 λ t} on average for light damping
+    fitted = -0.5 * np.polyfit(t[V > 0], np.log(V[V > 0]), 1)[0] if alpha2 > 0 else 0.0
+    Vdot56, Vdot_num = tr.lyapunov_rate_eq56, tr.lyapunov_rate_numeric
+    scale = max(np.abs(Vdot56).max(), 1e-300)
+    interior = slice(3, -3)
+    vdot_err = float(np.abs(Vdot_num - Vdot56)[interior].max() / scale) if alpha2 > 0 else float(
+        np.abs(Vdot_num[interior]).max() / max(V.max() / p.duration, 1e-300))
+    return FreefallResult(
+        alpha1=alpha1, alpha2=alpha2, roots=characteristic_roots(I, alpha1, alpha2),
+        natural_frequency=natural_frequency(I, alpha1), decay_rate=linear_decay_rate(I, alpha1, alpha2),
+        decay_rate_fitted=fitted, linear_max_error=float(np.abs(tr.theta_linear - tr.theta_exact).max()),
+        lyapunov_largest_rise=float(max(np.diff(V).max(), 0.0) / V.max()), eq56_relative_error=vdot_err,
+        energy_largest_rise=max(np.diff(E).max(), 0.0) / E.max(),
+        stable_in_window=bool(abs(tr.theta_nonlinear[-1]) <= abs(p.initial_pitch) + 1e-15 and V[-1] <= V[0]),
+        attenuation_in_window=float(math.sqrt(V[-1] / V[0])) if V[0] > 0 else 1.0,
+        traces=tr, eq57=solve_eq57(p, alpha2), eq58=e57.check_eq58())

@@ -1,0 +1,133 @@
+"""Text S7.2 / Fig. S12 D–F: the readings of the paper's factor of three, as one solve.
+
+The model as printed (steady state at two frequencies), a torque-limited stroke (α0 ∝ 1/f), a
+fixed-length simulation from rest, and the calibration search over the unstated (R, R', α0).
+SI units.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ...params import integer, quantity
+from .calibration import Calibration, Wing, WingBox, calibrate_ratio
+from .eq62 import PitchModel, ShootingOptions, natural_frequency, simulate, solve_points, stack, \
+    torque_limited_stroke, window_amplitude
+from .shooting import SteadyState
+
+#: the paper's factor between the amplitudes at the low and the high frequency
+PAPER_FACTOR = 3.0
+#: a bias counts as non-zero above this (rad)
+BIAS_THRESHOLD = math.radians(0.1)
+#: the fraction of the robot's weight the paper gives F_b,b
+STATED_BUOYANCY_FRACTION = 0.25
+
+
+@dataclass(frozen=True)
+class FactorOfThreeParams(ShootingOptions, PitchModel):
+    """Eq. 62 at its nominal point, the two frequencies of Fig. S12 D/E and the plausible wing box (SI)."""
+
+    robot_mass: float = quantity("mg", "robot mass (weight for the buoyancy fraction)", positive=True, symbol="m")
+    gravity: float = quantity("m/s^2", "g", positive=True, symbol="g")
+    low_frequency: float = quantity("Hz", "Fig. S12 D frequency", positive=True)
+    high_frequency: float = quantity("Hz", "Fig. S12 E frequency", positive=True)
+    trace_duration: float = quantity("s", "length of the θ(t) traces from rest (Fig. S12 D/E)", positive=True)
+    fixed_duration: float = quantity("s", "length of the fixed-length-from-rest reading", positive=True)
+    wing_span_min: float = quantity("mm", "calibration range of R", positive=True)
+    wing_span_max: float = quantity("mm", "calibration range of R", positive=True)
+    mean_chord_min: float = quantity("mm", "calibration range of R'", positive=True)
+    mean_chord_max: float = quantity("mm", "calibration range of R'", positive=True)
+    stroke_amplitude_min: float = quantity("deg", "calibration range of α0", positive=True, max=math.pi)
+    stroke_amplitude_max: float = quantity("deg", "calibration range of α0", positive=True, max=math.pi)
+    calibration_grid: int = integer("grid points per calibrated axis", min=2, max=60)
+
+    def box(self) -> WingBox:
+        return WingBox(Wing(self.wing_span_min, self.mean_chord_min, self.stroke_amplitude_min),
+                       Wing(self.wing_span_max, self.mean_chord_max, self.stroke_amplitude_max))
+
+    def at(self, frequency: float, **changes) -> PitchModel:
+        """The scalar model at ``frequency`` (and any other coefficient changed)."""
+        return replace(self, frequency=frequency, **changes)
+
+
+@dataclass(frozen=True)
+class Window:
+    """A fixed-length simulation from rest at (low, high) frequency, rad."""
+
+    whole: np.ndarray   # half peak-to-peak over the window
+    last: np.ndarray    # over its last period
+    mean: np.ndarray    # window mean
+
+    @property
+    def ratio_whole(self) -> float:
+        return self.whole[0] / self.whole[1]
+
+    @property
+    def ratio_last(self) -> float:
+        return self.last[0] / self.last[1]
+
+
+@dataclass(frozen=True)
+class FactorOfThreeResult:
+    pair: SteadyState                 # steady state at (low, high) frequency, model as printed
+    ratio: float                      # amp(low) / amp(high); NaN unless both periodic
+    torque_limited_stroke: float      # α0 at the low frequency under α0 ∝ 1/f (rad)
+    torque_limited: SteadyState | None  # None when that stroke exceeds 180°
+    torque_limited_ratio: float
+    window: Window
+    calibration: Calibration
+    traces: tuple[np.ndarray, np.ndarray]  # (t, θ) from rest, each (M, 2): low and high frequency
+    natural_frequency: float          # ω0 = √(F_b,b l / A0), rad/s
+    buoyancy_weight_fraction: float   # F_b,b / (m g)
+    mass_for_stated_fraction: float   # kg: the robot mass for which F_b,b would be 25 % of the weight
+
+    @property
+    def periodic(self) -> bool:
+        return all(s == "periodic" for s in self.pair.status)
+
+    @property
+    def bias_nonzero(self) -> bool:
+        lo, hi = self.pair.bias
+        return self.periodic and abs(hi) > BIAS_THRESHOLD and abs(lo) > BIAS_THRESHOLD
+
+    @property
+    def settling_periods_high(self) -> float:
+        """Periods for the slowest mode at the high frequency to decay by e^-10 (Floquet multiplier)."""
+        return settling_periods(self.pair.multipliers[1])
+
+
+def settling_periods(multipliers) -> float:
+    """Periods for the slowest Floquet mode to decay by e^-10 (inf when it does not decay)."""
+    m = float(np.abs(multipliers).max())
+    return 10.0 / -math.log(m) if 0 < m < 1 else math.inf
+
+
+def torque_limited_points(points, reference_frequency: float) -> list:
+    """Each sweep point with its stroke read as torque-limited, α0(f) = α0 · f_ref / f (capped at 180°)."""
+    return [replace(q, stroke_amplitude=min(math.pi, float(torque_limited_stroke(q.stroke_amplitude, q.frequency,
+                                                                               reference_frequency))))
+            for q in points]
+
+
+def solve(p: FactorOfThreeParams, *, target: float = PAPER_FACTOR) -> FactorOfThreeResult:
+    """Every reading of the factor of ``target`` between the low and the high frequency."""
+    f_lo, f_hi = p.low_frequency, p.high_frequency
+    pair = solve_points([p.at(f_lo), p.at(f_hi)], p, record=True)
+    ok = all(s == "periodic" for s in pair.status)
+    ratio = pair.amplitude[0] / pair.amplitude[1] if ok else math.nan
+    a_low = float(torque_limited_stroke(p.stroke_amplitude, f_lo, f_hi))
+    tl, tl_ratio = None, math.nan
+    if a_low <= math.pi:
+        tl = solve_points([p.at(f_lo, stroke_amplitude=a_low), p.at(f_hi)], p)
+        if all(s == "periodic" for s in tl.status):
+            tl_ratio = tl.amplitude[0] / tl.amplitude[1]
+    wmodel = stack([p.at(f_lo), p.at(f_hi)])
+    window = Window(*window_amplitude(wmodel, p.fixed_duration, n_steps=p.steps_per_period))
+    cal = calibrate_ratio(p, p.box(), target=target, f_low=f_lo, f_high=f_hi, n=p.calibration_grid,
+                          n_steps=p.steps_per_period)
+    traces = simulate(wmodel, p.trace_duration, n_steps=p.steps_per_period)
+    weight = p.robot_mass * p.gravity
+    return FactorOfThreeResult(pair, ratio, a_low, tl, tl_ratio, window, cal, traces, natural_frequency(p),
+                               p.buoyancy_force / weight, p.buoyancy_force / (STATED_BUOYANCY_FRACTION * p.gravity))
