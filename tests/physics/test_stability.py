@@ -6,9 +6,29 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from beerepro.physics import stability as st
+from beerepro.physics.stability import eq57, eq62, freefall, readings, shooting
+
+
+def _load_reference():
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location("stability_reference", Path(__file__).with_name(
+        "stability_reference.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+ref = _load_reference()
 
 NOMINAL = dict(A0=1e-9, A1=2e-4, A2=5e-8, buoyancy_force=0.2e-3, buoyancy_arm=2e-3, bias_torque=1e-7,
                wing_span=12e-3, mean_chord=4.41e-3, stroke_amplitude=math.radians(30), frequency=10.0)
+NOM = st.PitchModel(**NOMINAL)
+
+
+def _model(points) -> st.PitchModel:
+    return st.stack([st.PitchModel(**p) for p in points])
 
 
 # ----------------------------------------------------------------- free fall
@@ -94,10 +114,10 @@ def test_eq58_printed_elements_each_break_the_solution():
 def test_detector_on_forced_linear_oscillator():
     I, c, k, tq = 1.0, 0.5, 40.0, 2.0
     f = np.array([0.5, 1.0, 1.5, 3.0])
-    kern = st.LinearKernel(I, c, k, tq, f)
+    kern = ref.LinearKernel(I, c, k, tq, f)
     ss = st.steady_state(kern, n_steps=400, warmup_periods=0, tol=1e-12)
     w = 2 * np.pi * f
-    exact = [st.forced_linear_amplitude(I, c, k, tq, wi) for wi in w]
+    exact = [ref.forced_linear_amplitude(I, c, k, tq, wi) for wi in w]
     assert list(ss.status) == ["periodic"] * 4
     assert np.allclose(ss.amplitude, exact, rtol=1e-6)
     assert np.allclose(ss.bias, 0.0, atol=1e-9)
@@ -109,7 +129,7 @@ def test_detector_on_forced_linear_oscillator():
 
 def test_steady_state_orbit_is_a_fixed_point_for_an_independent_integrator():
     pts = [dict(NOMINAL, frequency=5.0), dict(NOMINAL, frequency=10.0)]
-    ss = st.steady_state(st.model_from_points(pts))
+    ss = st.steady_state(_model(pts))
     assert list(ss.status) == ["periodic", "periodic"]
     assert np.all(np.abs(ss.multipliers) < 1)
     for i, p in enumerate(pts):
@@ -134,8 +154,8 @@ def test_steady_state_orbit_is_a_fixed_point_for_an_independent_integrator():
 def test_vectorised_agrees_with_per_point_solve_ivp_reference():
     # stiffer buoyancy: the slow bias mode settles in tens of periods, so the reference loop is quick
     p = dict(NOMINAL, buoyancy_force=2e-3, frequency=6.0)
-    amp, bias, periods, ok = st.steady_state_reference(p, rtol=1e-10, tol=1e-10)
-    ss = st.steady_state(st.model_from_points([p]))
+    amp, bias, periods, ok = ref.steady_state_reference(st.PitchModel(**p), rtol=1e-10, tol=1e-10)
+    ss = st.steady_state(_model([p]))
     assert ok and ss.status[0] == "periodic"
     assert ss.amplitude[0] == pytest.approx(amp, abs=math.radians(2e-3))
     assert ss.bias[0] == pytest.approx(bias, abs=math.radians(2e-3))
@@ -144,9 +164,9 @@ def test_vectorised_agrees_with_per_point_solve_ivp_reference():
 def test_a_points_result_does_not_depend_on_its_batch():
     pts = [dict(NOMINAL, frequency=f, stroke_amplitude=math.radians(a)) for f, a in
            ((3.0, 30), (10.0, 60), (12.0, 15))]
-    together = st.steady_state(st.model_from_points(pts))
+    together = st.steady_state(_model(pts))
     for i, p in enumerate(pts):
-        alone = st.steady_state(st.model_from_points([p]))
+        alone = st.steady_state(_model([p]))
         assert alone.status[0] == together.status[i]
         assert alone.steps[0] == together.steps[i]
         for name in ("theta", "thetadot", "amplitude", "bias", "residual", "accuracy"):
@@ -155,8 +175,8 @@ def test_a_points_result_does_not_depend_on_its_batch():
 
 
 def test_r_and_stroke_enter_only_as_a_product_and_ratio_is_near_one():
-    r1 = st.amplitude_ratio(NOMINAL, 5.0, 10.0)[0]
-    r2 = st.amplitude_ratio(NOMINAL, 5.0, 10.0, wing_span=2 * NOMINAL["wing_span"],
+    r1 = st.amplitude_ratio(NOM, 5.0, 10.0)[0]
+    r2 = st.amplitude_ratio(NOM, 5.0, 10.0, wing_span=2 * NOMINAL["wing_span"],
                             stroke_amplitude=NOMINAL["stroke_amplitude"] / 2)[0]
     assert r1 == pytest.approx(r2, rel=1e-9)
     assert r1 == pytest.approx(1.0, abs=0.01)   # the model as printed: no factor of three
@@ -165,14 +185,14 @@ def test_r_and_stroke_enter_only_as_a_product_and_ratio_is_near_one():
 def test_torque_limited_stroke_gives_factor_two():
     assert st.torque_limited_stroke(0.5, 5.0, 10.0) == pytest.approx(1.0)
     a = NOMINAL["stroke_amplitude"]
-    r = st.amplitude_ratio(NOMINAL, 5.0, 10.0, stroke_low=2 * a, stroke_high=a)[0]
+    r = st.amplitude_ratio(NOM, 5.0, 10.0, stroke_low=2 * a, stroke_high=a)[0]
     assert r == pytest.approx(2.0, rel=0.02)
 
 
 def test_tumbling_and_diverged_points_are_marked():
     # τ_o above F_b,b l: no pitch at which buoyancy can balance it, the body turns over
     pts = [dict(NOMINAL, bias_torque=2e-6), dict(NOMINAL, A0=1e-16), dict(NOMINAL)]
-    ss = st.steady_state(st.model_from_points(pts), max_refine=1)
+    ss = st.steady_state(_model(pts), max_refine=1)
     assert ss.status[0] == "tumbling"
     assert ss.status[1] == "diverged"      # RK4 unstable even with doubled steps
     assert ss.status[2] == "periodic"
@@ -182,18 +202,82 @@ def test_accuracy_check_refines_large_strokes():
     # 200 steps per period are not enough for a 60° stroke (the RK4 step meets the drag
     # stiffness); the check must refine it and land on the converged answer
     p = dict(NOMINAL, stroke_amplitude=math.radians(60))
-    ss = st.steady_state(st.model_from_points([p]))
+    ss = st.steady_state(_model([p]))
     assert ss.status[0] == "periodic" and ss.steps[0] > 200
-    fine = st.steady_state(st.model_from_points([p]), n_steps=800, max_refine=0)
+    fine = st.steady_state(_model([p]), n_steps=800, max_refine=0)
     assert ss.amplitude[0] == pytest.approx(fine.amplitude[0], abs=math.radians(1e-3))
-    coarse = st.steady_state(st.model_from_points([p]), max_refine=0)
+    coarse = st.steady_state(_model([p]), max_refine=0)
     assert coarse.status[0] == "inaccurate"
     assert abs(coarse.amplitude[0] - fine.amplitude[0]) > abs(ss.amplitude[0] - fine.amplitude[0])
 
 
 def test_fixed_point_bias_sign_follows_bias_torque():
-    ss = st.steady_state(st.model_from_points([NOMINAL, dict(NOMINAL, bias_torque=-1e-7),
+    ss = st.steady_state(_model([NOMINAL, dict(NOMINAL, bias_torque=-1e-7),
                                                dict(NOMINAL, bias_torque=0.0)]))
     assert ss.bias[0] < 0 < ss.bias[1]
     assert ss.bias[0] == pytest.approx(-ss.bias[1], rel=1e-9)  # the model is odd in (θ, α, τ_o)
     assert abs(ss.bias[2]) < 1e-8
+
+
+# ----------------------------------------------------------------- the split package: solves and routes
+
+
+def test_compiled_rk4_is_bit_identical_to_the_numpy_route():
+    if not st.eq62._eq62_rk4.available():
+        pytest.skip("numba not installed")
+    pts = [dict(NOMINAL, frequency=f, stroke_amplitude=math.radians(a)) for f, a in
+           ((3.0, 30), (10.0, 60), (12.0, 120), (6.0, 5))] + [dict(NOMINAL, bias_torque=2e-6), dict(NOMINAL, A0=1e-16)]
+    m = _model(pts)
+    compiled = st.steady_state(m, max_refine=1)
+    plain = shooting.steady_state(eq62.kernel_for(m, compiled=False), max_refine=1)
+    assert list(compiled.status) == list(plain.status)
+    for name in ("theta", "thetadot", "amplitude", "bias", "max_abs", "residual", "accuracy", "iterations", "steps",
+                 "multipliers"):
+        assert np.array_equal(getattr(compiled, name), getattr(plain, name), equal_nan=True), name
+    # one call with the monodromy matrix and the samples
+    k1, k2 = eq62.kernel_for(m), eq62.kernel_for(m, compiled=False)
+    th0, om0 = np.full(len(pts), 0.1), np.full(len(pts), -2.0)
+    with np.errstate(all="ignore"):  # the A0 = 1e-16 point blows up
+        a = shooting.integrate_periods(th0, om0, k1, 50, 3, jacobian=True, record=True)
+        b = shooting.integrate_periods(th0, om0, k2, 50, 3, jacobian=True, record=True)
+    for x, y in zip(a, b):
+        assert np.array_equal(x, y, equal_nan=True)
+
+
+def test_freefall_solve_hand_values():
+    p = freefall.FreefallParams(inertia=8e-9, drag_coefficient=1.2e-4, moment_arm=5e-3, rotational_damping=3e-10,
+                                descent_speed=4.8, gravity=9.8, initial_pitch=math.radians(10),
+                                initial_pitch_rate=math.radians(1000), duration=0.3, eq57_decay_times=0.2,
+                                n_points=200)
+    r = freefall.solve(p)
+    assert r.alpha1 == pytest.approx(1.2e-4 * 4.8 ** 2 * 5e-3)           # α1 = c1 ż² r
+    assert r.alpha2 == pytest.approx(3e-10 * math.radians(1000))          # α2 = c2 |θ̇0|
+    assert r.natural_frequency == pytest.approx(math.sqrt(r.alpha1 / 8e-9) / (2 * math.pi))
+    assert r.decay_rate == pytest.approx(r.alpha2 / (2 * 8e-9))           # under-damped
+    assert r.eq57.a == pytest.approx(r.alpha2 / 8e-9)                     # a = α2 / I
+    assert r.eq57.b == pytest.approx(1.2e-4 * 9.8 ** 2 * 5e-3 / 8e-9)     # b = c1 g² r / I
+    assert r.lyapunov_nonincreasing and r.eq56_holds and r.energy_nonincreasing and r.eq57.matches
+    assert not r.eq58.as_printed_solves and r.eq58.derived_solves
+    assert [e.key for e in r.eq58.elements] == ["exponent", "argument", "sign", "second", "factor"]
+    assert not any(e.solves for e in r.eq58.elements)
+
+
+def test_natural_frequency_and_settling():
+    assert eq62.natural_frequency(NOM) == pytest.approx(math.sqrt(0.2e-3 * 2e-3 / 1e-9))
+    assert readings.settling_periods([0.5, 0.1]) == pytest.approx(10 / math.log(2))
+    assert readings.settling_periods([1.0]) == math.inf
+
+
+def test_calibration_takes_dataclasses_and_reports_per_wing_term():
+    box = st.WingBox(st.Wing(10e-3, 4e-3, math.radians(20)), st.Wing(12e-3, 4.41e-3, math.radians(30)))
+    cal = st.calibrate_ratio(NOM, box, n=2)
+    assert not cal.found and 0.98 < cal.ratio_range[0] <= cal.ratio_range[1] < 1.02
+    assert isinstance(cal.best, st.Wing) and isinstance(cal.sensitivity, st.Wing)
+    assert cal.grid.ratio.shape == (4,)
+    assert box.low.wing_span <= cal.best.wing_span <= box.high.wing_span
+    with pytest.raises(TypeError):
+        st.amplitude_ratio(NOM, 5.0, 10.0, wing_spam=[1e-2])
+
+
+def test_eq57_coefficients():
+    assert eq57.eq57_coefficients(2.0, 1.0, 3.0, 10.0, 0.5) == pytest.approx((0.5, 3.0 * 100 * 0.5 / 2.0))
