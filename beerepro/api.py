@@ -170,7 +170,7 @@ def calibrate(ref: str | Path, params: dict[str, Any] | None = None, *, target: 
         raise SpecError("must be positive", param="target", origin="option")
     from .analyses.text_s7_eq62 import calibration_report
 
-    text, summary = calibration_report(resolved.params, target=target, grid=grid)
+    text, summary = calibration_report(resolved.analysis.build_params(resolved.params), target=target, grid=grid)
     if write:
         import json
 

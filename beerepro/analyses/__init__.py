@@ -30,7 +30,7 @@ CATALOGUE: dict[str, str] = {
     "scale": "text_s6_scale",
     "freefall": "text_s7_freefall",
     "fig-s12": "text_s7_eq62",
-    "stability-map": "text_s7_eq62",
+    "stability-map": "text_s7_stability_map",
 }
 
 #: names analyses had before they took their experiment's id (specs written then keep working)

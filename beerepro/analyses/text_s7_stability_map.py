@@ -1,0 +1,45 @@
+"""Text S7.2: upright stability of eq. 62 over frequency × stroke amplitude (experiment ``stability-map``)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..engine.registry import analysis
+from ..engine.result import Result
+from ..params import quantity
+from ..plots import text_s7_eq62 as _figures  # noqa: F401  (registers the figures)
+from .text_s7_sweep import Eq62SweepParams, run_sweep
+
+
+@dataclass(frozen=True)
+class StabilityMapParams(Eq62SweepParams):
+    max_pitch: float = quantity("deg", "Text S7.2 criterion: max |pitch| below this", positive=True)
+
+
+@analysis("stability-map", params=StabilityMapParams)
+def stability_map(ctx) -> Result:
+    """Upright stability (max |θ| < 90° on an attracting periodic orbit) over frequency × stroke amplitude."""
+    p: StabilityMapParams = ctx.params
+    res = Result()
+    table = run_sweep(ctx, ctx.points(), p.batch_size)
+    stable = (table["status"] == "periodic") & (table["max_abs_pitch_deg"] < math.degrees(p.max_pitch))
+    table["upright_stable"] = stable
+    res.add_table("stability_map", table)
+    res.add_value("stable_fraction", float(stable.mean()), "1")
+    un = table[~stable]
+    res.add_value("smallest_unstable_stroke", math.radians(un["stroke_amplitude_deg"].min()) if len(un) else math.nan,
+                  "rad")
+    if len(un):
+        over = un[un["status"] == "periodic"]
+        reasons = ", ".join(f"{k}: {v}" for k, v in un["status"].value_counts().sort_index().items())
+        res.notes.append(
+            f"{len(un)} of {len(table)} points fail the criterion; the smallest failing stroke amplitude is "
+            f"{un['stroke_amplitude_deg'].min():g}° (status of the failing points: {reasons}; "
+            f"{len(over)} of them have an attracting orbit that swings past {math.degrees(p.max_pitch):g}°).")
+    fine = table[table["steps_per_period"] > p.steps_per_period]
+    if len(fine):
+        res.notes.append(f"{len(fine)} points needed more than {p.steps_per_period} RK4 steps per period "
+                         "to pass the accuracy check (large strokes stiffen the wing-drag coupling).")
+    res.notes.append("Because every dynamic term of eq. 62 scales with f² at a fixed α0, the boundary is nearly "
+                     "independent of frequency above ω0 = √(F_b,b l / A0): it is set by the stroke amplitude.")
+    return res

@@ -1,0 +1,111 @@
+"""The eq. 62 sweeps of Text S7.2 (fig-s12, stability-map): points in batches through the executor.
+
+A batch is one vectorised solve (:func:`beerepro.physics.stability.solve_points`); each point's
+arithmetic is its own and frozen when converged, so its row does not depend on its batch-mates,
+and every executor and batch size gives the same table.  Batches are sized as points ÷ the
+executor's workers (one batch on the serial executor), at most ``batch_size`` points each.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from ..params import integer
+from ..physics import stability as st
+
+_NO_ORBIT = ("tumbling", "diverged")
+
+
+@dataclass(frozen=True)
+class Batching:
+    batch_size: int = integer("most sweep points integrated together as one batch; batches are sized as points ÷ "
+                              "executor workers up to this, 0 for no limit (speed only; results do not depend on it)",
+                              min=0, max=100000)
+
+
+@dataclass(frozen=True)
+class Eq62SweepParams(Batching, st.ShootingOptions, st.PitchModel):
+    """Eq. 62 at one point, how its orbit is found, and the batch limit of the sweep (SI)."""
+
+
+def solve_batch(job) -> list[dict]:
+    """One sweep batch: (points, :class:`ShootingOptions`) -> table rows.  Module level (picklable).
+
+    A batch that raises is retried point by point; a point that still raises gets status ``failed``.
+    """
+    points, opts = job
+    try:
+        return _rows(points, opts)
+    except Exception:  # noqa: BLE001 - isolate a failing point, keep the sweep
+        out = []
+        for p in points:
+            try:
+                out += _rows([p], opts)
+            except Exception as exc:  # noqa: BLE001
+                out.append(_failed_row(p, f"{type(exc).__name__}: {exc}"))
+        return out
+
+
+def _rows(points, opts: st.ShootingOptions) -> list[dict]:
+    ss = st.solve_points(points, opts)
+    rows = []
+    for i, p in enumerate(points):
+        mu = np.abs(ss.multipliers[i])
+        orbit = ss.status[i] not in _NO_ORBIT
+        rows.append({
+            "frequency_hz": p.frequency,
+            "stroke_amplitude_deg": math.degrees(p.stroke_amplitude),
+            "pitch_amplitude_deg": math.degrees(ss.amplitude[i]) if orbit else math.nan,
+            "pitch_bias_deg": math.degrees(ss.bias[i]) if orbit else math.nan,
+            "max_abs_pitch_deg": math.degrees(ss.max_abs[i]) if orbit else math.nan,
+            "floquet_max_abs": float(mu.max()) if orbit else math.nan,
+            "floquet_min_abs": float(mu.min()) if orbit else math.nan,
+            "shooting_residual_rad": float(ss.residual[i]),
+            "newton_iterations": int(ss.iterations[i]),
+            "steps_per_period": int(ss.steps[i]),
+            "status": str(ss.status[i]),
+        })
+    return rows
+
+
+def _failed_row(p, message) -> dict:
+    return {"frequency_hz": p.frequency, "stroke_amplitude_deg": math.degrees(p.stroke_amplitude),
+            "pitch_amplitude_deg": math.nan, "pitch_bias_deg": math.nan, "max_abs_pitch_deg": math.nan,
+            "floquet_max_abs": math.nan, "floquet_min_abs": math.nan, "shooting_residual_rad": math.nan,
+            "newton_iterations": 0, "steps_per_period": 0, "status": "failed"}
+
+
+def executor_workers(executor) -> int:
+    """How many batches run at once: the executor's ``workers``; 1 for the serial executor;
+    the CPU count when an executor does not say (e.g. a Dask scheduler given by address)."""
+    workers = getattr(executor, "workers", None)
+    if workers is None:
+        workers = 1 if getattr(executor, "name", "") == "serial" else (os.cpu_count() or 1)
+    return max(1, int(workers))
+
+
+def batch_size(n_points: int, workers: int, limit: int = 0) -> int:
+    """Points per batch: points ÷ workers (rounded up), at most ``limit`` (0: no limit)."""
+    size = max(1, math.ceil(n_points / workers))
+    return min(size, limit) if limit else size
+
+
+def run_sweep(ctx, points: list, limit: int) -> pd.DataFrame:
+    """The sweep through the engine's executor, in batches of points ÷ workers (at most ``limit``)."""
+    opts = st.ShootingOptions(ctx.params.steps_per_period, ctx.params.tolerance, ctx.params.warmup_periods)
+    size = batch_size(len(points), executor_workers(ctx.executor), limit)
+    jobs = [(points[i:i + size], opts) for i in range(0, len(points), size)]
+    rows = [r for batch in ctx.map(solve_batch, jobs) for r in batch]
+    df = pd.DataFrame(rows)
+    # values well below the solver's accuracy are rounded off, so the CSV is stable
+    df["stroke_amplitude_deg"] = df["stroke_amplitude_deg"].round(9)
+    for col in ("pitch_amplitude_deg", "pitch_bias_deg", "max_abs_pitch_deg"):
+        df[col] = df[col].round(7)
+    for col in ("floquet_max_abs", "floquet_min_abs"):
+        df[col] = df[col].round(9)
+    df["shooting_residual_rad"] = df["shooting_residual_rad"].map(lambda v: float(f"{v:.2g}"))
+    return df

@@ -1,0 +1,82 @@
+"""Fig. S12 D–F and the stability map (Text S7.2, eq. 62), drawn from ``results/fig-s12/`` and
+``results/stability-map/``."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..engine import figures as figs
+from ..engine.registry import figure
+
+
+@figure("fig-s12")
+def fig_s12_de(s):
+    tr, p = s.tables["pitch_traces"], s.params
+    fig, axes = figs.new(1, 2, width=figs.DOUBLE, height=2.3, sharey=True)
+    for ax, f, col, side, letter in ((axes[0], p.low_frequency, "C3", "low", "D"),
+                                     (axes[1], p.high_frequency, "C2", "high", "E")):
+        d = tr[tr["frequency_hz"] == f]
+        ax.plot(d["t_s"], d["theta_deg"], color=col, lw=0.6)
+        b, a = math.degrees(s.value(f"bias_{side}")), math.degrees(s.value(f"amplitude_{side}"))
+        ax.axhline(b, color="k", lw=0.6, ls=":")
+        ax.axhspan(b - a, b + a, color="0.85", lw=0, zorder=0)
+        ax.set_xlabel("time (s)")
+        ax.set_title(f"{f:g} Hz from rest; grey band: steady orbit\n±{a:.2f}° about {b:.2f}°", fontsize=7)
+        figs.panel_label(ax, letter)
+    axes[0].set_ylabel("body pitch θ (deg)")
+    return fig
+
+
+@figure("fig-s12")
+def fig_s12_f(s):
+    fig, axes = figs.new(1, 2, width=figs.DOUBLE, height=2.5)
+    for ax, name, title, letter in (
+            (axes[0], "pitch_vs_frequency", "eq. 62 as printed, α0 fixed", "F"),
+            (axes[1], "pitch_vs_frequency_torque_limited", "reading: torque-limited stroke, α0 ∝ 1/f", "")):
+        t = s.tables[name].sort_values("frequency_hz")
+        ok = t[t["status"] == "periodic"]
+        ax.plot(ok["frequency_hz"], ok["pitch_amplitude_deg"], "-", color="k", marker="o", ms=2.5,
+                label="amplitude")
+        ax.plot(ok["frequency_hz"], ok["pitch_bias_deg"].abs(), ":", color="k", marker="s", ms=2.5,
+                label="|bias|")
+        for r in t[t["status"] != "periodic"].itertuples():
+            ax.axvline(r.frequency_hz, color="C3", lw=0.6, alpha=0.5)
+        ax.set_xlabel("flapping frequency (Hz)")
+        ax.set_ylabel("steady pitch (deg)")
+        ax.set_ylim(bottom=0)
+        ax.legend(loc="lower left")
+        ax.set_title(title)
+        if letter:
+            figs.panel_label(ax, letter)
+    return fig
+
+
+def _edges(v):
+    if len(v) == 1:
+        return np.array([v[0] - 0.5, v[0] + 0.5])
+    mid = 0.5 * (v[1:] + v[:-1])
+    return np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]])
+
+
+@figure("stability-map")
+def stability_map(s):
+    import matplotlib.colors as mcolors
+
+    t = s.tables["stability_map"]
+    fs = np.sort(t["frequency_hz"].unique())
+    aa = np.sort(t["stroke_amplitude_deg"].unique())
+    z = np.full((len(aa), len(fs)), np.nan)
+    for r in t.itertuples():
+        i, j = np.searchsorted(aa, r.stroke_amplitude_deg), np.searchsorted(fs, r.frequency_hz)
+        z[i, j] = r.max_abs_pitch_deg if r.status == "periodic" else 180.0
+    fig, ax = figs.new(width=figs.SINGLE, height=2.6)
+    m = ax.pcolormesh(_edges(fs), _edges(aa), z, cmap="viridis", norm=mcolors.Normalize(0, 180), shading="flat")
+    if len(fs) > 1 and len(aa) > 1:
+        ax.contour(fs, aa, np.nan_to_num(z, nan=180.0), levels=[90.0], colors="w", linewidths=1.0)
+    cb = fig.colorbar(m, ax=ax)
+    cb.set_label("max |pitch| (deg); 180 = tumbles")
+    ax.set_xlabel("flapping frequency (Hz)")
+    ax.set_ylabel("stroke amplitude α0 (deg)")
+    ax.set_title("upright stable below the white line (max |θ| < 90°)")
+    return fig
