@@ -1,4 +1,5 @@
 """The freefall, fig-s12 and stability-map experiments end to end (small, fast settings)."""
+import dataclasses
 import math
 
 import pandas as pd
@@ -84,12 +85,35 @@ def test_stability_map_marks_a_failing_point_and_keeps_the_rest(tmp_path):
 
 
 def test_a_point_that_raises_is_marked_failed_and_the_batch_survives():
-    from beerepro.analyses.text_s7_eq62 import solve_batch
+    from beerepro.analyses.text_s7_sweep import solve_batch
+    from beerepro.physics.stability import PitchModel, ShootingOptions
 
-    good = {"A0": 1e-9, "A1": 2e-4, "A2": 5e-8, "buoyancy_force": 0.2e-3, "buoyancy_arm": 2e-3,
-            "bias_torque": 1e-7, "wing_span": 12e-3, "mean_chord": 4.41e-3, "stroke_amplitude": math.radians(30),
-            "frequency": 10.0}
-    bad = dict(good, A0="not a number")
-    rows = solve_batch(([good, bad], {"steps_per_period": 200, "tolerance": 1e-9, "warmup_periods": 20}))
+    good = PitchModel(A0=1e-9, A1=2e-4, A2=5e-8, buoyancy_force=0.2e-3, buoyancy_arm=2e-3, bias_torque=1e-7,
+                      wing_span=12e-3, mean_chord=4.41e-3, stroke_amplitude=math.radians(30), frequency=10.0)
+    bad = dataclasses.replace(good, A0="not a number")
+    rows = solve_batch(([good, bad], ShootingOptions(steps_per_period=200, tolerance=1e-9, warmup_periods=20)))
     assert [r["status"] for r in rows] == ["periodic", "failed"]
     assert rows[0]["pitch_amplitude_deg"] == pytest.approx(17.73, abs=0.01)
+
+
+def test_batches_are_sized_as_points_over_workers():
+    from beerepro.analyses.text_s7_sweep import batch_size, executor_workers
+    from beerepro.engine.sweep import get_executor
+
+    assert executor_workers(get_executor("serial")) == 1
+    assert executor_workers(get_executor("process", workers=3)) == 3
+    assert batch_size(360, 1) == 360 and batch_size(360, 2) == 180 and batch_size(25, 2) == 13
+    assert batch_size(360, 2, limit=64) == 64 and batch_size(3, 8) == 1
+
+
+def test_stability_map_table_is_the_same_for_serial_and_process_executors():
+    from beerepro.engine.store import CSV_KW
+
+    small = {"sweep.frequency": [3, 8, 14], "sweep.stroke_amplitude": ["10 deg", "60 deg", "115 deg"],
+             "batch_size": 0}
+    serial = beerepro.run("stability-map", small, write=False, executor="serial")
+    process = beerepro.run("stability-map", small, write=False, executor="process", workers=2)
+    one = beerepro.run("stability-map", dict(small, batch_size=1), write=False)
+    ref = serial.tables["stability_map"].to_csv(**CSV_KW)
+    assert process.tables["stability_map"].to_csv(**CSV_KW) == ref
+    assert one.tables["stability_map"].to_csv(**CSV_KW) == ref
