@@ -26,7 +26,7 @@ params:
   steps_per_period: {value: 200, description: "RK4 steps per period; 800 changes the amplitudes by < 1e-4°"}
   tolerance: {value: 1e-9 rad, description: "shooting: |Δθ| and |Δθ̇|/ω over one period"}
   warmup_periods: {value: 20, description: "periods from rest before Newton starts"}
-  batch_size: {value: 64, description: "sweep points advanced together as one numpy state (speed only)"}
+  batch_size: {value: 0, description: "most sweep points per batch; 0: points ÷ executor workers (speed only)"}
   calibration_grid: {value: 9, description: "grid points per axis of the (R α0, R') search"}
 assumptions:
   wing_span:

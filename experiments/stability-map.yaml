@@ -21,7 +21,7 @@ params:
   steps_per_period: {value: 200}
   tolerance: {value: 1e-9 rad}
   warmup_periods: {value: 20}
-  batch_size: {value: 64, description: "sweep points advanced together as one numpy state (speed only)"}
+  batch_size: {value: 0, description: "most sweep points per batch; 0: points ÷ executor workers (speed only)"}
 assumptions:
   wing_span:
     value: 12 mm
