@@ -1,4 +1,4 @@
-"""Text S7.2 / Fig. S12 D–F: the simplified swimming pitch model (eq. 62), its periodic response
+"""Text S7.2 / Fig. S12 D–F: the simplified pitch model under water (eq. 62), its periodic response
 against flapping frequency and the readings of the paper's factor of three (experiment ``fig-s12``);
 the calibration report of ``calibrate``."""
 from __future__ import annotations
@@ -100,8 +100,9 @@ def fig_s12(ctx) -> Result:
     read = [_reading("steady state, model as printed", pair.amplitude, ratio, pair.bias)]
     tl, tl_ratio = sol.torque_limited, sol.torque_limited_ratio
     if tl is not None:
-        read.append(_reading(f"steady state, torque-limited stroke α0 ∝ 1/f ({math.degrees(sol.torque_limited_stroke):.0f}° "
-                             f"at {f_lo:g} Hz)", tl.amplitude, tl_ratio, tl.bias))
+        a_low = math.degrees(sol.torque_limited_stroke)
+        read.append(_reading(f"steady state, torque-limited stroke α0 ∝ 1/f ({a_low:.0f}° at {f_lo:g} Hz)",
+                             tl.amplitude, tl_ratio, tl.bias))
     res.add_value("torque_limited_ratio", tl_ratio, "1")
     read.append(_reading(f"fixed {p.fixed_duration:g} s from rest, whole window", win.whole, win.ratio_whole, win.mean))
     read.append(_reading(f"fixed {p.fixed_duration:g} s from rest, last period", win.last, win.ratio_last, win.mean))

@@ -21,9 +21,10 @@ def freefall(ctx) -> Result:
     tr, e57, e58 = sol.traces, sol.eq57, sol.eq58
     res = Result()
     res.add_table("freefall_traces", pd.DataFrame({
-        "t_s": tr.t, "theta_linear_deg": np.degrees(tr.theta_linear), "theta_nonlinear_deg": np.degrees(tr.theta_nonlinear),
-        "lyapunov_j": tr.lyapunov, "lyapunov_rate_numeric_w": tr.lyapunov_rate_numeric,
-        "lyapunov_rate_eq56_w": tr.lyapunov_rate_eq56, "energy_nonlinear_j": tr.energy, "energy_rate_w": tr.energy_rate}))
+        "t_s": tr.t, "theta_linear_deg": np.degrees(tr.theta_linear),
+        "theta_nonlinear_deg": np.degrees(tr.theta_nonlinear), "lyapunov_j": tr.lyapunov,
+        "lyapunov_rate_numeric_w": tr.lyapunov_rate_numeric, "lyapunov_rate_eq56_w": tr.lyapunov_rate_eq56,
+        "energy_nonlinear_j": tr.energy, "energy_rate_w": tr.energy_rate}))
     res.add_value("alpha1", sol.alpha1, "N*m", description="α1 = c1 ż² r")
     res.add_value("alpha2", sol.alpha2, "J*s", description="α2 = c2 |θ̇0|")
     res.add_value("natural_frequency", sol.natural_frequency, "Hz")
@@ -79,7 +80,8 @@ def freefall(ctx) -> Result:
     res.notes.append(
         f"Linear eq. 54: α1 = {sol.alpha1:.3g} N·m, α2 = {sol.alpha2:.3g} N·m·s, natural frequency "
         f"{sol.natural_frequency:.2f} Hz, decay rate {sol.decay_rate:.4g} 1/s (characteristic roots "
-        f"{roots[0]:.4g}, {roots[1]:.4g}); the numerical solution decays at {sol.decay_rate_fitted:.4g} 1/s. V of eq. 55 "
+        f"{roots[0]:.4g}, {roots[1]:.4g}); the numerical solution decays at {sol.decay_rate_fitted:.4g} 1/s. "
+        "V of eq. 55 "
         + ("never increases" if sol.lyapunov_nonincreasing else f"rises by up to {v_up:.1e} of its maximum")
         + f" and its numerical derivative matches eq. 56 to {sol.eq56_relative_error:.1e} (relative).")
     res.notes.append(

@@ -3,7 +3,7 @@
 =================  ===========================================================================
 ``freefall``       eqs. 52–56: free fall at constant descent speed, the Lyapunov function; ``solve``
 ``eq57``           eqs. 57–58: ż = −g t in closed form (Kummer functions), eq. 58 as printed tested
-``eq62``           eqs. 59–62: the swimming pitch model (:class:`PitchModel`) and its kernel
+``eq62``           eqs. 59–62: the pitch model of the robot under water (:class:`PitchModel`) and its kernel
 ``shooting``       periodic orbits of any driven kernel: RK4 over periods, Newton on the period map,
                    Floquet multipliers (knows no particular model)
 ``calibration``    the search over the unstated (R, R', α0) for the factor of three

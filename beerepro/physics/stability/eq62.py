@@ -1,4 +1,4 @@
-"""Text S7.2, eqs. 59–62: the simplified swimming pitch model and its periodic response.
+"""Text S7.2, eqs. 59–62: the simplified pitch model under water and its periodic response.
 
 Eq. 62:  A0 θ̈ + A1 |x| x + A2 |θ̇| θ̇ + F_bb l sin θ + τ_o = 0,
          x = R α̇ + R' θ̇,  α = α0 sin(2π f t)  (eq. 61)
