@@ -17,7 +17,7 @@ from typing import Sequence
 import numpy as np
 
 from ...params import integer, quantity
-from . import _eq62_rk4, shooting
+from . import shooting
 from .shooting import SteadyState
 
 
@@ -83,7 +83,7 @@ class Eq62Kernel:
         self.tau = arr["bias_torque"]
         self.Ra0w = arr["wing_span"] * arr["stroke_amplitude"] * w  # R α0 ω (m/s)
         self.Rp = arr["mean_chord"]
-        self.compiled = compiled and _eq62_rk4.available()
+        self.compiled = compiled  # numba is imported on the first integration, not here
 
     def acc(self, th, om, cs):
         x = self.Ra0w * cs + self.Rp * om  # wing chord speed R α̇ + R' θ̇ (eq. 60)
@@ -99,6 +99,10 @@ class Eq62Kernel:
     def integrate_periods(self, th, om, n_steps: int, n_periods: int, jacobian: bool, record: bool):
         """:func:`.shooting.integrate_periods` for this kernel, compiled (None when numba is missing)."""
         if not self.compiled:
+            return None
+        from . import _eq62_rk4
+
+        if not _eq62_rk4.available():
             return None
         th = np.ascontiguousarray(th, dtype=float)
         om = np.ascontiguousarray(om, dtype=float)
