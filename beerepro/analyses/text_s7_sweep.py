@@ -80,12 +80,9 @@ def _failed_row(p, message) -> dict:
 
 
 def executor_workers(executor) -> int:
-    """How many batches run at once: the executor's ``workers``; 1 for the serial executor;
-    the CPU count when an executor does not say (e.g. a Dask scheduler given by address)."""
-    workers = getattr(executor, "workers", None)
-    if workers is None:
-        workers = 1 if getattr(executor, "name", "") == "serial" else (os.cpu_count() or 1)
-    return max(1, int(workers))
+    """How many batches run at once: the executor's ``workers``, or the CPU count when it does not
+    know (a Dask scheduler given by address)."""
+    return max(1, int(getattr(executor, "workers", None) or os.cpu_count() or 1))
 
 
 def batch_size(n_points: int, workers: int, limit: int = 0) -> int:

@@ -54,12 +54,14 @@ class Progress:
 
 class Executor(Protocol):
     name: str
+    workers: int | None  # how many items run at once (None: not known, e.g. a remote Dask cluster)
 
     def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]: ...
 
 
 class SerialExecutor:
     name = "serial"
+    workers = 1
 
     def map(self, fn, items):
         items = list(items)
