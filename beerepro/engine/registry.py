@@ -25,32 +25,7 @@ from typing import Any, Callable, Sequence
 
 from ..params import Param, declarations
 
-__all__ = ["Param", "Q", "Int", "Choice", "Bool", "Text", "Input", "AnalysisDef", "analysis", "figure", "get",
-           "names", "set_loader"]
-
-
-def Q(unit: str, doc: str = "", *, min: float | None = None, max: float | None = None,
-      positive: bool = False) -> Param:
-    """A physical quantity parameter (``positive`` means strictly > 0).  Prefer dataclass fields."""
-    if positive:
-        return Param("quantity", unit, 0.0, max, (), doc, exclusive_min=True)
-    return Param("quantity", unit, min, max, (), doc)
-
-
-def Int(doc: str = "", *, min: int | None = None, max: int | None = None) -> Param:
-    return Param("int", "1", min, max, (), doc)
-
-
-def Choice(*choices: str, doc: str = "") -> Param:
-    return Param("choice", "1", None, None, tuple(choices), doc)
-
-
-def Bool(doc: str = "") -> Param:
-    return Param("bool", "1", None, None, (), doc)
-
-
-def Text(doc: str = "", *, allow_empty: bool = False) -> Param:
-    return Param("text", "1", 0.0 if allow_empty else 1.0, None, (), doc)
+__all__ = ["Param", "Input", "AnalysisDef", "analysis", "figure", "get", "names", "set_loader"]
 
 
 @dataclass(frozen=True)
@@ -76,9 +51,7 @@ class AnalysisDef:
     module: str = ""
 
     def build_params(self, values: dict[str, Any]):
-        """The typed parameters (``params_type`` instance) from SI ``values``; the dict if untyped."""
-        if self.params_type is None:
-            return dict(values)
+        """The typed parameters (a ``params_type`` instance) from SI ``values``."""
         from ..params import build
 
         return build(self.params_type, values)
@@ -90,18 +63,12 @@ _LOADER: Callable[[str], str] | None = None
 _LISTER: Callable[[], Sequence[str]] | None = None
 
 
-def analysis(name: str, *, params, inputs: dict[str, Input] | None = None):
-    """Register ``func`` as the analysis ``name``.
-
-    ``params`` is a dataclass whose fields declare the parameters (preferred),
-    or a ``{name: Param}`` dict.
-    """
-    if isinstance(params, dict):
-        decls, ptype = dict(params), None
-    elif dataclasses.is_dataclass(params):
-        decls, ptype = declarations(params), params
-    else:
-        raise TypeError("params must be a dataclass or a dict of Param")
+def analysis(name: str, *, params: type, inputs: dict[str, Input] | None = None):
+    """Register ``func`` as the analysis ``name``; ``params`` is the dataclass whose fields
+    (:mod:`beerepro.params` metadata) declare its parameters."""
+    if not (isinstance(params, type) and dataclasses.is_dataclass(params)):
+        raise TypeError("params must be a dataclass whose fields come from beerepro.params")
+    decls, ptype = declarations(params), params
 
     def deco(func):
         if name in _REGISTRY and _REGISTRY[name].func is not func:

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable
 
 import pandas as pd
 
@@ -24,7 +23,6 @@ class Value:
 class Result:
     tables: dict[str, pd.DataFrame] = field(default_factory=dict)
     values: dict[str, Value] = field(default_factory=dict)
-    figures: dict[str, Callable[["Result"], object]] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     texts: dict[str, str] = field(default_factory=dict)
     claim_notes: dict[str, str] = field(default_factory=dict)
@@ -49,9 +47,6 @@ class Result:
             raise ValueError(f"table {name!r} added twice")
         self.tables[name] = df.reset_index(drop=True)
 
-    def add_figure(self, name: str, builder: Callable[["Result"], object]) -> None:
-        self.figures[name] = builder
-
     def add_text(self, name: str, text: str) -> None:
         """A text artefact (e.g. a fit report), written as ``NAME.txt``."""
         self.texts[name] = text
@@ -70,7 +65,7 @@ class Result:
 
     def __repr__(self) -> str:  # short, for notebooks
         t = ", ".join(self.tables)
-        return (f"Result(tables=[{t}], values={len(self.values)}, figures={list(self.figures)}, "
+        return (f"Result(tables=[{t}], values={len(self.values)}, "
                 f"claims={0 if self.claims is None else len(self.claims)})")
 
 

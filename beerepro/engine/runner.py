@@ -28,18 +28,15 @@ if TYPE_CHECKING:  # pragma: no cover
 class Context:
     """What an analysis sees: typed SI parameters, sweep points, data tables, a seeded RNG.
 
-    ``ctx.params`` is the analysis's params dataclass, every field in SI
-    (for an analysis still declared with a dict, the dict itself).
-    ``ctx.p`` is the same as a plain ``{name: SI value}`` dict.
-    ``ctx.points()`` gives the sweep grid as full parameter sets (dataclasses, or dicts);
+    ``ctx.params`` is the analysis's params dataclass, every field in SI.
+    ``ctx.points()`` gives the sweep grid as full parameter sets (instances of that dataclass);
     ``ctx.map(fn, items)`` runs ``fn`` over them on the chosen executor.
     ``ctx.basis(input)`` is ``synthetic``/``paper``/``user-data`` for a data input.
     """
 
     def __init__(self, resolved: spec_mod.Resolved, data: dict, executor: Executor):
         self.resolved = resolved
-        self.p = dict(resolved.params)
-        self.params = resolved.analysis.build_params(self.p)
+        self.params = resolved.analysis.build_params(resolved.params)
         self.sweep = resolved.sweep
         self.seed = resolved.seed
         self.data = data

@@ -170,11 +170,6 @@ def write_result(result: "Result", outdir: Path, manifest: dict, title: str, *, 
             written.append("claims.csv")
         (tmp / "notes.md").write_text(_render_notes(result, title), encoding="utf-8")
         written.append("notes.md")
-        for name, builder in result.figures.items():  # legacy closures over the analysis's locals
-            with figs.style():
-                fig = builder(result)
-            for p in figs.save(fig, tmp / "figures", name):
-                written.append(f"figures/{p.name}")
         if figures:
             stored = Stored.read(tmp, build_params, manifest=manifest)
             written += [f"figures/{n}" for n in draw_figures(tmp / "figures", figures, stored)]

@@ -8,26 +8,35 @@ import pytest
 import beerepro
 from beerepro.engine import runner
 from beerepro.engine.errors import SpecError
-from beerepro.engine.registry import Q, analysis
+from dataclasses import dataclass
+
+from beerepro.engine.registry import analysis, figure
 from beerepro.engine.result import Result
+from beerepro.params import quantity, text
 from beerepro.engine.sweep import ProcessExecutor, SerialExecutor, get_executor
 
 from ..conftest import EXPERIMENTS
 
 
-@analysis("test-explode", params={"x": Q("m", "a length"), "where": Q("1", "0: in analysis, 1: in figure")})
+@dataclass(frozen=True)
+class ExplodeParams:
+    x: float = quantity("m", "a length")
+    where: float = quantity("1", "0: in analysis, 1: in figure")
+
+
+@analysis("test-explode", params=ExplodeParams)
 def _explode(ctx):
     res = Result()
-    res.add_table("t", pd.DataFrame({"x_m": [ctx.p["x"]]}))
-    res.add_value("x", ctx.p["x"], "m")
-    if ctx.p["where"] == 0:
+    res.add_table("t", pd.DataFrame({"x_m": [ctx.params.x]}))
+    res.add_value("x", ctx.params.x, "m")
+    if ctx.params.where == 0:
         raise RuntimeError("boom in analysis")
-
-    def bad_fig(result):
-        raise RuntimeError("boom in figure")
-
-    res.add_figure("f", bad_fig)
     return res
+
+
+@figure("test-explode")
+def f(stored):
+    raise RuntimeError("boom in figure")
 
 
 def _explode_spec(tmp_path, where):
@@ -149,12 +158,14 @@ def test_leftovers_of_a_killed_run_are_tidied(results):
 
 
 def test_text_params_and_shipped_only_claims(tmp_path):
-    from beerepro.engine.registry import Text
+    @dataclass(frozen=True)
+    class P:
+        name: str = text("a point name")
 
-    @analysis("test-text", params={"name": Text("a point name")})
+    @analysis("test-text", params=P)
     def _t(ctx):
         res = Result()
-        res.add_value("n", float(len(ctx.p["name"])), "1")
+        res.add_value("n", float(len(ctx.params.name)), "1")
         return res
 
     p = tmp_path / "t.yaml"
@@ -174,12 +185,14 @@ def test_extra_files_read_by_an_analysis_invalidate_the_cache(tmp_path, results)
     side = tmp_path / "side.txt"
     side.write_text("one")
 
-    from beerepro.engine.registry import Text
+    @dataclass(frozen=True)
+    class P:
+        path: str = text("f")
 
-    @analysis("test-extra-file", params={"path": Text("f")})
+    @analysis("test-extra-file", params=P)
     def _t(ctx):
         res = Result()
-        res.add_value("n", float(len(ctx.depends_on_file(ctx.p["path"]).read_text())), "1")
+        res.add_value("n", float(len(ctx.depends_on_file(ctx.params.path).read_text())), "1")
         return res
 
     p = tmp_path / "x.yaml"
