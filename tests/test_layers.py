@@ -80,3 +80,13 @@ def test_rotations_defined_once():
             if name in text and f.name != "rotations.py":
                 hits.append(f"{f.relative_to(PKG.parent)}: {name}")
     assert hits == []
+
+
+def test_modules_stay_small_and_analyses_thin():
+    """Issue 9's bounds: no module much above 400 lines; the analyses under half the physics."""
+    lines = {f: len(f.read_text(encoding="utf-8").splitlines()) for f in PKG.rglob("*.py")}
+    big = sorted(f"{f.relative_to(PKG.parent)}: {n}" for f, n in lines.items() if n > 420)
+    assert big == []
+    analyses = sum(n for f, n in lines.items() if "analyses" in f.parts)
+    physics = sum(n for f, n in lines.items() if "physics" in f.parts)
+    assert analyses < physics / 2, (analyses, physics)
