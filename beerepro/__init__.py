@@ -2,4 +2,4 @@
 (Science Robotics 2, eaao5619), rerunnable, with every numeric claim checked."""
 __version__ = "0.1.0"
 
-from .api import fit, report, run, show  # noqa: E402,F401
+from .api import SpecError, figures, fit, report, run, show  # noqa: E402,F401

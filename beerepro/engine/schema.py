@@ -88,6 +88,11 @@ class ClaimEntry(_Strict):
     @field_validator("paper_value")
     @classmethod
     def _range(cls, v):
+        import math
+
+        vals = v if isinstance(v, list) else [v]
+        if any(not isinstance(x, bool) and not math.isfinite(x) for x in vals):
+            raise ValueError("a paper value must be a finite number")
         if isinstance(v, list):
             if len(v) != 2 or v[0] > v[1]:
                 raise ValueError("a range must be [low, high] with low <= high")
@@ -129,7 +134,7 @@ class Spec(_Strict):
     assumptions: dict[str, AssumptionEntry] = Field(default_factory=dict)
     inputs: dict[str, InputEntry] = Field(default_factory=dict)
     sweep: dict[str, Union[list[Any], SweepRange]] = Field(default_factory=dict)
-    seed: int = 0
+    seed: int = Field(default=0, ge=0)
     claims: list[ClaimEntry] = Field(default_factory=list)
     fit: bool = False
 

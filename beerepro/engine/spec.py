@@ -114,6 +114,10 @@ def _convert(name: str, raw: Any, decl: registry.Param, where: str | None, key: 
             v = to_si(raw, decl.unit)
         except UnitError as exc:
             raise SpecError(str(exc), where=where, key=key) from None
+        if v != v:
+            raise SpecError("NaN is not a value", where=where, key=key)
+        if v in (float("inf"), float("-inf")):
+            raise SpecError(f"must be a finite number, got {raw!r}", where=where, key=key)
         lo, hi = decl.min, decl.max
         if decl.exclusive_min and lo is not None and not v > lo:
             raise SpecError(f"must be > {from_si(lo, decl.unit):g} {decl.unit}, got {raw!r}", where=where, key=key)
@@ -121,8 +125,6 @@ def _convert(name: str, raw: Any, decl: registry.Param, where: str | None, key: 
             raise SpecError(f"must be >= {from_si(lo, decl.unit):g} {decl.unit}, got {raw!r}", where=where, key=key)
         if hi is not None and v > hi:
             raise SpecError(f"must be <= {from_si(hi, decl.unit):g} {decl.unit}, got {raw!r}", where=where, key=key)
-        if v != v:
-            raise SpecError("NaN is not a value", where=where, key=key)
         return v
     if decl.kind == "int":
         if isinstance(raw, bool) or not isinstance(raw, int):
@@ -209,8 +211,8 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
     seed = spec.seed
     for key, value in overrides.items():
         if key == "seed":
-            if isinstance(value, bool) or not isinstance(value, int):
-                raise override_error(f"seed must be a whole number, got {value!r}", "seed")
+            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+                raise override_error(f"seed must be a whole number >= 0, got {value!r}", "seed")
             seed = value
         elif key.startswith("sweep."):
             name = key[len("sweep."):]

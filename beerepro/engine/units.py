@@ -94,6 +94,14 @@ def parse_quantity(value: Any):
         if not text:
             raise UnitError("empty value")
         try:
+            number = float(text.lstrip("+-").lstrip(".") if text.lower().lstrip("+-").startswith(".") else text)
+        except ValueError:
+            number = None
+        if number is not None and number != number or number in (float("inf"), float("-inf")):
+            raise UnitError(f"{value!r} is not a finite number")
+        if not any(ch.isdigit() for ch in text):
+            raise UnitError(f"{value!r} is a unit without a number (write e.g. '24.3 {text}')")
+        try:
             q = ureg.Quantity(text)
         except Exception as exc:  # pint raises several kinds
             raise UnitError(f"cannot parse {value!r} as a quantity ({type(exc).__name__})") from None
