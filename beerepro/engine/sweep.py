@@ -74,8 +74,25 @@ class SerialExecutor:
         return out
 
 
+def _die_with_parent(parent: int, interval: float = 0.5) -> None:
+    """Pool-worker initializer: exit as soon as the process that started the pool is gone.
+
+    A SIGKILL of ``beerepro run`` gives the pool no chance to stop its workers; each worker watches
+    its parent's pid from a daemon thread and leaves with it.
+    """
+    import threading
+
+    def watch():
+        while True:
+            if os.getppid() != parent:
+                os._exit(1)
+            time.sleep(interval)
+
+    threading.Thread(target=watch, name="beerepro-parent-watch", daemon=True).start()
+
+
 class ProcessExecutor:
-    """A local process pool (default: all cores)."""
+    """A local process pool (default: all cores); its workers die with the process that started them."""
 
     name = "process"
 
@@ -89,7 +106,8 @@ class ProcessExecutor:
         chunk = max(1, len(items) // (4 * self.workers))
         bar = Progress(len(items))
         out = []
-        with ProcessPoolExecutor(max_workers=min(self.workers, len(items))) as pool:
+        with ProcessPoolExecutor(max_workers=min(self.workers, len(items)), initializer=_die_with_parent,
+                                 initargs=(os.getpid(),)) as pool:
             for r in pool.map(fn, items, chunksize=chunk):
                 out.append(r)
                 bar.update()

@@ -149,3 +149,40 @@ def test_ctrl_c_keeps_previous_results_and_exits_130(tmp_path):
     assert err.decode().strip().splitlines() == ["interrupted; previous results of sleeper kept"]
     assert (res / "sleeper" / "manifest.json").read_bytes() == before
     assert [x.name for x in res.iterdir() if ".tmp-" in x.name] == []
+
+
+POOL = """
+import os, sys, time
+from beerepro.engine.sweep import ProcessExecutor
+
+def nap(x):
+    print(os.getpid(), flush=True)
+    time.sleep(60)
+    return x
+
+if __name__ == "__main__":
+    ProcessExecutor(2).map(nap, [1, 2])
+"""
+
+
+def test_pool_workers_die_when_the_parent_is_killed(tmp_path):
+    """Issue 11, item 4: a SIGKILL of the parent leaves no workers behind."""
+    script = tmp_path / "pool.py"
+    script.write_text(POOL)
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    pids = [int(p.stdout.readline()) for _ in range(2)]
+    p.kill()
+    p.wait(timeout=30)
+
+    def alive(pid):
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return False
+        with open(f"/proc/{pid}/stat") as fh:  # a zombie waiting for its reaper counts as gone
+            return fh.read().split(")")[-1].split()[0] != "Z"
+
+    deadline = time.monotonic() + 15
+    while any(alive(x) for x in pids) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert not any(alive(x) for x in pids)
