@@ -130,8 +130,14 @@ def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None
 
 def fit_options(name: str) -> tuple[dict, dict]:
     """The data inputs and the parameters that ``fit(name, ...)`` takes: ``({input: Input}, {param: Param})``."""
-    r = _engine().prepare(name)
-    return dict(r.analysis.inputs), dict(r.analysis.params)
+    from .engine import registry, spec as spec_mod
+
+    spec, path, lines = spec_mod.load(name)
+    try:
+        adef = registry.get(spec.analysis)
+    except KeyError:  # let the full resolution report it, located at the spec's line
+        adef = _engine().prepare(name).analysis
+    return dict(adef.inputs), dict(adef.params)
 
 
 def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None = None, *,

@@ -158,7 +158,7 @@ def _spec_id(path: Path) -> str | None:
     return sid if isinstance(sid, str) else None
 
 
-def outdir_for(root: Path, spec_id: str, user_fit: bool, results_root: Path | None = None) -> Path:
+def outdir_for(root: Path, spec_id: str, user_fit: bool) -> Path:
     """``ROOT/ID``, or ``ROOT/user/ID`` for a fit on the user's data (whatever the root)."""
     return root / (Path("user") / spec_id if user_fit else Path(spec_id))
 
@@ -179,7 +179,7 @@ def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = N
     if not spec_id:
         return None
     root = Path(results_root) if results_root is not None else default_results_root()
-    outdir = outdir_for(root, spec_id, user_fit, results_root)
+    outdir = outdir_for(root, spec_id, user_fit)
     m = store.read_manifest(outdir)
     if m is not None:
         with store.lock(outdir):
@@ -189,15 +189,7 @@ def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = N
             return None
     except OSError:
         return None
-    from .provenance import file_digest
-
-    for entry in (m.get("inputs") or {}).values():
-        try:
-            if file_digest(Path(entry["path"])) != entry["sha256"]:
-                return None
-        except (OSError, KeyError, TypeError):
-            return None
-    if not store.up_to_date(outdir, m.get("cache_key")):
+    if not store.up_to_date(outdir, m.get("cache_key"), check_inputs=True):
         return None
     return RunOutcome(spec_id, "up-to-date", outdir, None)
 
@@ -221,7 +213,7 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
 
     executor = executor or SerialExecutor()
     root = Path(results_root) if results_root is not None else default_results_root()
-    outdir = outdir_for(root, resolved.id, resolved.user_fit, results_root)
+    outdir = outdir_for(root, resolved.id, resolved.user_fit)
     key, digests = cache_key(resolved)
     if write:
         store.check_replaceable(outdir)  # before computing: never find out after a long run

@@ -222,19 +222,32 @@ def read_manifest(outdir: Path) -> dict | None:
         return None
 
 
-def up_to_date(outdir: Path, cache_key: str) -> bool:
-    m = read_manifest(outdir)
-    if not m or m.get("cache_key") != cache_key:
-        return False
+def files_unchanged(digests: dict[str, str]) -> bool:
+    """Whether every file ``{path: sha256}`` still exists with those bytes."""
     from .provenance import file_digest
 
-    for path, digest in (m.get("extra_files") or {}).items():  # files an analysis read on its own
+    for path, digest in digests.items():
         try:
             if file_digest(Path(path)) != digest:
                 return False
         except OSError:
             return False
-    return all((Path(outdir) / rel).is_file() for rel in m.get("outputs", []))
+    return True
+
+
+def up_to_date(outdir: Path, cache_key: str, *, check_inputs: bool = False) -> bool:
+    """Whether ``outdir`` holds complete results for ``cache_key``, with every file an analysis read on its
+    own unchanged (and, with ``check_inputs``, every data input: the caller's key did not hash them)."""
+    m = read_manifest(outdir)
+    if not m or m.get("cache_key") != cache_key:
+        return False
+    read = dict(m.get("extra_files") or {})
+    if check_inputs:
+        try:
+            read.update({e["path"]: e["sha256"] for e in (m.get("inputs") or {}).values()})
+        except (KeyError, TypeError):
+            return False
+    return files_unchanged(read) and all((Path(outdir) / rel).is_file() for rel in m.get("outputs", []))
 
 
 def load_result(outdir: Path) -> "Result":

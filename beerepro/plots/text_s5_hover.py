@@ -7,7 +7,7 @@ from ..engine.registry import figure
 
 @figure("hover")
 def hover_kinematics(s):
-    k, lift = s.tables["kinematics"], s.tables["lift"]
+    k = s.tables["kinematics"]
     fg, ax = figs.new(width=figs.SINGLE, height=2.4)
     ax.plot(k["phase"], k["stroke_right_deg"], color="C0", label="stroke α_r")
     ax.plot(k["phase"], k["pitch_right_deg"], color="C1", label="hinge pitch β_r")

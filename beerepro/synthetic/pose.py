@@ -109,7 +109,7 @@ def write_labels(path: Path, seed: int = SEED) -> None:
     header = [
         "SYNTHETIC DATA - not measurements. The paper's swimming frames and labels are not published.",
         f"Generator: beerepro.synthetic.pose (beerepro generate pose --seed {seed}); Seed: {seed}",
-        f"Anchored to Fig. S2 B (9 Hz flapping, pitch amplitude < 5 deg) and the model in pose_geometry.csv.",
+        "Anchored to Fig. S2 B (9 Hz flapping, pitch amplitude < 5 deg) and the model in pose_geometry.csv.",
         f"Truth: pitch {PITCH_MEAN_DEG:g} + {PITCH_AMP_DEG:g} sin(2 pi {FLAP_HZ:g} Hz t + {PITCH_PHASE:g}) deg, "
         f"roll {ROLL_MEAN_DEG:g} + {ROLL_AMP_DEG:g} sin(2 pi {FLAP_HZ:g} Hz t + {ROLL_PHASE:g}) deg, "
         f"yaw {YAW0_DEG:g} + {YAW_RATE_DEG:g} deg/s t; t = frame / {FRAME_RATE:g} fps.",

@@ -11,18 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-try:  # pragma: no cover - depends on the installation
-    from numba import njit
-
-    _HAVE_NUMBA = True
-except ImportError:  # pragma: no cover
-    _HAVE_NUMBA = False
-
-    def njit(*a, **k):
-        def deco(f):
-            return f
-        return deco(a[0]) if a and callable(a[0]) else deco
-
+from .._numba import available, njit  # noqa: F401  (available: for this module's users)
 from .params import RobotParams
 
 # indices into the constant vector
@@ -31,10 +20,6 @@ from .params import RobotParams
  K_AR, K_AL, K_F, K_ADD, K_CLAMP, K_FLUID, K_DR) = range(41)
 NK = 41
 _H = 1e-30
-
-
-def available() -> bool:
-    return _HAVE_NUMBA
 
 
 def pack(P: RobotParams, fluid: bool = True, clamp_body: bool = False):

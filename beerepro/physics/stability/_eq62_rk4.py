@@ -11,21 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-try:  # pragma: no cover - depends on the installation
-    from numba import njit
-
-    _HAVE_NUMBA = True
-except ImportError:  # pragma: no cover
-    _HAVE_NUMBA = False
-
-    def njit(*a, **k):
-        def deco(f):
-            return f
-        return deco(a[0]) if a and callable(a[0]) else deco
-
-
-def available() -> bool:
-    return _HAVE_NUMBA
+from .._numba import available, njit  # noqa: F401  (available: for this module's users)
 
 
 @njit(cache=True)
