@@ -33,17 +33,17 @@ claims:
     computed: max_radius_backsolved
     target: true
     depends_on: [contact_angle]
-    note: "θc is not stated: it was back-solved from this very claim (54.6° soapy, 78.8° clean; tables/fluids.csv), so the claim cannot check itself."
+    note: "θc is not stated: it was back-solved from this very claim ({backsolved_contact_angle_soapy|deg:.1f}° soapy, {backsolved_contact_angle_clean|deg:.1f}° clean; tables/fluids.csv), so the claim cannot check itself."
   - id: s2-r500-possible
     claim: The 500 µm bound is physically possible (below the perfectly wetting limit) for soapy water.
     where: Text S2, para 2
     paper_value: true
     computed: stated_bound_physically_possible
-    note: "With θc = 0 the soapy-water limit is 862 µm."
+    note: "With θc = 0 the soapy-water limit is {max_radius_wetting|um:.0f} µm."
   - id: s2-34um-ok
     claim: The chosen 34 µm openings satisfy the constraint for the 5.75 mm chamber.
     where: Text S2, para 2
     paper_value: true
     computed: opening_satisfies_constraint
     depends_on: [contact_angle]
-    note: "Holds for any θc below 87.7° in soapy water."
+    note: "Holds for any θc below {largest_contact_angle_for_opening|deg:.1f}° in soapy water."

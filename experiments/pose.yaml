@@ -53,7 +53,8 @@ claims:
     tolerance: {abs: 0.15}
     target: true
     shipped_only: true
-    note: "Not a reproduction of the paper: the 3° is the synthetic generator's own input."
+    note: "Not a reproduction of the paper."
+    note_shipped: "The shipped labels are synthetic: the paper value is the generator's own input, so agreement is a round trip."
   - id: fig-s2b-pitch-below-5deg
     claim: "When flapping at 9 Hz the robot's pitch amplitude is smaller than 5°."
     where: Fig. S2 B legend
@@ -61,4 +62,5 @@ claims:
     unit: deg
     computed: pitch_amplitude
     verdict: not-checkable
-    note: "Needs the paper's swimming frames, which are not published; the computed value is from SYNTHETIC labels whose pitch amplitude (3°) was chosen to honour the statement."
+    note: "Needs the paper's swimming frames, which are not published."
+    note_shipped: "The computed value is from SYNTHETIC labels whose pitch amplitude was chosen to honour the statement."

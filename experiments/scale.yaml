@@ -31,4 +31,5 @@ claims:
     tolerance: {rel: 0.002}
     target: true
     shipped_only: true
-    note: "Not a reproduction of the paper (which states no scale): 0.125 mm/px is the synthetic camera's own setting."
+    note: "Not a reproduction of the paper, which states no scale."
+    note_shipped: "The shipped labels are synthetic: the value compared is the synthetic camera's own setting, so agreement is a round trip."

@@ -38,11 +38,11 @@ claims:
     paper_value: true
     computed: eq6_can_hover
     depends_on: [robot_mass]
-    note: "The implied lift is 0.46 mN, 0.27× the 1.72 mN weight: eq. 6 cannot be the whole beam force."
+    note: "The implied lift is {eq6_implied_max_lift|mN:.2f} mN, {eq6_lift_to_weight:.2f}× the {weight|mN:.2f} mN weight."
   - id: s3-four-beams-carries
     claim: "With all four beams pulling on both sides (8γL), the 2.1× statement leaves a maximum lift that exceeds the weight."
     where: Movie S7 legend; Table S1
     paper_value: true
     computed: four_beam_can_hover
     depends_on: [robot_mass]
-    note: "Only this reading (in soapy water) gives a flyable robot, and only just (1.08× the weight)."
+    note: "This reading (in soapy water) gives {four_beam_lift_to_weight:.2f}× the weight."

@@ -165,4 +165,4 @@ claims:
     paper_value: true
     computed: stable
     depends_on: [actuator_amplitude, hinge_stiffness, wing_length, mean_chord, displaced_volume, wing_added_mass]
-    note: "With the RoboBee-derived drive (28 µN·m) the wings lift 0.29 mN against 1.29 mN net weight and the robot sinks; with the drive calibrated to Fig. S2's 2 cm/s (≈ 90 µN·m, experiments/swim-sweep.yaml) it is stable and rises at 11 Hz."
+    note: "With a drive of {actuator_amplitude|uN*m:.0f} µN·m the wings lift {mean_wing_vertical_force|mN:.2f} mN against {net_weight|mN:.2f} mN of weight net of buoyancy, and the robot's mean ascent speed is {mean_ascent_speed|cm/s:.1f} cm/s; swim-sweep calibrates the drive to Fig. S2's 2 cm/s and checks this claim under it."

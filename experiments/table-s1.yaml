@@ -21,7 +21,7 @@ claims:
     computed: total_mass_mid
     tolerance: {abs: 3.5}
     mismatch: erratum
-    note: "The components sum to 163.5–170.5 mg (tolerance = half the adhesive range); 4.5 mg or more is unaccounted for (wiring, tethers?)."
+    note: "The components sum to {total_mass_low|mg:.1f}–{total_mass_high|mg:.1f} mg (tolerance = half the adhesive range); at least {shortfall_hover|mg:.1f} mg is unaccounted for (wiring, tethers?)."
   - id: ts1-sum-170mg
     claim: The components of Table S1 make up the 170 mg mass of Table S2.
     where: Table S1; Table S2

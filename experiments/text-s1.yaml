@@ -59,7 +59,7 @@ claims:
     computed: measured_energy
     mismatch: erratum
     depends_on: [current_model, gas_temperature, gas_pressure]
-    note: "16 J at 7.5 V means 2.13 C, less than the 2.58 C Faraday's law requires for 1.3e-5 mol (or 2.55 C for the paper's rounded 1.3e-5): the paper's own numbers are inconsistent."
+    note: "Faraday's law needs {faraday_charge|C:.2f} C ({faraday_current|mA:.1f} mA over the stated time) for {water_moles|mol:.3g} mol; the paper's 16 J at {voltage|V:g} V carries less charge than that, so the paper's numbers disagree with each other."
   - id: s1-efficiency-23pct
     claim: The device efficiency (ideal over measured energy) is 23 %.
     where: Text S1, para 4
@@ -69,7 +69,7 @@ claims:
     tolerance: {abs: 1.25}
     mismatch: discrepancy
     depends_on: [current_model]
-    note: "Tolerance 1.25 points: '23 %' stands for 22.5–23.5 % and 3.83 J over 16 ± 0.5 J for 23.2–24.7 %."
+    note: "The tolerance covers the rounding of '23 %' (half a point) and of the paper's 16 J; {ideal_energy|J:.2f} J over the paper's 16 J is {efficiency_from_paper_energy|percent:.1f} %."
   - id: s1-efficiency-from-16j
     claim: The 23 % efficiency is consistent with the paper's own 3.8 J and 16 J.
     where: Text S1, para 4

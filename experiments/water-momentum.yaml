@@ -88,7 +88,7 @@ claims:
     basis: paper
     mismatch: erratum
     depends_on: [robot_mass]
-    note: "Read as m v_exit / (m v_exit + p_w) <= 10 %. From the paper's own 170 mg, 3 m/s and 2 mN·s it is 20 %; it would need m below 74 mg."
+    note: "Read as m v_exit / (m v_exit + p_w) <= 10 %. From {robot_mass|mg:g} mg, {exit_speed|m/s:g} m/s and the paper's {stated_water_momentum|mN*s:g} mN·s it is {stated_momentum_fraction|percent:.0f} %; it would need m below {mass_for_10pct|mg:.0f} mg."
   - id: s4-10pct-sealed
     claim: Without micro-openings the robot's take-off momentum is within 10 % of the net impulse.
     where: Text S4, last paragraph

@@ -104,8 +104,10 @@ def swim(ctx) -> Result:
                   description="first Text S7.2 condition only: max |pitch|, |roll| < 90 deg over a complete run")
     res.add_value("run_complete", float(sim.status == "ok"), "1")
     res.add_timing("wall_time_per_simulated_second", sim.wall_s / max(sim.t_end, 1e-12))
-    if r.mean_wing_vertical_force is not None:
-        res.add_value("mean_wing_vertical_force", r.mean_wing_vertical_force, "N")
+    wing_force = r.mean_wing_vertical_force
+    res.add_value("mean_wing_vertical_force", float("nan") if wing_force is None else wing_force, "N",
+                  description="cycle mean over the steady window (NaN if the run is shorter)")
+    res.add_value("net_weight", r.net_weight, "N", description="weight net of buoyancy")
     for name, key, desc in PRINTED_VALUES:
         res.add_value(name, float(r.printed[key]), "1", description=desc)
     res.notes.append(

@@ -12,6 +12,7 @@ Bases: paper, synthetic, calibrated, user-data (what the computed value rests on
 from __future__ import annotations
 
 import math
+import re
 from decimal import Decimal
 
 import pandas as pd
@@ -74,6 +75,38 @@ def check_one(c: ClaimEntry, computed: float) -> tuple[bool, str]:
     return abs(computed - pv) <= allowed * (1 + 1e-12), tol.describe()
 
 
+_FIELD = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)(?:\|([^:{}]+))?(?::([^{}]*))?\}")
+
+
+def render_note(template: str, resolved: Resolved, result: Result, where: str, key: str) -> str:
+    """Fill ``{NAME|UNIT:FORMAT}`` fields of a claim note from the run.
+
+    NAME is a value the analysis produced or a parameter of the spec (both SI); UNIT, optional,
+    is the unit to show it in (``deg``, ``mN``, ``percent``); FORMAT is a Python format spec
+    (``.1f``, ``.3g``).  A note therefore never carries a number typed in by hand that the code
+    computes, and stays true on a user's data and parameters.
+    """
+    from .units import si_unit
+
+    def fill(m: re.Match) -> str:
+        name, unit, fmt = m.group(1), (m.group(2) or "").strip(), m.group(3) or "g"
+        if name in result.values:
+            value, from_unit = result.values[name].value, result.values[name].unit
+        elif name in resolved.params and resolved.analysis.params[name].kind == "quantity":
+            value, from_unit = resolved.params[name], si_unit(resolved.analysis.params[name].unit)
+        else:
+            raise SpecError(f"note names {name!r}, which is neither a computed value nor a parameter",
+                            where=where, key=key)
+        try:
+            shown = convert(value, from_unit, unit) if unit and unit != from_unit else value
+            return format(shown, fmt)
+        except Exception:
+            raise SpecError(f"note field {m.group(0)!r}: cannot show {name} ({from_unit}) as {unit or 'a number'} "
+                            f"with format {fmt!r}", where=where, key=key) from None
+
+    return _FIELD.sub(fill, template)
+
+
 def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
     rows = []
     for i, c in enumerate(resolved.spec.claims):
@@ -97,7 +130,13 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
         if c.basis and not resolved.user_fit:
             basis = c.basis
         ok, tol_text = check_one(c, computed)
-        notes = [c.note.strip()] if c.note.strip() else []
+        notes = []
+        shipped = not resolved.user_fit and "user-data" not in resolved.input_basis.values()
+        for field_name, text in (("note", c.note), ("note_shipped", c.note_shipped if shipped else "")):
+            if text.strip():
+                notes.append(render_note(text.strip(), resolved, result,
+                                         _where(resolved.path, resolved.lines, ("claims", i, field_name)),
+                                         f"claims.{i}.{field_name}"))
         if c.id in result.claim_notes:
             notes.append(result.claim_notes[c.id])
         if c.target and not resolved.user_fit:

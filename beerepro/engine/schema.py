@@ -83,7 +83,8 @@ class ClaimEntry(_Strict):
     target: bool = False
     shipped_only: bool = False
     depends_on: list[str] = Field(default_factory=list)
-    note: str = ""
+    note: str = ""          # a template: {NAME|UNIT:FORMAT} is filled from a computed value or a parameter
+    note_shipped: str = ""  # appended only when every input is a shipped file (never on a user's data)
 
     @field_validator("paper_value")
     @classmethod
