@@ -52,3 +52,39 @@ def test_every_generator_has_its_shipped_file():
     _load()
     for name, (_, default_path, _) in GENERATORS.items():
         assert (EXPERIMENTS / default_path).is_file(), name
+
+
+#: the Text S5 experiments that simulate the same robot: their assumptions (value, range, source) and
+#: the stated model constants they share must be one and the same, or the identified set, the sweep and
+#: the hover check would each describe a different robot
+TEXT_S5 = ("swim", "swim-sweep", "hover", "swim-identify", "swim-sweep-identified")
+#: params that legitimately differ between those experiments (what is run, not what is simulated)
+RUN_PARAMS = {"frequency", "duration", "fluid_density", "steady_periods", "samples_per_period", "solver", "rtol",
+              "initial_roll", "initial_pitch", "initial_yaw", "backend"}
+
+
+def _text_s5_entries(kind):
+    out = {}
+    for sid in TEXT_S5:
+        spec, _, _ = spec_mod.load(EXPERIMENTS / f"{sid}.yaml")
+        entries = getattr(spec, kind)
+        out[sid] = {k: (v.model_dump() if hasattr(v, "model_dump") else v) for k, v in entries.items()}
+    return out
+
+
+def test_text_s5_experiments_share_one_set_of_assumptions():
+    by_spec = _text_s5_entries("assumptions")
+    ref = by_spec["swim"]
+    for sid, entries in by_spec.items():
+        assert set(entries) == set(ref), f"{sid}.yaml: assumptions differ from swim.yaml: " \
+                                         f"{sorted(set(entries) ^ set(ref))}"
+        for name, entry in entries.items():
+            assert entry == ref[name], f"{sid}.yaml: assumption {name} differs from swim.yaml"
+
+
+def test_text_s5_experiments_share_the_stated_constants():
+    by_spec = _text_s5_entries("params")
+    ref = by_spec["swim"]
+    for sid, entries in by_spec.items():
+        for name in (set(entries) & set(ref)) - RUN_PARAMS:
+            assert entries[name]["value"] == ref[name]["value"], f"{sid}.yaml: {name} differs from swim.yaml"
