@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from ..engine import sampling_ident as smp
+from ..engine import sampling as smp
 from ..engine.errors import SpecError
 from ..engine.registry import Input, analysis
 from ..engine.result import Result
@@ -61,6 +61,11 @@ def unknowns(ctx) -> dict[str, tuple[float, float, str]]:
     return out
 
 
+def _ranges(names, unk) -> list[smp.Range]:
+    """The search box as the sampling module's ranges (SI; the default shown is the low end, unused)."""
+    return [smp.Range(n, unk[n][0], unk[n][1], unk[n][0], unk[n][2]) for n in names]
+
+
 def _run(ctx, p, models_values, keep=False):
     """measure() of each (model factor, {name: SI}) through the sweep executor."""
     jobs = [(replace(p, wing_added_mass=w), v, p, keep) for w, v in models_values]
@@ -83,7 +88,7 @@ def _frame(model, stage, names, unk, X, measured, obs):
 
 
 def _sensitivity(model, df, names, unk, obs, seed):
-    ranges = {n: unk[n][:2] for n in names}
+    ranges = _ranges(names, unk)
     X = _si(df, names, unk)
     rows = []
     for o in obs:
@@ -94,8 +99,8 @@ def _sensitivity(model, df, names, unk, obs, seed):
 
 
 def _search(ctx, p, names, unk, obs):
-    ranges = {n: unk[n][:2] for n in names}
-    X = smp.lhs(ranges, p.samples, ctx.seed)
+    ranges = _ranges(names, unk)
+    X = smp.latin_hypercube(ranges, p.samples, ctx.seed)
     meas = _run(ctx, p, [(w, dict(zip(names, x))) for _, w in MODELS for x in X])
     frames, sens = [], []
     for i, (model, w) in enumerate(MODELS):
@@ -170,7 +175,7 @@ def swim_identify(ctx) -> Result:
     res.add_table("samples", samples)
     res.add_table("best", best)
     cover = {m: smp.largest_gap(smp.to_unit(_si(samples[(samples["model"] == m) & (samples["stage"] == "lhs")],
-                                                  names, unk), {n: unk[n][:2] for n in names})) for m, _ in MODELS}
+                                                  names, unk), _ranges(names, unk))) for m, _ in MODELS}
     _report(res, p, samples, again, obs, cover)
     res.add_table("sensitivity", sens)
     return _calibrated(res)

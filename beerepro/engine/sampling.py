@@ -12,6 +12,12 @@ same array.
   regression: S1 = SRRC² (standardised rank regression coefficient squared) and ST = SRRC² plus the
   share the rank regression leaves unexplained.  Exact for a monotone additive model; otherwise S1
   is what the monotone trend explains and ST an upper bound.
+- :func:`rbd_fast_indices`: first-order indices from the runs of any design (SALib RBD-FAST), as the
+  identification (``beerepro identify``) reports them;
+- :func:`to_unit` / :func:`from_unit` / :func:`largest_gap`: the unit cube of a box, and how well a
+  design covers each range (the widest stretch with no sample).
+
+The fragility tool and the identification share every function here.
 """
 from __future__ import annotations
 
@@ -19,7 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Range", "latin_hypercube", "saltelli", "sobol_indices", "rank_indices", "METHODS"]
+__all__ = ["Range", "latin_hypercube", "saltelli", "sobol_indices", "rank_indices", "rbd_fast_indices", "to_unit",
+           "from_unit", "largest_gap", "METHODS"]
 
 METHODS = {
     "lhs": "Latin hypercube (scipy.stats.qmc.LatinHypercube); indices by rank regression of the output on "
@@ -139,3 +146,55 @@ def rank_indices(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     s1[live] = beta ** 2
     st[live] = beta ** 2 + max(0.0, 1 - r2)
     return np.clip(s1, 0, 1), np.clip(st, 0, 1)
+
+
+def _low_high(ranges: list[Range]) -> tuple[np.ndarray, np.ndarray]:
+    return np.array([r.low for r in ranges], float), np.array([r.high for r in ranges], float)
+
+
+def from_unit(u, ranges: list[Range]) -> np.ndarray:
+    """Unit-cube coordinates (0 = low end, 1 = high end of each range) to SI values."""
+    lo, hi = _low_high(ranges)
+    return lo + np.asarray(u, float) * (hi - lo)
+
+
+def to_unit(x, ranges: list[Range]) -> np.ndarray:
+    """SI values scaled to the unit cube of the ranges (a zero-width range maps to 0)."""
+    lo, hi = _low_high(ranges)
+    w = np.where(hi > lo, hi - lo, 1.0)
+    return (np.asarray(x, float) - lo) / w
+
+
+def largest_gap(u) -> float:
+    """The widest stretch of [0, 1], over all columns of unit-cube points ``u``, holding no point."""
+    u = np.atleast_2d(np.asarray(u, float))
+    if u.shape[0] == 0:
+        return 1.0
+    s = np.sort(u, axis=0)
+    edges = np.vstack([np.zeros((1, s.shape[1])), s, np.ones((1, s.shape[1]))])
+    return float(np.diff(edges, axis=0).max())
+
+
+def rbd_fast_indices(ranges: list[Range], x, y, seed: int, *, harmonics: int = 10) -> dict[str, np.ndarray]:
+    """First-order indices S1 (and their bootstrap confidence) of ``y`` on each column of ``x`` (SI).
+
+    RBD-FAST (SALib ``analyze.rbd_fast``) works on any sample of the box, so it reuses the runs of a
+    Latin hypercube.  Rows where ``y`` or ``x`` is not finite are dropped; with no more rows left than
+    twice ``harmonics``, or a constant output, the indices are NaN (with fewer rows the estimate is
+    meaningless: every index comes out 1).
+    """
+    from SALib.analyze import rbd_fast
+
+    x = np.atleast_2d(np.asarray(x, float))
+    y = np.asarray(y, float)
+    ok = np.isfinite(y) & np.all(np.isfinite(x), axis=1)
+    d = x.shape[1]
+    if int(ok.sum()) <= 2 * harmonics or np.ptp(y[ok]) == 0:
+        nan = np.full(d, np.nan)
+        return {"S1": nan, "S1_conf": nan.copy()}
+    lo, hi = _low_high(ranges)
+    problem = {"num_vars": d, "names": [r.name for r in ranges],
+               "bounds": [[a, b if b > a else a + 1e-300] for a, b in zip(lo, hi)]}
+    with np.errstate(invalid="ignore", divide="ignore"):  # a flat bootstrap resample gives 0/0: NaN, not a warning
+        out = rbd_fast.analyze(problem, x[ok], y[ok], M=harmonics, seed=seed, print_to_console=False)
+    return {"S1": np.asarray(out["S1"], float), "S1_conf": np.asarray(out["S1_conf"], float)}

@@ -1,15 +1,15 @@
-"""beerepro.engine.sampling_ident: Latin hypercube over assumption ranges, coverage, SALib indices."""
+"""beerepro.engine.sampling as the identification uses it: Latin hypercube, unit cube, coverage, RBD-FAST."""
 import numpy as np
 import pytest
 
-from beerepro.engine import sampling_ident as smp
+from beerepro.engine import sampling as smp
 
-RANGES = {"a": (2.0, 4.0), "b": (-1.0, 1.0), "c": (10.0, 10.5)}
+RANGES = [smp.Range("a", 2.0, 4.0, 3.0), smp.Range("b", -1.0, 1.0, 0.0), smp.Range("c", 10.0, 10.5, 10.0)]
 
 
 def test_lhs_puts_one_point_in_every_stratum_of_every_range():
     n = 16
-    x = smp.lhs(RANGES, n, seed=3)
+    x = smp.latin_hypercube(RANGES, n, seed=3)
     assert x.shape == (n, 3)
     u = smp.to_unit(x, RANGES)
     assert np.all((u >= 0) & (u < 1))
@@ -18,17 +18,17 @@ def test_lhs_puts_one_point_in_every_stratum_of_every_range():
 
 
 def test_lhs_is_seeded():
-    assert np.array_equal(smp.lhs(RANGES, 8, 1), smp.lhs(RANGES, 8, 1))
-    assert not np.array_equal(smp.lhs(RANGES, 8, 1), smp.lhs(RANGES, 8, 2))
+    assert np.array_equal(smp.latin_hypercube(RANGES, 8, 1), smp.latin_hypercube(RANGES, 8, 1))
+    assert not np.array_equal(smp.latin_hypercube(RANGES, 8, 1), smp.latin_hypercube(RANGES, 8, 2))
 
 
 def test_unit_round_trip_and_bad_ranges():
-    x = smp.lhs(RANGES, 5, 0)
+    x = smp.latin_hypercube(RANGES, 5, 0)
     assert np.allclose(smp.from_unit(smp.to_unit(x, RANGES), RANGES), x)
     with pytest.raises(ValueError):
-        smp.lhs({"a": (1.0, 0.0)}, 4, 0)
+        smp.Range("a", 1.0, 0.0, 0.5)
     with pytest.raises(ValueError):
-        smp.lhs({"a": (0.0, float("inf"))}, 4, 0)
+        smp.Range("a", 0.0, float("inf"), 0.0)
 
 
 def test_largest_gap_by_hand():
@@ -37,7 +37,7 @@ def test_largest_gap_by_hand():
     # the worst column counts
     assert smp.largest_gap(np.array([[0.5, 0.1], [0.5, 0.2]])) == pytest.approx(0.8)
     # a Latin hypercube of n points leaves no gap wider than 2/n
-    assert smp.largest_gap(smp.to_unit(smp.lhs(RANGES, 50, 4), RANGES)) <= 2 / 50
+    assert smp.largest_gap(smp.to_unit(smp.latin_hypercube(RANGES, 50, 4), RANGES)) <= 2 / 50
 
 
 def _linear(x):
@@ -47,7 +47,7 @@ def _linear(x):
 
 
 def test_rbd_fast_on_a_linear_model_from_lhs_samples():
-    x = smp.lhs(RANGES, 600, 5)
+    x = smp.latin_hypercube(RANGES, 600, 5)
     s = smp.rbd_fast_indices(RANGES, x, _linear(x), seed=1)
     assert s["S1"][0] == pytest.approx(16 / 17, abs=0.06)
     assert s["S1"][1] == pytest.approx(1 / 17, abs=0.04)
@@ -55,21 +55,13 @@ def test_rbd_fast_on_a_linear_model_from_lhs_samples():
 
 
 def test_rbd_fast_with_too_few_finite_rows_gives_nan():
-    x = smp.lhs(RANGES, 4, 5)
+    x = smp.latin_hypercube(RANGES, 4, 5)
     y = np.array([1.0, np.nan, np.nan, 2.0])
     assert np.all(np.isnan(smp.rbd_fast_indices(RANGES, x, y, seed=1)["S1"]))
 
 
-def test_sobol_indices_on_a_linear_model():
-    x = smp.saltelli_points(RANGES, 256, seed=2)
-    s = smp.sobol_indices(RANGES, _linear(x), seed=2)
-    assert s["S1"][0] == pytest.approx(16 / 17, abs=0.05)
-    assert s["ST"][0] == pytest.approx(16 / 17, abs=0.05)
-    assert abs(s["ST"][2]) < 0.02
-
-
 def test_rbd_fast_refuses_samples_too_small_for_its_harmonics():
-    x = smp.lhs(RANGES, 20, 5)  # 20 rows <= 2 x 10 harmonics: the estimate would say 1 for everything
+    x = smp.latin_hypercube(RANGES, 20, 5)  # 20 rows <= 2 x 10 harmonics: the estimate would say 1 for everything
     assert np.all(np.isnan(smp.rbd_fast_indices(RANGES, x, _linear(x), seed=1)["S1"]))
-    x = smp.lhs(RANGES, 60, 5)
+    x = smp.latin_hypercube(RANGES, 60, 5)
     assert np.all(np.isfinite(smp.rbd_fast_indices(RANGES, x, _linear(x), seed=1)["S1"]))
