@@ -129,3 +129,24 @@ def test_pressure_on_synthetic_traces_is_synthetic_not_calibrated():
     c = beerepro.run("pressure", write=False).claims
     assert set(c["basis"]) == {"synthetic"}
     assert all("input:data" in d for d in c["depends_on"])
+
+
+def test_a_value_that_comes_out_nan_is_not_checkable_and_says_why(tmp_path):
+    # guess = 0 m is inside its range; with_guess / guess is then 0/0
+    spec = SPEC.replace("  guess: {value: 0.5 m,", "  guess: {value: 0 m,").replace(
+        "computed: with_guess, tolerance", "computed: ratio_nan, tolerance")
+
+    @analysis("test-basis-nan", params=BP)
+    def _nan(ctx):
+        res = _basis(ctx)
+        g = ctx.params.guess
+        res.add_value("ratio_nan", (ctx.params.stated * g / g) if g else float("nan"), "m")
+        return res
+
+    p = tmp_path / "n.yaml"
+    p.write_text(spec.replace("analysis: test-basis", "analysis: test-basis-nan"))
+    c = beerepro.run(p, write=False).claims.set_index("claim_id")
+    assert c.loc["c-guess", "verdict"] == "not-checkable"
+    assert c.loc["c-guess", "note"].startswith("not computed from these inputs")
+    assert str(c.loc["c-guess", "computed_value"]) == "nan"
+    assert c.loc["c-stated", "verdict"] == "erratum"  # the other claims are untouched
