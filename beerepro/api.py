@@ -329,17 +329,51 @@ def calibrate(ref: str | Path, params: dict[str, Any] | None = None, *, target: 
     if not target > 0:
         raise SpecError("must be positive", param="target", origin="option")
     from .analyses.text_s7_eq62 import calibration_report
+    from .engine import runner, store
 
+    # beside the run it calibrates: results/ID/calibration, or results/runs/ID-HASH/calibration for an
+    # overridden spec (never the shipped folder); checked before the search, written whole by rename
+    run_dir = runner.outdir_for(results_root(results), resolved.id, False, resolved.path, resolved.overrides)
+    out = run_dir / "calibration"
+    if write:
+        store.check_writable(run_dir)
+        if run_dir.exists():
+            store.check_replaceable(run_dir)
+        with store.writing(run_dir.parent):  # some places refuse only when written to (/proc for root)
+            run_dir.parent.mkdir(parents=True, exist_ok=True)
     text, summary = calibration_report(resolved.analysis.build_params(resolved.params), target=target, grid=grid)
     if write:
-        import json
-
-        out = results_root(results) / resolved.id / "calibration"
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "calibration.txt").write_text(text.rstrip() + "\n", encoding="utf-8")
-        (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n",
-                                          encoding="utf-8")
+        _write_calibration(out, text, summary, resolved)
     return text, summary
+
+
+def _write_calibration(out: Path, text: str, summary: dict, resolved) -> None:
+    import json
+    import os
+    import shutil
+    import uuid
+
+    from .engine import provenance, store
+
+    made = {"id": resolved.id, "spec_file": str(resolved.path), "spec_sha256": store._sha256(resolved.path),
+            "source_hash": provenance.source_hash(), "overrides": resolved.overrides}
+    with store.writing(out.parent):
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.parent / f".{out.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+        try:
+            tmp.mkdir()
+            (tmp / "calibration.txt").write_text(text.rstrip() + "\n", encoding="utf-8")
+            (tmp / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n",
+                                              encoding="utf-8")
+            (tmp / "manifest.json").write_text(json.dumps(made, indent=2, sort_keys=True, default=str) + "\n",
+                                               encoding="utf-8")
+            with store.lock(out.parent):
+                if out.exists():
+                    shutil.rmtree(out)
+                os.replace(tmp, out)
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
 
 
 def diff(dir_a: str | Path, dir_b: str | Path, *, rtol: float = 1e-9, atol: float = 0.0) -> list:

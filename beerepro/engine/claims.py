@@ -36,6 +36,13 @@ def mismatch_kind(basis: str) -> str:
     return "erratum" if basis == "paper" else "discrepancy"
 
 
+def _paper_run(resolved: Resolved) -> bool:
+    """The shipped spec of its id, run as shipped: no override, not a fit on the user's data."""
+    from .runner import is_shipped_spec
+
+    return not resolved.user_fit and not resolved.overrides and is_shipped_spec(resolved.path, resolved.id)
+
+
 def rounding_halfwidth(x: float) -> float:
     """Half a unit in the last stated digit of ``x`` (3.8 -> 0.05, 16 -> 0.5, 1.3e-5 -> 5e-7)."""
     if x == 0:
@@ -185,6 +192,10 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
             verdict = "reproduced"
         else:
             verdict = mismatch_kind(basis)
+            if verdict == "erratum" and not _paper_run(resolved):
+                verdict = "discrepancy"
+                notes.insert(0, "the value rests on stated numbers only, but this is not the shipped spec's own run "
+                                "(a --set, a user's spec or a fit), so the mismatch is not called an erratum of the paper.")
             if c.mismatch and asserting and c.mismatch != verdict:
                 raise SpecError(f"the spec asserts {c.mismatch}, but the value rests on {basis} "
                                 f"({', '.join(val.depends_on) or 'stated numbers only'}), which makes it {verdict}",

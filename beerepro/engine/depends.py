@@ -151,6 +151,8 @@ def trace(resolved, run_analysis, result, read_params: set[str], needed: set[str
 
     ``run_analysis(resolved)`` runs the analysis on a modified spec and returns its Result.
     Only assumptions the run read are nudged; a swept assumption is taken to affect every value.
+    A value that moves when all are nudged together but under no single nudge (an interaction, or a
+    threshold crossed only jointly) is taken to rest on all of them.
     """
     assumed = [n for n in resolved.spec.assumptions if n in read_params and n in resolved.analysis.params]
     deps: dict[str, set[str]] = {n: set() for n in result.values}
@@ -182,6 +184,9 @@ def trace(resolved, run_analysis, result, read_params: set[str], needed: set[str
     for n, nv in nudges.items():  # then one by one, for the values that moved
         for name in _changed(result, _rerun(run_analysis, resolved, {n: nv})) & moved:
             deps[name].add(n)
+    for name in moved:  # moved together, by no single nudge: conservatively, on every nudged name
+        if not deps[name] & set(nudges):
+            deps[name].update(nudges)
     return deps
 
 

@@ -344,6 +344,10 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
     checkable = [c for c in claims if not c.target and c.verdict != "not-checkable"]
     read = set(ctx.params_read)
     assumed = [a for a in resolved.spec.assumptions if a in read]
+    # an overridden parameter (--set, the API's params) is the user's number, not the paper's, even where
+    # the spec lists it among the stated values; a nudge cannot show that a yes/no does not rest on it,
+    # so every value of an overridden run is taken to rest on each override the run read
+    overridden = sorted(n for n in resolved.overrides if n in read and n in resolved.analysis.params)
     # a sweep of a simulator over many assumptions costs minutes per rerun; its values are taken to
     # rest on every assumption read (conservative: it can turn an erratum into a discrepancy, never back)
     costly = ctx.swept and len(assumed) > depends.SINGLE_LIMIT
@@ -359,6 +363,8 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
     else:  # nothing to decide: every value is taken to rest on every assumption the run read
         deps = {n: set(assumed) for n in result.values}
     deps = depends.close_derived(result, deps)
+    for name in result.values:
+        deps.setdefault(name, set()).update(overridden)
     for c in claims:  # a yes/no value that does not say what it was derived from: every assumption read
         if isinstance(c.paper_value, bool) and c.computed in result.values and \
                 result.values[c.computed].derived_from is None:

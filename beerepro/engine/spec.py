@@ -193,6 +193,17 @@ def _expand_sweep(name, entry, decl, where, key) -> list[Any]:
     return [_convert(name, v, decl, where, f"{key}[{i}]") for i, v in enumerate(entry)]
 
 
+def _shipped_file(p: Path) -> bool:
+    """Whether data file ``p`` is one of the shipped transcriptions under experiments/ (the paper's own
+    numbers); any other file a spec names is the user's data, whichever spec names it."""
+    from .locate import experiments_dir
+
+    try:
+        return Path(p).resolve().is_relative_to(experiments_dir().resolve())
+    except OSError:
+        return False
+
+
 def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str, Any] | None = None,
             inputs: dict[str, Path] | None = None, user_fit: bool = False) -> Resolved:
     """Check ``spec`` against its analysis and convert everything to SI.
@@ -288,7 +299,7 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
         if not p.is_absolute():
             p = (path.parent / p)
         ipaths[name] = p
-        basis[name] = "synthetic" if entry.synthetic else "paper"
+        basis[name] = "synthetic" if entry.synthetic else ("paper" if _shipped_file(p) else "user-data")
     for name in spec.inputs:
         if name not in adef.inputs:
             raise SpecError(f"analysis {adef.name!r} takes no input {name!r}", where=_where(path, lines, ("inputs", name)),

@@ -138,7 +138,7 @@ def check_replaceable(outdir: Path) -> Path:
     if outdir.exists():
         if not outdir.is_dir():
             raise SpecError("exists and is not a folder; beerepro will not replace it", where=str(outdir))
-        if not (outdir / "manifest.json").is_file() and any(outdir.iterdir()):
+        if not (outdir / "manifest.json").is_file() and any(p.name not in SUBOUTPUTS for p in outdir.iterdir()):
             raise SpecError("exists but holds no beerepro manifest.json: it is not a results folder beerepro "
                             "wrote, and will not be replaced; move it away or choose another results folder",
                             where=str(outdir))
@@ -184,6 +184,42 @@ def draw_figures(directory: Path, figures: dict, stored) -> list[str]:
     return written
 
 
+#: what other commands add to a results folder after its run (``beerepro fragility``, ``beerepro calibrate``):
+#: each holds a manifest.json naming the source and spec it was made from, and is carried into the new
+#: folder when the run is redone from the same spec file and package source, dropped when stale
+SUBOUTPUTS = ("fragility", "calibration")
+
+
+def _sha256(path) -> str | None:
+    import hashlib
+
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except (OSError, TypeError):
+        return None
+
+
+def _carry_suboutputs(old: Path, tmp: Path, manifest: dict) -> None:
+    """Move the still-valid sub-outputs of ``old`` into ``tmp`` (same file system: a rename)."""
+    if not old.is_dir() or manifest.get("overrides"):
+        return
+    spec_sha = _sha256(manifest.get("spec_file"))
+    for sub in SUBOUTPUTS:
+        src = old / sub
+        if not src.is_dir() or (tmp / sub).exists():
+            continue
+        made = read_manifest(src) or {}
+        if not (made.get("source_hash") == manifest.get("source_hash") and spec_sha
+                and made.get("spec_sha256") == spec_sha and not made.get("overrides")):
+            continue  # stale: made from another spec or source; the new run drops it
+        os.replace(src, tmp / sub)
+        robustness = made.get("robustness")
+        if sub == "fragility" and isinstance(robustness, dict):
+            from .fragility_io import add_robustness
+
+            add_robustness(tmp, {k: (float("nan") if v is None else float(v)) for k, v in robustness.items()})
+
+
 def write_result(result: "Result", outdir: Path, manifest: dict, title: str, *, figures: dict | None = None,
                  build_params=None) -> list[str]:
     """Write ``result`` to ``outdir`` atomically; return the relative paths written.
@@ -224,6 +260,7 @@ def _write_result(result, outdir, manifest, title, *, figures, build_params) -> 
         with lock(outdir):
             recover(outdir)
             check_replaceable(outdir)
+            _carry_suboutputs(outdir, tmp, manifest)
             _swap(tmp, outdir)
         return written
     except BaseException:

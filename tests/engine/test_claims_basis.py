@@ -55,14 +55,22 @@ claims:
 """
 
 
-def _claims(tmp_path, extra=""):
-    p = tmp_path / "b.yaml"
-    p.write_text(SPEC + extra)
+def _as_shipped(tmp_path, monkeypatch, text, sid="basis-test"):
+    """Write ``text`` as the shipped spec ``sid`` of an experiments folder of its own: only a shipped
+    spec's own run can call a mismatch an erratum of the paper."""
+    monkeypatch.setenv("BEEREPRO_EXPERIMENTS", str(tmp_path))
+    p = tmp_path / f"{sid}.yaml"
+    p.write_text(text)
+    return p
+
+
+def _claims(tmp_path, monkeypatch, extra=""):
+    p = _as_shipped(tmp_path, monkeypatch, SPEC + extra)
     return beerepro.run(p, write=False).claims.set_index("claim_id")
 
 
-def test_kind_and_basis_follow_what_each_value_read(tmp_path):
-    c = _claims(tmp_path)
+def test_kind_and_basis_follow_what_each_value_read(tmp_path, monkeypatch):
+    c = _claims(tmp_path, monkeypatch)
     assert c.loc["c-stated", "verdict"] == "erratum" and c.loc["c-stated", "basis"] == "paper"
     assert c.loc["c-stated", "depends_on"] == ""
     assert c.loc["c-guess", "verdict"] == "discrepancy" and c.loc["c-guess", "basis"] == "assumed"
@@ -76,11 +84,10 @@ def test_kind_and_basis_follow_what_each_value_read(tmp_path):
     assert c.loc["c-fitted", "basis"] == "calibrated" and c.loc["c-fitted", "verdict"] == "discrepancy"
 
 
-def test_a_mismatch_assertion_the_engine_disagrees_with_is_an_error(tmp_path):
+def test_a_mismatch_assertion_the_engine_disagrees_with_is_an_error(tmp_path, monkeypatch):
     spec = SPEC.replace("computed: with_guess, tolerance: {abs: 0.1}}",
                         "computed: with_guess, tolerance: {abs: 0.1}, mismatch: erratum}")
-    p = tmp_path / "b.yaml"
-    p.write_text(spec)
+    p = _as_shipped(tmp_path, monkeypatch, spec)
     with pytest.raises(SpecError, match="asserts erratum.*assumed.*guess.*discrepancy"):
         beerepro.run(p, write=False)
     ok = SPEC.replace("computed: stated_only, tolerance: {abs: 0.1}}",
@@ -131,7 +138,7 @@ def test_pressure_on_synthetic_traces_is_synthetic_not_calibrated():
     assert all("input:data" in d for d in c["depends_on"])
 
 
-def test_a_value_that_comes_out_nan_is_not_checkable_and_says_why(tmp_path):
+def test_a_value_that_comes_out_nan_is_not_checkable_and_says_why(tmp_path, monkeypatch):
     # guess = 0 m is inside its range; with_guess / guess is then 0/0
     spec = SPEC.replace("  guess: {value: 0.5 m,", "  guess: {value: 0 m,").replace(
         "computed: with_guess, tolerance", "computed: ratio_nan, tolerance")
@@ -143,10 +150,71 @@ def test_a_value_that_comes_out_nan_is_not_checkable_and_says_why(tmp_path):
         res.add_value("ratio_nan", (ctx.params.stated * g / g) if g else float("nan"), "m")
         return res
 
-    p = tmp_path / "n.yaml"
-    p.write_text(spec.replace("analysis: test-basis", "analysis: test-basis-nan"))
+    p = _as_shipped(tmp_path, monkeypatch, spec.replace("analysis: test-basis", "analysis: test-basis-nan"))
     c = beerepro.run(p, write=False).claims.set_index("claim_id")
     assert c.loc["c-guess", "verdict"] == "not-checkable"
     assert c.loc["c-guess", "note"].startswith("not computed from these inputs")
     assert str(c.loc["c-guess", "computed_value"]) == "nan"
     assert c.loc["c-stated", "verdict"] == "erratum"  # the other claims are untouched
+    # the same spec as a user's file (not the shipped spec of its id): no erratum of the paper
+    monkeypatch.delenv("BEEREPRO_EXPERIMENTS")
+    c = beerepro.run(p, write=False).claims.set_index("claim_id")
+    assert c.loc["c-stated", "verdict"] == "discrepancy" and c.loc["c-stated", "basis"] == "paper"
+
+
+def test_a_users_own_spec_and_data_never_give_erratum(tmp_path):
+    # review F8: a copy of table-s1.yaml under the user's id, on the user's own file
+    (tmp_path / "data").mkdir()
+    (tmp_path / "data" / "mine.csv").write_text(
+        "component,quantity,mass_mg_low,mass_mg_high\nwing,2,10,10\nbody,1,87.5,87.5\n")
+    text = (EXPERIMENTS / "table-s1.yaml").read_text().replace("id: table-s1", "id: my-mass").replace(
+        "path: data/table_s1_components.csv", "path: data/mine.csv")
+    (tmp_path / "my-mass.yaml").write_text(text)
+    c = beerepro.run(tmp_path / "my-mass.yaml", write=False).claims.set_index("claim_id")
+    assert "erratum" not in set(c["verdict"])
+    assert c.loc["ts1-sum-175mg", "basis"] == "user-data"
+    assert c.loc["ts1-sum-175mg", "verdict"] == "discrepancy"
+    # the same spec on the shipped transcription: the basis is the paper's, but it is not the shipped
+    # spec's own run, so no erratum is called and the note says why
+    (tmp_path / "shipped-copy.yaml").write_text(
+        (EXPERIMENTS / "table-s1.yaml").read_text().replace("id: table-s1", "id: shipped-copy").replace(
+            "path: data/table_s1_components.csv", f"path: {EXPERIMENTS / 'data' / 'table_s1_components.csv'}"))
+    c = beerepro.run(tmp_path / "shipped-copy.yaml", write=False).claims.set_index("claim_id")
+    row = c.loc["ts1-sum-175mg"]
+    assert row["basis"] == "paper" and row["verdict"] == "discrepancy"
+    assert "not the shipped spec's own run" in row["note"]
+
+
+def test_an_overridden_stated_parameter_is_not_the_papers_number():
+    # review F9: --set of a value the spec lists as stated
+    c = beerepro.run("fig-s4", {"stated_max_radius": "2000 um"}, write=False).claims.set_index("claim_id")
+    row = c.loc["s2-r500-possible"]
+    assert row["basis"] != "paper" and "stated_max_radius" in row["depends_on"]
+    assert row["verdict"] != "erratum"
+    shipped = beerepro.run("fig-s4", write=False).claims.set_index("claim_id").loc["s2-r500-possible"]
+    assert "stated_max_radius" not in shipped["depends_on"]
+
+
+@dataclass(frozen=True)
+class JP:
+    a: float = quantity("m", "an unstated length", min=0, max=1)
+    b: float = quantity("m", "another", min=0, max=1)
+
+
+@analysis("test-joint", params=JP)
+def _joint(ctx):
+    res = Result()
+    # moves only when both move: (a - 0.5)(b - 0.5) is 0 under either nudge alone
+    res.add_value("joint", 1.0 + 1e3 * (ctx.params.a - 0.5) * (ctx.params.b - 0.5), "m")
+    return res
+
+
+def test_a_value_moved_only_by_a_joint_nudge_rests_on_all_of_them(tmp_path):
+    # review F10
+    p = tmp_path / "j.yaml"
+    p.write_text("id: joint-test\ntitle: t\nsource: {section: x}\nanalysis: test-joint\nparams: {}\n"
+                 "assumptions:\n  a: {value: 0.5 m, source: nowhere}\n  b: {value: 0.5 m, source: nowhere}\n"
+                 "claims:\n  - {id: c, claim: x, where: y, paper_value: 3, unit: m, computed: joint, "
+                 "tolerance: {abs: 0.1}}\n")
+    row = beerepro.run(p, write=False).claims.set_index("claim_id").loc["c"]
+    assert row["depends_on"] == "a;b" and row["basis"] == "assumed" and row["verdict"] == "discrepancy"
