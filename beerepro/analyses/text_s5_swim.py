@@ -18,8 +18,9 @@ from ..params import declarations
 from ..physics.dynamics import kernels, runs
 from ..physics.dynamics.params import Planform, RobotParams, RobotSpec
 from ..physics.dynamics.runs import RunSettings
-from ..physics.dynamics.simulate import trajectory_columns
+from ..physics.dynamics.simulate import cycle_mean_wing_force, summarize, trajectory_columns
 from ..plots import text_s5_swim as _figures  # noqa: F401  (registers the figures)
+from . import resolution as rz
 
 SUMMARY_COLUMNS = ("max_abs_pitch_deg", "max_abs_roll_deg", "pitch_amplitude_deg", "pitch_bias_deg",
                    "mean_ascent_speed_mps", "stable")
@@ -96,18 +97,34 @@ def swim(ctx) -> Result:
     res.add_table("planform", planform_table(P))
     # the wing scale is calibrated (hover lift at 265 Hz balances 175 mg), so every dynamic result rests on it
     basis = "calibrated"
+    fine = fine_run(ctx, P, p)
+    rtol_f = p.rtol / rz.RTOL_FACTOR
+    reso = rz.row_resolution(summ, fine[0], rtol_f) if fine else dict.fromkeys(rz.SUMMARY_SI, 0.0)
     for name in ("max_abs_pitch", "max_abs_roll", "pitch_amplitude", "pitch_bias"):
-        res.add_value(name, np.radians(summ[f"{name}_deg"]), "rad", basis=basis)
-    res.add_value("mean_ascent_speed", summ["mean_ascent_speed_mps"], "m/s", basis=basis)
-    res.add_value("stable", float(summ["stable"]), "1", basis=basis,
-                  derived_from=("max_abs_pitch", "max_abs_roll", "mean_ascent_speed"))
-    res.add_value("upright", float(r.upright), "1", basis=basis, derived_from=("max_abs_pitch", "max_abs_roll"),
-                  description="first Text S7.2 condition only: max |pitch|, |roll| < 90 deg over a complete run")
+        res.add_value(name, np.radians(summ[f"{name}_deg"]), "rad", basis=basis,
+                      resolution=np.radians(reso[f"{name}_deg"]) if fine else None,
+                      description=f"resolution: {rz.HOW}" if name == "max_abs_pitch" else "")
+    res.add_value("mean_ascent_speed", summ["mean_ascent_speed_mps"], "m/s", basis=basis,
+                  resolution=reso.get("mean_ascent_speed_mps"))
+    cond = rz.conditions(summ, reso, sim.status == "ok")
+    res.add_value("stable", float(cond.stable == "holds"), "1", basis=basis,
+                  derived_from=("max_abs_pitch", "max_abs_roll", "mean_ascent_speed"),
+                  description="both Text S7.2 conditions hold beyond the numerical resolution over a complete run")
+    res.add_value("upright", float(cond.complete and cond.upright == "holds"), "1", basis=basis,
+                  derived_from=("max_abs_pitch", "max_abs_roll"),
+                  description="first Text S7.2 condition only: max |pitch|, |roll| < 90 deg beyond the numerical "
+                              "resolution over a complete run")
+    if fine:
+        res.note_claim("movie-s6-upright-11hz", rz.flat_sentence(rz.Conditions(cond.complete, cond.upright, "holds",
+                                                                              "")) + cond.text + ".")
+        res.note_claim("movie-s6-stable-ascent-11hz", rz.flat_sentence(cond) + cond.text + ".")
     res.add_value("run_complete", float(sim.status == "ok"), "1")
     res.add_timing("wall_time_per_simulated_second", sim.wall_s / max(sim.t_end, 1e-12))
     wing_force = r.mean_wing_vertical_force
+    fz_fine = fine[1] if fine else None
     res.add_value("mean_wing_vertical_force", float("nan") if wing_force is None else wing_force, "N",
-                  description="cycle mean over the steady window (NaN if the run is shorter)")
+                  resolution=rz.error(wing_force, fz_fine, rtol_f) if wing_force is not None and fz_fine is not None
+                  else None, description="cycle mean over the steady window (NaN if the run is shorter)")
     res.add_value("net_weight", r.net_weight, "N", description="weight net of buoyancy")
     for name, key, desc in PRINTED_VALUES:
         res.add_value(name, float(r.printed[key]), "1", description=desc, derived_from=())  # printed vs derived form
@@ -125,3 +142,13 @@ def swim(ctx) -> Result:
     if sim.status != "ok":
         res.notes.append(f"The run did not complete: {sim.message}.")
     return res
+
+
+def fine_run(ctx, P: RobotParams, p: SwimParams) -> tuple[dict, float | None] | None:
+    """The same run at the fine settings of :mod:`.resolution`: (its summary, its cycle-mean vertical wing
+    force or None).  None in the engine's nudged reruns, which compare values only (no resolution needed)."""
+    if getattr(ctx, "nudged", False):
+        return None
+    sim = runs.run(P, rz.fine_settings(p))
+    fz = cycle_mean_wing_force(sim, p.steady_periods)[2] if sim.t_end >= p.steady_periods / P.frequency else None
+    return summarize(sim, p.steady_periods), fz

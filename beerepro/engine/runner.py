@@ -48,6 +48,9 @@ class Context:
         self.user_fit = resolved.user_fit
         self.extra_files: dict[str, str] = {}
         self.swept = False  # ctx.points() was called
+        # True in the dependency pass's nudged reruns (engine/depends.py): only values are compared
+        # there, so an analysis may skip work that only estimates numerical resolution
+        self.nudged = False
 
     def points(self) -> list[Any]:
         build = self.resolved.analysis.build_params
@@ -338,7 +341,9 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
     from . import depends
 
     def run_analysis(r2):
-        return r2.analysis.func(Context(r2, data, executor))
+        c2 = Context(r2, data, executor)
+        c2.nudged = True
+        return r2.analysis.func(c2)
 
     claims = resolved.spec.claims
     checkable = [c for c in claims if not c.target and c.verdict != "not-checkable"]

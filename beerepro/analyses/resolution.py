@@ -1,0 +1,118 @@
+"""Numerical resolution of the Text S5 simulator runs (issue 10, item 3), shared by swim, hover and
+swim-sweep: a rerun at a tighter solver tolerance and a finer output grid, the error estimate
+|coarse − fine| of each summary number, and the Text S7.2 conditions read against it.
+
+A condition whose margin is within resolution is ``flat``: it supports neither "holds" nor "fails",
+so a claim resting on it is not reproduced (the verdict is ``discrepancy``) and the note says so.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+#: the fine run's relative tolerance is the spec's rtol divided by this ...
+RTOL_FACTOR = 10.0
+#: ... and it samples its output this many times more densely (the summary's maxima are sampled)
+SAMPLES_FACTOR = 2
+#: Text S7.2's first condition: max |pitch| and max |roll| below this (deg)
+UPRIGHT_LIMIT_DEG = 90.0
+
+#: summary columns (degrees or m/s) -> (SI factor, SI unit)
+SUMMARY_SI = {"max_abs_pitch_deg": (math.pi / 180, "rad"), "max_abs_roll_deg": (math.pi / 180, "rad"),
+              "pitch_amplitude_deg": (math.pi / 180, "rad"), "pitch_bias_deg": (math.pi / 180, "rad"),
+              "mean_ascent_speed_mps": (1.0, "m/s"), "stroke_amplitude_deg": (math.pi / 180, "rad"),
+              "hinge_pitch_amplitude_deg": (math.pi / 180, "rad")}
+
+HOW = (f"rerun at rtol/{RTOL_FACTOR:g} with {SAMPLES_FACTOR}x the output samples: |coarse - fine| plus the fine "
+       "run's relative tolerance times |fine|")
+
+
+def fine_settings(s):
+    """The run settings ``s`` (a :class:`RunSettings` or a subclass) with the tighter tolerance and denser output."""
+    return replace(s, rtol=s.rtol / RTOL_FACTOR, samples_per_period=min(1000, s.samples_per_period * SAMPLES_FACTOR))
+
+
+def error(coarse: float, fine: float, rtol_fine: float) -> float:
+    """|coarse − fine| + rtol_fine · |fine| (NaN when either is not finite)."""
+    c, f = float(coarse), float(fine)
+    if not (math.isfinite(c) and math.isfinite(f)):
+        return math.nan
+    return abs(c - f) + rtol_fine * abs(f)
+
+
+def row_resolution(coarse: dict, fine: dict, rtol_fine: float) -> dict[str, float]:
+    """The error estimate of every numeric summary column both rows have (same units as the rows)."""
+    return {k: error(coarse[k], fine[k], rtol_fine) for k in SUMMARY_SI if k in coarse and k in fine}
+
+
+def classify(diffs, thresholds) -> list[str]:
+    """Each difference ``falls``, ``rises`` or is ``flat`` (within its threshold).  NaN is flat."""
+    return ["flat" if not abs(d) > t else ("falls" if d < 0 else "rises") for d, t in zip(diffs, thresholds)]
+
+
+def margin(value: float, limit: float, resolution: float) -> str:
+    """``above`` / ``below`` ``limit`` beyond ``resolution``, or ``flat`` (within it, or not computed)."""
+    r = resolution if math.isfinite(resolution) else math.inf
+    return {"rises": "above", "falls": "below", "flat": "flat"}[classify([value - limit], [r])[0]]
+
+
+@dataclass(frozen=True)
+class Conditions:
+    """The two Text S7.2 conditions of one run, read against the run's resolution."""
+
+    complete: bool
+    upright: str   # "holds", "fails" or "flat"
+    rising: str    # "holds", "fails" or "flat"
+    text: str      # the margins, for a note
+
+    @property
+    def stable(self) -> str:
+        """Both conditions: ``holds`` only when both hold beyond resolution; ``fails`` when one fails."""
+        if not self.complete or "fails" in (self.upright, self.rising):
+            return "fails"
+        return "holds" if self.upright == self.rising == "holds" else "flat"
+
+
+def conditions(row: dict, res: dict[str, float], complete: bool) -> Conditions:
+    """Max |pitch|, |roll| < 90° and mean ascent speed > 0 of a summary ``row`` (degrees, m/s), each
+    margin compared with its resolution ``res`` (same units)."""
+    kinds = {}
+    for k in ("max_abs_pitch_deg", "max_abs_roll_deg"):
+        kinds[k] = {"below": "holds", "above": "fails", "flat": "flat"}[
+            margin(row[k], UPRIGHT_LIMIT_DEG, res.get(k, math.nan))]
+    up = "fails" if "fails" in kinds.values() else ("flat" if "flat" in kinds.values() else "holds")
+    v, rv = row["mean_ascent_speed_mps"], res.get("mean_ascent_speed_mps", math.nan)
+    rising = {"above": "holds", "below": "fails", "flat": "flat"}[margin(v, 0.0, rv)]
+    text = (f"max |pitch| {row['max_abs_pitch_deg']:.4g}° ± {res.get('max_abs_pitch_deg', math.nan):.2g}° and max "
+            f"|roll| {row['max_abs_roll_deg']:.3g}° ± {res.get('max_abs_roll_deg', math.nan):.2g}° against "
+            f"{UPRIGHT_LIMIT_DEG:g}° (upright: {up}); mean ascent speed {v * 100:+.4g} ± {rv * 100:.2g} cm/s "
+            f"(rising: {rising})")
+    if not complete:
+        text += "; the run did not complete"
+    return Conditions(complete, up, rising, text)
+
+
+def flat_sentence(c: Conditions) -> str:
+    """A sentence for a note when a condition is within resolution ("" otherwise)."""
+    flat = [n for n, k in (("upright", c.upright), ("rising", c.rising)) if k == "flat"]
+    if not flat or c.stable == "fails":
+        return ""
+    return (f"Flat: the {' and '.join(flat)} margin is within the numerical resolution, so the run supports "
+            "neither the claim nor its negation. ")
+
+
+def monotone(values, resolutions) -> list[str]:
+    """Each step of ``values`` classified against the sum of its two ends' resolutions."""
+    y, r = np.asarray(values, float), np.asarray(resolutions, float)
+    if y.size < 2:
+        return []
+    r = np.where(np.isfinite(r), r, np.inf)
+    return classify(np.diff(y), r[:-1] + r[1:])
+
+
+def counts_text(kinds: list[str], what: str) -> str:
+    n = {k: kinds.count(k) for k in ("falls", "rises", "flat")}
+    return (f"of {len(kinds)} steps of {what}, {n['falls']} fall, {n['rises']} rise and {n['flat']} are flat "
+            "(within the numerical resolution)")
