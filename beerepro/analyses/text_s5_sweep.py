@@ -11,6 +11,7 @@ from ..engine.result import Result
 from ..params import flag, quantity
 from ..physics.dynamics import runs
 from ..plots import text_s5_sweep as _figures  # noqa: F401  (registers the figures)
+from . import resolution as rz
 from .text_s5_swim import PLANFORM_INPUT, SwimParams, planform, robot
 
 
@@ -32,11 +33,6 @@ def _nearest(table: pd.DataFrame, f: float) -> pd.Series:
     return table.iloc[i]
 
 
-def _monotone_decreasing(y) -> bool:
-    y = np.asarray(y, float)
-    return bool(np.all(np.isfinite(y)) and np.all(np.diff(y) <= 1e-9))
-
-
 def _sweep_table(ctx, jobs) -> pd.DataFrame:
     runs.warm_kernels()  # compile once here, not once per worker process
     return pd.DataFrame(ctx.map(runs.run_point, jobs)).sort_values("frequency_hz").reset_index(drop=True)
@@ -46,19 +42,88 @@ def _stable_list(t: pd.DataFrame) -> str:
     return ", ".join(f"{f:g}" for f in t.loc[t["stable"], "frequency_hz"]) or "none"
 
 
-def _trends(t: pd.DataFrame, p: SweepParams) -> dict[str, tuple[float, str]]:
-    """The Movie S5 / Fig. S2 / Fig. S12 F checks of one sweep table."""
+def _representative(t: pd.DataFrame, p: SweepParams) -> list[float]:
+    """The frequencies whose resolution is measured: the rows nearest the low, high and resonant frequency."""
+    return sorted({float(_nearest(t, f)["frequency_hz"]) for f in (p.low_frequency, p.high_frequency,
+                                                                    p.resonant_frequency)})
+
+
+def _fine_rows(ctx, t: pd.DataFrame, jobs, p: SweepParams) -> dict[float, dict]:
+    """{frequency: resolution of each summary column} from fine reruns (:mod:`.resolution`) of the sweep
+    ``jobs`` at the representative frequencies; {} in the engine's nudged reruns (values only)."""
+    if getattr(ctx, "nudged", False):
+        return {}
+    freqs = _representative(t, p)
+    pick = [(P, rz.fine_settings(q)) for P, q in jobs if any(np.isclose(P.frequency, f) for f in freqs)]
+    fine = ctx.map(runs.run_point, pick, stage="resolution reruns")
+    rtol_f = p.rtol / rz.RTOL_FACTOR
+    out = {}
+    for row in fine:
+        f = float(row["frequency_hz"])
+        out[f] = rz.row_resolution(_nearest(t, f).to_dict(), row, rtol_f)
+    return out
+
+
+def _column_resolution(t: pd.DataFrame, col: str, fine: dict[float, dict], absolute: bool = False) -> np.ndarray:
+    """The resolution of ``col`` at every row: measured at the representative frequencies, elsewhere the
+    larger of their largest absolute error and their largest relative error times the row's value."""
+    y = t[col].to_numpy(float)
+    y = np.abs(y) if absolute else y
+    if not fine:
+        return np.zeros(len(t))
+    f = t["frequency_hz"].to_numpy(float)
+    reps = [(k, v[col]) for k, v in fine.items() if col in v]
+    r_abs = max((r for _, r in reps), default=0.0)
+    rel = [r / abs(float(_nearest(t, k)[col])) for k, r in reps if float(_nearest(t, k)[col]) != 0]
+    r = np.maximum(r_abs, max(rel, default=0.0) * np.abs(y))
+    for k, rk in reps:
+        r[np.isclose(f, k)] = rk
+    return r
+
+
+def _trends(t: pd.DataFrame, p: SweepParams, fine: dict[float, dict]):
+    """The Movie S5 / Fig. S2 / Fig. S12 F checks of one sweep table, read against the resolution
+    ``fine`` ({frequency: {column: error}}; {} for none): (values {name: (value, unit, resolution)},
+    notes {value name: text})."""
     lo, hi, fr = (_nearest(t, f) for f in (p.low_frequency, p.high_frequency, p.resonant_frequency))
+    zero = dict.fromkeys(rz.SUMMARY_SI, 0.0)
+    cond = {k: rz.conditions(r.to_dict(), fine.get(float(r["frequency_hz"]), zero), r["status"] == "ok")
+            for k, r in (("low", lo), ("high", hi), ("resonant", fr))}
+    rf = fine.get(float(fr["frequency_hz"]), {})
+    res_amp = rf.get("pitch_amplitude_deg")
     done = t[t["status"] == "ok"]
-    return {
-        "low_frequency_unstable": (float(not lo["stable"]), "1"),
-        "high_frequency_stable": (float(hi["stable"]), "1"),
-        "resonant_stable": (float(fr["stable"]), "1"),
-        "resonant_pitch_amplitude": (np.radians(fr["pitch_amplitude_deg"]), "rad"),
-        "resonant_ascent_speed": (fr["mean_ascent_speed_mps"], "m/s"),
-        "amplitude_falls_with_frequency": (float(_monotone_decreasing(done["pitch_amplitude_deg"])), "1"),
-        "bias_falls_with_frequency": (float(_monotone_decreasing(np.abs(done["pitch_bias_deg"]))), "1"),
+    freqs = ", ".join(f"{f:g}" for f in sorted(fine)) or "none"
+    values = {
+        "low_frequency_unstable": (float(cond["low"].stable == "fails"), "1", None),
+        "high_frequency_stable": (float(cond["high"].stable == "holds"), "1", None),
+        "resonant_stable": (float(cond["resonant"].stable == "holds"), "1", None),
+        "resonant_pitch_amplitude": (np.radians(fr["pitch_amplitude_deg"]), "rad",
+                                     None if res_amp is None else np.radians(res_amp)),
+        "resonant_ascent_speed": (fr["mean_ascent_speed_mps"], "m/s", rf.get("mean_ascent_speed_mps")),
     }
+    notes = {}
+    for name, key, f in (("low_frequency_unstable", "low", lo), ("high_frequency_stable", "high", hi),
+                         ("resonant_stable", "resonant", fr)):
+        c = cond[key]
+        notes[name] = f"At {f['frequency_hz']:g} Hz: " + rz.flat_sentence(c) + c.text + "."
+    for name, col, absolute, what in (("amplitude_falls_with_frequency", "pitch_amplitude_deg", False,
+                                       "the pitch amplitude"),
+                                      ("bias_falls_with_frequency", "pitch_bias_deg", True, "the |pitch bias|")):
+        y = np.abs(done[col].to_numpy(float)) if absolute else done[col].to_numpy(float)
+        kinds = rz.monotone(y, _column_resolution(done, col, fine, absolute))
+        holds = len(kinds) >= 1 and np.all(np.isfinite(y)) and all(k == "falls" for k in kinds)
+        values[name] = (float(holds), "1", None)
+        notes[name] = (f"Over the {len(done)} completed runs, " + rz.counts_text(kinds, what)
+                       + f"; resolution measured at {freqs} Hz ({rz.HOW}) and taken elsewhere as their largest "
+                         "absolute or relative error.")
+    return values, notes
+
+
+def _note_value(ctx, res: Result, value: str, text: str) -> None:
+    """Attach ``text`` to the note of every claim of the spec that computes ``value``."""
+    for c in ctx.resolved.spec.claims if text else ():
+        if c.computed == value:
+            res.note_claim(c.id, text)
 
 
 @analysis("swim-sweep", params=SweepParams, inputs=PLANFORM_INPUT, sweeps=True)
@@ -80,10 +145,13 @@ def swim_sweep(ctx) -> Result:
     res.add_timing("sweep_wall_s", float(table["wall_s"].sum()))
     res.add_table("sweep", table.drop(columns=["wall_s"]))
     cb = "calibrated"  # the wing scale is calibrated to the hover lift (see experiments/swim.yaml)
-    trends = _trends(table, p)
+    trends, notes = _trends(table, p, _fine_rows(ctx, table, points, p))
     for k in ("low_frequency_unstable", "high_frequency_stable", "resonant_stable", "resonant_pitch_amplitude",
               "resonant_ascent_speed", "amplitude_falls_with_frequency", "bias_falls_with_frequency"):
-        res.add_value(k, *trends[k], basis=cb)
+        value, unit, r = trends[k]
+        res.add_value(k, value, unit, basis=cb, resolution=r,
+                      description=f"resolution: {rz.HOW}" if r is not None else "")
+        _note_value(ctx, res, k, notes.get(k, ""))
     res.add_value("stable_points", float(table["stable"].sum()), "1")
     if not table["stable"].any():
         res.note_claim("movie-s5-5hz-plunges", "Only trivially: no frequency of the sweep is stable with these "
@@ -141,11 +209,15 @@ def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
         res.notes.append(f"Calibration: {why}.")
         _no_calibration(res, why)
         return
-    t = _sweep_table(ctx, [(replace(Pq, actuator_amplitude=A), q) for Pq, q in points])
+    jobs = [(replace(Pq, actuator_amplitude=A), q) for Pq, q in points]
+    t = _sweep_table(ctx, jobs)
     res.add_table("sweep_calibrated", t.drop(columns=["wall_s"], errors="ignore"))
-    trends = _trends(t, p)
+    trends, notes = _trends(t, p, _fine_rows(ctx, t, jobs, p))
     for k in CAL_VALUES:
-        res.add_value(f"cal_{k}", *trends[k], basis="calibrated")
+        value, unit, r = trends[k]
+        res.add_value(f"cal_{k}", value, unit, basis="calibrated", resolution=r,
+                      description=f"resolution: {rz.HOW}" if r is not None else "")
+        _note_value(ctx, res, f"cal_{k}", notes.get(k, ""))
     fr = _nearest(t, p.resonant_frequency)
     res.notes.append(
         f"Calibrated drive: A = {A * 1e6:.1f} µN·m gives {fr['mean_ascent_speed_mps'] * 100:.2f} cm/s at "
