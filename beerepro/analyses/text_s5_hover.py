@@ -12,6 +12,7 @@ from ..engine.result import Result
 from ..params import flag
 from ..physics.dynamics import runs
 from ..plots import text_s5_hover as _figures  # noqa: F401  (registers the figure)
+from . import resolution as rz
 from .text_s5_swim import PLANFORM_INPUT, SwimParams, planform, robot
 
 
@@ -37,11 +38,31 @@ def hover(ctx) -> Result:
         "frequency_hz": p.frequency, "stroke_amplitude_deg": np.degrees(h.stroke_amplitude),
         "hinge_pitch_amplitude_deg": np.degrees(h.hinge_pitch_amplitude), "mean_lift_mn": h.mean_lift * 1e3,
         "weight_mn": h.weight * 1e3, "lift_to_weight": h.lift_to_weight}]))
-    res.add_value("stroke_amplitude", h.stroke_amplitude, "rad", basis="calibrated")
-    res.add_value("hinge_pitch_amplitude", h.hinge_pitch_amplitude, "rad", basis="calibrated")
-    res.add_value("mean_lift", h.mean_lift, "N", basis="calibrated")
-    res.add_value("lift_to_weight", h.lift_to_weight, "1", basis="calibrated")
-    res.add_value("lift_supports_weight", float(h.mean_lift >= h.weight), "1", basis="calibrated")
+    # numerical resolution: the same run at rtol/10 with twice the output samples (not in nudged reruns)
+    f = None if getattr(ctx, "nudged", False) else runs.hover(P, rz.fine_settings(p), clamp_body=p.clamp_body)
+    rtol_f = p.rtol / rz.RTOL_FACTOR
+
+    def err(name):
+        return rz.error(getattr(h, name), getattr(f, name), rtol_f) if f is not None and f.complete else None
+
+    how = f"resolution: {rz.HOW}"
+    res.add_value("stroke_amplitude", h.stroke_amplitude, "rad", basis="calibrated", resolution=err("stroke_amplitude"),
+                  description=how)
+    res.add_value("hinge_pitch_amplitude", h.hinge_pitch_amplitude, "rad", basis="calibrated",
+                  resolution=err("hinge_pitch_amplitude"))
+    r_lift = err("mean_lift")
+    res.add_value("mean_lift", h.mean_lift, "N", basis="calibrated", resolution=r_lift)
+    res.add_value("lift_to_weight", h.lift_to_weight, "1", basis="calibrated", resolution=err("lift_to_weight"))
+    side = rz.margin(h.mean_lift, h.weight, 0.0 if r_lift is None else r_lift)
+    res.add_value("lift_supports_weight", float(side == "above"), "1", basis="calibrated",
+                  derived_from=("mean_lift",), description="cycle-mean lift above the weight beyond resolution")
+    if r_lift is not None:
+        res.note_claim("movie-s1-lift-carries-weight",
+                       (f"Flat: lift − weight = {(h.mean_lift - h.weight) * 1e3:+.3g} mN is within the numerical "
+                        f"resolution ({r_lift * 1e3:.2g} mN), so the model says neither that it hovers nor that it "
+                        "does not. " if side == "flat" else "")
+                       + f"Cycle-mean lift {h.mean_lift * 1e3:.4g} ± {r_lift * 1e3:.2g} mN against the "
+                         f"{h.weight * 1e3:.4g} mN weight.")
     res.notes.append(
         f"In a fluid of {p.fluid_density:g} kg/m³ at {p.frequency:g} Hz "
         f"({'body clamped' if p.clamp_body else 'free body'}), over the last {K} periods: stroke "
