@@ -9,6 +9,7 @@ import pandas as pd
 from ..engine.registry import analysis
 from ..engine.result import Result
 from ..physics.stability import freefall as ff
+from . import resolution as rz
 from ..plots import text_s7_freefall as _figures  # noqa: F401  (registers the figures)
 
 
@@ -29,17 +30,47 @@ def freefall(ctx) -> Result:
     res.add_value("alpha2", sol.alpha2, "J*s", description="α2 = c2 |θ̇0|")
     res.add_value("natural_frequency", sol.natural_frequency, "Hz")
     res.add_value("decay_rate", sol.decay_rate, "1/s", description="-max Re s of I s² + α2 s + α1 = 0")
-    res.add_value("decay_rate_fitted", sol.decay_rate_fitted, "1/s",
-                  description="from the slope of ln V of the numerical solution")
-    res.add_value("linear_max_error", sol.linear_max_error, "rad")
-    res.add_value("lyapunov_nonincreasing", float(sol.lyapunov_nonincreasing), "1")
-    res.add_value("lyapunov_largest_rise", sol.lyapunov_largest_rise, "1",
-                  description="largest step-to-step rise of V / max V")
-    res.add_value("eq56_holds", float(sol.eq56_holds), "1")
-    res.add_value("eq56_relative_error", sol.eq56_relative_error, "1")
-    res.add_value("energy_nonincreasing", float(sol.energy_nonincreasing), "1")
+    # numerical resolution: DOP853 at rtol/10 with twice the samples (skipped in the engine's nudged reruns).
+    # The yes/no checks below do not name the values they read (derived_from): naming them would make the
+    # dependency pass nudge the seven assumptions one by one (seven more runs of the eq. 57 closed form)
+    r = None if getattr(ctx, "nudged", False) else ff.resolve(p, sol)
+    how = (f"resolution: |coarse - fine|, fine = DOP853 at rtol/{ff.RESOLUTION_FACTOR} with twice the samples "
+           "(the finite-difference dV/dt step-doubled too)")
+
+    def reso(name):
+        return None if r is None else getattr(r, name)
+
+    res.add_value("decay_rate_fitted", sol.decay_rate_fitted, "1/s", resolution=reso("decay_rate_fitted"),
+                  description="from the slope of ln V of the numerical solution; " + how)
+    res.add_value("linear_max_error", sol.linear_max_error, "rad", resolution=reso("linear_max_error"))
+    checks = {}
+    for key, what, rise in (("lyapunov", "V of eq. 55 along eq. 54", sol.lyapunov_largest_rise),
+                            ("energy", "E along eq. 52", sol.energy_largest_rise)):
+        y = getattr(tr, key)
+        steps = r.steps(key) if r is not None else np.full(len(y) - 1, ff.DRIFT * y.max())
+        kinds = rz.classify(np.diff(y), steps)
+        checks[key] = "rises" not in kinds
+        res.add_value(f"{key}_largest_rise", rise, "1", resolution=None if r is None else float(steps.max() / y.max()),
+                      description=f"largest step-to-step rise of {what} / its maximum")
+        n = {k: kinds.count(k) for k in ("falls", "rises", "flat")}
+        res.note_claim("s7-lyapunov-decreasing" if key == "lyapunov" else "s7-nonlinear-energy",
+                       f"Of {len(kinds)} steps of {what}, {n['falls']} fall, {n['flat']} are flat (within the numerical "
+                       f"resolution, at most {steps.max() / y.max():.2g} of its maximum) and {n['rises']} rise beyond "
+                       f"it; largest rise {rise:.2g} of the maximum.")
+    res.add_value("lyapunov_nonincreasing", float(checks["lyapunov"]), "1",
+                  description="no step of V rises beyond the numerical resolution")
+    r56 = reso("eq56_relative_error")
+    res.add_value("eq56_relative_error", sol.eq56_relative_error, "1", resolution=r56)
+    side56 = rz.margin(sol.eq56_relative_error, ff.EQ56_TOLERANCE, 0.0 if r56 is None else r56)
+    res.add_value("eq56_holds", float(side56 == "below"), "1",
+                  description=f"dV/dt matches eq. 56 to below {ff.EQ56_TOLERANCE:g} (relative) beyond resolution")
+    if r56 is not None:
+        res.note_claim("s7-eq56", ("Flat: within resolution of the bound. " if side56 == "flat" else "")
+                       + f"Relative error {sol.eq56_relative_error:.3g} ± {r56:.2g} against {ff.EQ56_TOLERANCE:g}.")
+    res.add_value("energy_nonincreasing", float(checks["energy"]), "1",
+                  description="no step of E rises beyond the numerical resolution")
     res.add_value("stable_in_window", float(sol.stable_in_window), "1")
-    res.add_value("attenuation_in_window", sol.attenuation_in_window, "1",
+    res.add_value("attenuation_in_window", sol.attenuation_in_window, "1", resolution=reso("attenuation_in_window"),
                   description="amplitude left after the window, √(V_end/V_0)")
 
     # --- eq. 57: ż = -g t
@@ -53,8 +84,17 @@ def freefall(ctx) -> Result:
     res.add_value("eq57_a", e57.a, "1/s")
     res.add_value("eq57_b", e57.b, "1/s^4")
     res.add_value("eq57_horizon", e57.horizon, "s")
-    res.add_value("eq57_max_error", e57.max_error, "rad")
-    res.add_value("eq57_closed_form_matches", float(e57.matches), "1")
+    r57 = reso("eq57_max_error")
+    limit57 = ff.eq57_match_limit(p)
+    res.add_value("eq57_max_error", e57.max_error, "rad", resolution=r57,
+                  description=f"max |closed form - DOP853 (rtol {ff.RTOL_EQ57:g})|; resolution: its difference from "
+                              f"a rerun at rtol {ff.RTOL_EQ57 / ff.RESOLUTION_FACTOR:g}")
+    side57 = rz.margin(e57.max_error, limit57, 0.0 if r57 is None else r57)
+    res.add_value("eq57_closed_form_matches", float(side57 == "below"), "1",
+                  description="closed form and numerics agree below the limit, beyond resolution")
+    if r57 is not None:
+        res.note_claim("s7-eq57-closed-form", ("Flat: within resolution of the limit. " if side57 == "flat" else "")
+                       + f"Max difference {e57.max_error:.2g} ± {r57:.2g} rad against a limit of {limit57:.2g} rad.")
     k1, k2 = e57.kummer
     res.add_text("eq57_closed_form", (
         "Eq. 57, θ'' + a θ' + b t² θ = 0, solved in closed form (derivation in docs/stability.md):\n"
@@ -82,7 +122,7 @@ def freefall(ctx) -> Result:
         f"{sol.natural_frequency:.2f} Hz, decay rate {sol.decay_rate:.4g} 1/s (characteristic roots "
         f"{roots[0]:.4g}, {roots[1]:.4g}); the numerical solution decays at {sol.decay_rate_fitted:.4g} 1/s. "
         "V of eq. 55 "
-        + ("never increases" if sol.lyapunov_nonincreasing else f"rises by up to {v_up:.1e} of its maximum")
+        + ("never increases" if checks["lyapunov"] else f"rises by up to {v_up:.1e} of its maximum")
         + f" and its numerical derivative matches eq. 56 to {sol.eq56_relative_error:.1e} (relative).")
     res.notes.append(
         f"Over the {p.duration:g} s window the perturbation keeps {100 * sol.attenuation_in_window:.1f} % of its "

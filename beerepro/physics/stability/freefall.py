@@ -106,8 +106,15 @@ def derivative(y: np.ndarray, h: float) -> np.ndarray:
 
 # --------------------------------------------------------------------- the Text S7.1 check as one solve
 
+#: DOP853 relative tolerance of the eq. 52/54 traces; the resolution rerun uses RTOL / RESOLUTION_FACTOR
+RTOL = 1e-11
+#: eq. 57's numerical check (eq57.eq57_numeric's default rtol)
+RTOL_EQ57 = 1e-12
+RESOLUTION_FACTOR = 10
 #: "never increases" up to the integrator's own drift (rtol 1e-11 on θ, θ̇): largest rise / max
 DRIFT = 1e-9
+#: eq. 57's closed form matches the numerics when they agree to this times max(|θ0|, 1e-3 rad)
+EQ57_MATCH = 1e-8
 #: eq. 56 holds when the numerical dV/dt matches −α2 θ̇² to this (relative)
 EQ56_TOLERANCE = 1e-4
 
@@ -194,11 +201,11 @@ class FreefallResult:
         return self.energy_largest_rise <= DRIFT
 
 
-def _traces(p: FreefallParams, alpha1: float, alpha2: float) -> Traces:
+def _traces(p: FreefallParams, alpha1: float, alpha2: float, *, rtol: float = RTOL, n_points: int | None = None) -> Traces:
     I, c2, th0, w0 = p.inertia, p.rotational_damping, p.initial_pitch, p.initial_pitch_rate
-    t = np.linspace(0.0, p.duration, p.n_points)
-    lin_th, lin_w = integrate_freefall(t, I, alpha1, c2, alpha2, th0, w0, nonlinear=False)
-    nl_th, nl_w = integrate_freefall(t, I, alpha1, c2, alpha2, th0, w0, nonlinear=True)
+    t = np.linspace(0.0, p.duration, n_points or p.n_points)
+    lin_th, lin_w = integrate_freefall(t, I, alpha1, c2, alpha2, th0, w0, nonlinear=False, rtol=rtol)
+    nl_th, nl_w = integrate_freefall(t, I, alpha1, c2, alpha2, th0, w0, nonlinear=True, rtol=rtol)
     exact_th, _ = linear_solution(t, I, alpha1, alpha2, th0, w0)
     V = lyapunov_linear(lin_th, lin_w, I, alpha1)
     return Traces(t, lin_th, lin_w, nl_th, exact_th, V, derivative(V, t[1] - t[0]), lyapunov_rate_linear(lin_w, alpha2),
@@ -218,7 +225,67 @@ def solve_eq57(p: FreefallParams, alpha2: float) -> Eq57Check:
     early = np.linspace(0.0, min(horizon, p.duration), p.n_points)
     return Eq57Check(a, b, horizon, e57.eq57_kummer_parameters(a, b), tt, closed, numeric, early,
                      e57.eq57_closed_form(early, a, b, th0, w0), e57.eq57_numeric(early, a, b, th0, w0), err,
-                     float(np.abs(closed).max()), err < 1e-8 * max(abs(th0), 1e-3))
+                     float(np.abs(closed).max()), err < eq57_match_limit(p))
+
+
+def eq57_match_limit(p: FreefallParams) -> float:
+    """The largest |closed form − numerics| (rad) at which eq. 57's closed form counts as matching."""
+    return EQ57_MATCH * max(abs(p.initial_pitch), 1e-3)
+
+
+def _fitted_decay(t, V, alpha2) -> float:
+    return float(-0.5 * np.polyfit(t[V > 0], np.log(V[V > 0]), 1)[0]) if alpha2 > 0 else 0.0
+
+
+def _eq56_error(tr: Traces, alpha2: float, duration: float) -> float:
+    Vdot56, Vdot_num, V = tr.lyapunov_rate_eq56, tr.lyapunov_rate_numeric, tr.lyapunov
+    scale = max(np.abs(Vdot56).max(), 1e-300)
+    interior = slice(3, -3)
+    return float(np.abs(Vdot_num - Vdot56)[interior].max() / scale) if alpha2 > 0 else float(
+        np.abs(Vdot_num[interior]).max() / max(V.max() / duration, 1e-300))
+
+
+@dataclass(frozen=True)
+class FreefallResolution:
+    """Numerical error of the solver outputs of :func:`solve`: each against a rerun with the DOP853
+    tolerance divided by ``RESOLUTION_FACTOR`` and, for the traces, twice the samples (so the
+    finite-difference dV/dt of eq. 56 is step-doubled too).  Same units as the values."""
+
+    lyapunov: np.ndarray        # |V − V_fine| at each sample (J), plus rtol_fine |V_fine|
+    energy: np.ndarray          # the same for E of eq. 52
+    decay_rate_fitted: float
+    linear_max_error: float
+    eq56_relative_error: float
+    attenuation_in_window: float
+    eq57_max_error: float       # max |θ_numeric − θ_numeric,fine| of eq. 57 (rad)
+
+    def steps(self, which: str) -> np.ndarray:
+        """Resolution of each step of V (``lyapunov``) or E (``energy``): the sum of its two ends'."""
+        r = getattr(self, which)
+        return r[:-1] + r[1:]
+
+
+def resolve(p: FreefallParams, sol: "FreefallResult") -> FreefallResolution:
+    """The error estimate of every solver output of ``sol`` (see :class:`FreefallResolution`)."""
+    fine_rtol = RTOL / RESOLUTION_FACTOR
+    n = 2 * p.n_points - 1  # the coarse samples are every other fine sample
+    tr = _traces(p, sol.alpha1, sol.alpha2, rtol=fine_rtol, n_points=n)
+    c = sol.traces
+    Vf, Ef = tr.lyapunov[::2], tr.energy[::2]
+    th_exact = c.theta_exact
+    lin_err_f = float(np.abs(tr.theta_linear[::2] - th_exact).max())
+    att_f = float(math.sqrt(Vf[-1] / Vf[0])) if Vf[0] > 0 else 1.0
+    e = sol.eq57
+    a, b = e57.eq57_coefficients(p.inertia, sol.alpha2, p.drag_coefficient, p.gravity, p.moment_arm)
+    num_f = e57.eq57_numeric(e.t, a, b, p.initial_pitch, p.initial_pitch_rate, rtol=RTOL_EQ57 / RESOLUTION_FACTOR)
+    return FreefallResolution(
+        lyapunov=np.abs(c.lyapunov - Vf) + fine_rtol * np.abs(Vf),
+        energy=np.abs(c.energy - Ef) + fine_rtol * np.abs(Ef),
+        decay_rate_fitted=abs(sol.decay_rate_fitted - _fitted_decay(tr.t, tr.lyapunov, sol.alpha2)),
+        linear_max_error=abs(sol.linear_max_error - lin_err_f),
+        eq56_relative_error=abs(sol.eq56_relative_error - _eq56_error(tr, sol.alpha2, p.duration)),
+        attenuation_in_window=abs(sol.attenuation_in_window - att_f),
+        eq57_max_error=float(np.abs(e.numeric - num_f).max()))
 
 
 def solve(p: FreefallParams) -> FreefallResult:
@@ -230,12 +297,8 @@ def solve(p: FreefallParams) -> FreefallResult:
     tr = _traces(p, alpha1, alpha2)
     t, V, E = tr.t, tr.lyapunov, tr.energy
     # decay rate seen in the numerical solution: V ∝ e^{-2 λ t} on average for light damping
-    fitted = -0.5 * np.polyfit(t[V > 0], np.log(V[V > 0]), 1)[0] if alpha2 > 0 else 0.0
-    Vdot56, Vdot_num = tr.lyapunov_rate_eq56, tr.lyapunov_rate_numeric
-    scale = max(np.abs(Vdot56).max(), 1e-300)
-    interior = slice(3, -3)
-    vdot_err = float(np.abs(Vdot_num - Vdot56)[interior].max() / scale) if alpha2 > 0 else float(
-        np.abs(Vdot_num[interior]).max() / max(V.max() / p.duration, 1e-300))
+    fitted = _fitted_decay(t, V, alpha2)
+    vdot_err = _eq56_error(tr, alpha2, p.duration)
     return FreefallResult(
         alpha1=alpha1, alpha2=alpha2, roots=characteristic_roots(I, alpha1, alpha2),
         natural_frequency=natural_frequency(I, alpha1), decay_rate=linear_decay_rate(I, alpha1, alpha2),
