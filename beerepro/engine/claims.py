@@ -83,6 +83,16 @@ def check_one(c: ClaimEntry, computed: float) -> tuple[bool, str]:
     return abs(computed - pv) <= allowed * (1 + 1e-12), tol.describe()
 
 
+def within_resolution(c, computed: float, resolution) -> bool:
+    """Whether a numeric claim's check would come out differently somewhere within ``computed`` ±
+    ``resolution`` (its numerical error): then the value is *flat* against the bound."""
+    if resolution in ("", None) or not resolution > 0 or isinstance(c.paper_value, bool) or c.target \
+            or not math.isfinite(computed):
+        return False
+    ok = check_one(c, computed)[0]
+    return check_one(c, computed - resolution)[0] != ok or check_one(c, computed + resolution)[0] != ok
+
+
 def _resolution(val, unit: str):
     """The value's numerical error estimate in the claim's unit ("" when none was estimated)."""
     r = val.resolution
@@ -163,6 +173,8 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
                             f"(depends on: {', '.join(val.depends_on) or 'stated numbers only'})",
                             where=_where(resolved.path, resolved.lines, ("claims", i, "basis")), key=f"claims.{i}.basis")
         ok, tol_text = check_one(c, computed)
+        flat = within_resolution(c, computed, _resolution(val, c.unit))
+        ok = ok and not flat
         notes = []
         shipped = not resolved.user_fit and "user-data" not in resolved.input_basis.values()
         for field_name, text in (("note", c.note), ("note_shipped", c.note_shipped if shipped else "")):
@@ -183,6 +195,11 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
             notes.insert(0, "not computed from these inputs.")
         elif ok:
             verdict = "reproduced"
+        elif flat:  # the tolerance's bound lies within the value's resolution: neither agrees nor disagrees
+            verdict = "discrepancy"
+            notes.insert(0, f"Flat: {computed:.4g} {c.unit} is within its numerical resolution "
+                            f"(±{_resolution(val, c.unit):.2g}) of the tolerance's bound, so it supports neither "
+                            "agreement nor disagreement.")
         else:
             verdict = mismatch_kind(basis)
             if c.mismatch and asserting and c.mismatch != verdict:
