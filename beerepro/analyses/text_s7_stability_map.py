@@ -4,6 +4,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from ..engine.registry import analysis
 from ..engine.result import Result
 from ..params import quantity
@@ -25,7 +27,17 @@ def stability_map(ctx) -> Result:
     stable = (table["status"] == "periodic") & (table["max_abs_pitch_deg"] < math.degrees(p.max_pitch))
     table["upright_stable"] = stable
     res.add_table("stability_map", table)
-    res.add_value("stable_fraction", float(stable.mean()), "1")
+    # resolution: points whose max |θ| lies within the shooting's own step-doubled accuracy (plus its
+    # tolerance) of the criterion could fall on either side of it
+    margin = np.abs(np.radians(table["max_abs_pitch_deg"].to_numpy(float)) - p.max_pitch)
+    slack = np.nan_to_num(table["accuracy_rad"].to_numpy(float), nan=0.0) + p.tolerance
+    border = (table["status"] == "periodic").to_numpy() & (margin <= slack)
+    res.add_value("stable_fraction", float(stable.mean()), "1", resolution=float(border.mean()),
+                  description="resolution: the share of points whose max |θ| is within the shooting's step-doubled "
+                              "accuracy (plus its tolerance) of the criterion")
+    if border.any():
+        res.notes.append(f"{int(border.sum())} of {len(table)} points are within the numerical accuracy of the "
+                         f"{math.degrees(p.max_pitch):g}° criterion: their side of it is not resolved.")
     un = table[~stable]
     res.add_value("smallest_unstable_stroke", math.radians(un["stroke_amplitude_deg"].min()) if len(un) else math.nan,
                   "rad")

@@ -102,3 +102,14 @@ def test_freefall_resolution_is_positive_small_and_bounds_the_checks():
     # a rise of V smaller than its resolution is flat; one larger rises
     steps = r.steps("lyapunov")
     assert rz.classify([0.5 * steps[0], 2 * steps[0]], [steps[0], steps[0]]) == ["flat", "rises"]
+
+
+def test_stability_map_borderline_points_are_its_resolution():
+    grid = {"sweep.frequency": [4, 9], "sweep.stroke_amplitude": ["20 deg", "40 deg"]}
+    out = beerepro.run("stability-map", grid, write=False)
+    assert out.result.values["stable_fraction"].resolution == 0  # every point far from 90°
+    t = out.result.tables["stability_map"]
+    edge = float(t["max_abs_pitch_deg"].iloc[0])  # put the criterion on one point's max |θ| (rounded to 1e-7°)
+    out2 = beerepro.run("stability-map", {**grid, "max_pitch": f"{edge} deg"}, write=False)
+    assert out2.result.values["stable_fraction"].resolution == pytest.approx(1 / len(t))
+    assert any("not resolved" in n for n in out2.result.notes)
