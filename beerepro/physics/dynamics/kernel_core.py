@@ -169,6 +169,12 @@ def _body_inertia6(c, M6, k):
 def mass_matrix_and_bias(q, qd, c, M6):
     """D(q) (10, 10) and the Coriolis/centrifugal vector C(q, q̇) q̇ (10,), analytic."""
     R, A, piv = frames(q, c)
+    return mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv)
+
+
+@njit(cache=True)
+def mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv):
+    """``mass_matrix_and_bias`` with the frames of q given (``frames(q, c)``)."""
     B, Bd = _twists(q, qd, c, R, A, piv)
     D = np.zeros((10, 10))
     h = np.zeros(10)
@@ -228,6 +234,12 @@ def mass_matrix_and_bias(q, qd, c, M6):
 def gravity(q, c):
     """g(q) = dU/dq of weight and buoyancy (eqs. 13, 30), buoyancy at the centre of buoyancy."""
     R, A, piv = frames(q, c)
+    return gravity_in(q, c, R, A, piv)
+
+
+@njit(cache=True)
+def gravity_in(q, c, R, A, piv):
+    """``gravity`` with the frames of q given."""
     g = np.zeros(10)
     Rb = R[0]
     # body weight at the COM, buoyancy at cb = X + R_b (0, 0, buoyancy_height)

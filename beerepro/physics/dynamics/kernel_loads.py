@@ -8,8 +8,8 @@ import numpy as np
 
 from .._numba import njit
 from .kernel_core import (K_AL, K_AR, K_CD, K_CD0, K_CDM, K_CL0, K_CLAMP, K_DH, K_DR, K_DTR, K_F, K_FLUID, K_GAM,
-                          K_HSTOP, K_KH, K_KSTOP, K_KT, K_KTR, K_PH, K_RHO, K_S0, _cross, _spd_solve, frames, gravity,
-                          mass_matrix_and_bias)
+                          K_HSTOP, K_KH, K_KSTOP, K_KT, K_KTR, K_PH, K_RHO, K_S0, _cross, _spd_solve, frames, gravity_in,
+                          mass_matrix_and_bias_in)
 
 
 # ----------------------------------------------------------------------------- loads
@@ -37,6 +37,12 @@ def wing_loads(q, qd, c, rs, chords, force, cop, aoa_out, speed_out, tau):
     (2, N, 3) in the world frame (relative to the body COM), angle of attack and |v_perp| (2, N),
     and the generalised force added to ``tau`` (eq. 40)."""
     R, A, piv = frames(q, c)
+    wing_loads_in(q, qd, c, rs, chords, force, cop, aoa_out, speed_out, tau, R, A, piv, True)
+
+
+@njit(cache=True)
+def wing_loads_in(q, qd, c, rs, chords, force, cop, aoa_out, speed_out, tau, R, A, piv, store):
+    """``wing_loads`` with the frames of q given; with ``store`` false only ``tau`` is written."""
     rho = c[K_RHO]
     cl0 = c[K_CL0]
     cdm = 0.5 * (c[K_CD0] + c[K_CDM])
@@ -106,14 +112,15 @@ def wing_loads(q, qd, c, rs, chords, force, cop, aoa_out, speed_out, tau):
             M0 += x1 * f2 - x2 * f1
             M1 += x2 * f0 - x0 * f2
             M2 += x0 * f1 - x1 * f0
-            force[w, k, 0] = f0
-            force[w, k, 1] = f1
-            force[w, k, 2] = f2
-            cop[w, k, 0] = x0 + d0
-            cop[w, k, 1] = x1 + d1
-            cop[w, k, 2] = x2 + d2
-            aoa_out[w, k] = aoa
-            speed_out[w, k] = U
+            if store:
+                force[w, k, 0] = f0
+                force[w, k, 1] = f1
+                force[w, k, 2] = f2
+                cop[w, k, 0] = x0 + d0
+                cop[w, k, 1] = x1 + d1
+                cop[w, k, 2] = x2 + d2
+                aoa_out[w, k] = aoa
+                speed_out[w, k] = U
         # eq. 40 summed over strips: translations get F; a rotation about a_j through o_j gets a_j . (M_o + (o - o_j) x F)
         tau[0] += F0
         tau[1] += F1
@@ -132,6 +139,12 @@ def body_fluid(q, qd, c, tau, FG):
     """Body drag at the centre of pressure (eq. 28) and damping torque (eq. 29): added to ``tau``;
     the drag force and the torque (world) written to FG (2, 3)."""
     R, A, piv = frames(q, c)
+    body_fluid_in(q, qd, c, tau, FG, R, A)
+
+
+@njit(cache=True)
+def body_fluid_in(q, qd, c, tau, FG, R, A):
+    """``body_fluid`` with the frames of q given."""
     Rb = R[0]
     wb = qd[5] * A[5] + qd[4] * A[4] + qd[3] * A[3]
     rp = Rb[:, 2] * c[K_PH]
@@ -167,11 +180,26 @@ def generalized_forces(t, q, qd, c, rs, chords):
 
 @njit(cache=True)
 def rhs(t, y, c, rs, chords, M6):
-    """d/dt [q, q̇] for one state: q̈ = D⁻¹ (τ - C q̇ - g) (eq. 10)."""
+    """d/dt [q, q̇] for one state: q̈ = D⁻¹ (τ - C q̇ - g) (eq. 10).
+
+    The same functions as ``generalized_forces``, ``mass_matrix_and_bias`` and ``gravity``, with the
+    frames of q computed once and the strip tables (which only the reports read) not stored."""
     q = y[:10]
     qd = y[10:]
-    D, h = mass_matrix_and_bias(q, qd, c, M6)
-    r = generalized_forces(t, q, qd, c, rs, chords) - h - gravity(q, c)
+    R, A, piv = frames(q, c)
+    D, h = mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv)
+    tau = np.zeros(10)
+    joint_torques(t, q, qd, c, tau)
+    if c[K_FLUID] > 0:
+        FG = np.empty((2, 3))
+        none3 = np.empty((2, 0, 3))
+        none2 = np.empty((2, 0))
+        wing_loads_in(q, qd, c, rs, chords, none3, none3, none2, none2, tau, R, A, piv, False)
+        body_fluid_in(q, qd, c, tau, FG, R, A)
+    g = gravity_in(q, c, R, A, piv)
+    r = np.empty(10)
+    for i in range(10):
+        r[i] = tau[i] - h[i] - g[i]
     out = np.zeros(20)
     out[:10] = qd
     if c[K_CLAMP] > 0:

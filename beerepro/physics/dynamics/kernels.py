@@ -13,7 +13,8 @@ strip-theory added mass), body-frame twist u = B(q) q̇, and
     D = Σ Bᵀ M B,    C q̇ = Σ Bᵀ [M (Ḃ q̇) + (Ω × P, Ω × L + V × P)],   (P, L) = M u
 (Kirchhoff's equations projected on q), with Ḃ q̇ from the joint axes' rates ȧ_j = ω_parent × a_j.
 The strip loops are scalar (no temporary arrays).  ``integrate`` is scipy's RK45 (the same
-Dormand-Prince tableau, error norm and step control, read from scipy) as one compiled loop.
+Dormand-Prince tableau, error norm and step control, read from scipy) as one compiled loop;
+``integrate_rosw`` is the stiff Rosenbrock-W method ROS34PW2 (kernel_rosw.py) as one compiled loop.
 numba is optional: ``available()`` says whether it is compiled.
 """
 from __future__ import annotations
@@ -27,7 +28,7 @@ from .. import _numba
 from .._numba import available  # noqa: F401  (for this module's users)
 from .params import RobotParams
 
-_SOURCES = ("kernel_core.py", "kernel_loads.py", "kernel_integrate.py")
+_SOURCES = ("kernel_core.py", "kernel_loads.py", "kernel_integrate.py", "kernel_rosw.py")
 _CACHE = _numba.cache_dir(__file__, _SOURCES)
 with _numba.caching_in(_CACHE):  # numba's cache keyed by all kernel sources (it tracks no cross-file dependency)
     from .kernel_core import *  # noqa: F401,F403,E402
@@ -37,6 +38,7 @@ with _numba.caching_in(_CACHE):  # numba's cache keyed by all kernel sources (it
                               K_WCC, K_WCS, NK, TIP_PITCH, TIP_ROLL, _rot, frames, gravity, mass_matrix_and_bias)
     from .kernel_loads import body_fluid, generalized_forces, joint_torques, loads_along, rhs, wing_loads  # noqa
     from .kernel_integrate import integrate, tableau  # noqa: E402
+    from .kernel_rosw import integrate_rosw, ros34pw2  # noqa: E402
 
 
 def wing_inertia_6x6(P: RobotParams) -> np.ndarray:
@@ -104,7 +106,8 @@ _WARM = False
 
 def _needs_compile() -> bool:
     """True unless numba's on-disk cache for these kernel sources holds the compiled integrator."""
-    return not _numba.cached(_CACHE, "kernel_integrate.integrate-")
+    return not (_numba.cached(_CACHE, "kernel_integrate.integrate-")
+                and _numba.cached(_CACHE, "kernel_rosw.integrate_rosw-"))
 
 
 def warm() -> None:
@@ -123,6 +126,8 @@ def warm() -> None:
     y0 = np.zeros(20)
     T, Y, _, _ = integrate(y0, 1e-4, np.array([0.0, 1e-4]), 1e-4, np.full(20, 1e-6), np.inf, True, c, rs, chords,
                            M6, *tableau())
+    integrate_rosw(y0, 1e-4, np.array([0.0, 1e-4]), 1e-4, np.full(20, 1e-6), np.inf, True, c, rs, chords, M6,
+                   *ros34pw2())
     loads_along(T, np.ascontiguousarray(Y[:, :10]), np.ascontiguousarray(Y[:, 10:]), c, rs, chords)
     n = rs.size
     tau = np.zeros(10)

@@ -22,7 +22,8 @@ from .inertia import coriolis_vector, gravity_vector, mass_matrix_and_coriolis, 
 from .kinematics import IAL, IAR, IBL, IBR, IPHI, IPSI, ITHETA, NQ
 from .params import RobotParams
 
-METHODS = ("Radau", "BDF", "LSODA", "RK45", "DOP853")
+METHODS = ("Radau", "BDF", "LSODA", "RK45", "DOP853", "ROS34PW2")
+COMPILED = ("RK45", "ROS34PW2")  # methods with a compiled loop on the kernels (ROS34PW2 has only that)
 BACKENDS = ("auto", "numba", "numpy")
 TIP_PITCH = kernels.TIP_PITCH
 TIP_ROLL = kernels.TIP_ROLL
@@ -123,7 +124,8 @@ def simulate(P: RobotParams, duration: float, *, q0=None, qd0=None, method: str 
     ``backend``: ``auto``/``numba`` (the kernels, compiled when numba is installed) or ``numpy``
     (the reference route of :class:`Model`).  ``method="RK45"`` on the kernels runs scipy's RK45
     algorithm as one compiled loop (``kernels.integrate``) unless ``compiled=False``, which calls
-    scipy's ``solve_ivp`` with the same right-hand side.
+    scipy's ``solve_ivp`` with the same right-hand side.  ``method="ROS34PW2"`` is the stiff
+    Rosenbrock-W method as one compiled loop (``kernels.integrate_rosw``), on the kernels only.
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
@@ -152,15 +154,20 @@ def simulate(P: RobotParams, duration: float, *, q0=None, qd0=None, method: str 
     pitch_event.terminal = roll_event.terminal = True
     events = [pitch_event, roll_event] if stop_on_tip else None
     t0 = time.perf_counter()
-    use_compiled = (method == "RK45" and model.backend != "numpy") if compiled is None else compiled
-    if use_compiled and not (method == "RK45" and model.backend != "numpy"):
-        raise ValueError("the compiled integrator runs RK45 on the kernels only")
+    can_compile = method in COMPILED and model.backend != "numpy"
+    use_compiled = can_compile if compiled is None else compiled
+    if use_compiled and not can_compile:
+        raise ValueError("the compiled integrators run RK45 or ROS34PW2 on the kernels only")
+    if method == "ROS34PW2" and not use_compiled:
+        raise ValueError("ROS34PW2 runs only as the compiled loop on the kernels (backend auto or numba)")
     kw = {"max_step": max_step} if max_step else {}
     try:
         if use_compiled:
-            T, Y, status_code, nfev = kernels.integrate(
+            run = kernels.integrate_rosw if method == "ROS34PW2" else kernels.integrate
+            table = kernels.ros34pw2() if method == "ROS34PW2" else kernels.tableau()
+            T, Y, status_code, nfev = run(
                 y0, float(duration), t_eval, float(rtol), np.broadcast_to(np.asarray(atol, float), (2 * NQ,)).copy(),
-                float(max_step or np.inf), bool(stop_on_tip), *model._packed, *kernels.tableau())
+                float(max_step or np.inf), bool(stop_on_tip), *model._packed, *table)
             model.nfev = int(nfev)
             message = {0: "The solver successfully reached the end of the integration interval.",
                        1: "A termination event occurred.", -1: "Required step size is less than spacing between "

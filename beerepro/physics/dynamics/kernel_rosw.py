@@ -1,0 +1,338 @@
+"""Compiled kernels of the Text S5 model, part 4: a stiff integrator, the Rosenbrock-W method ROS34PW2.
+
+Import through ``kernels`` (which places numba's cache by a hash of every kernel source file).
+
+ROS34PW2 (Rang & Angermann, "New Rosenbrock W-methods of order 3 for partial differential algebraic
+equations of index 1", BIT Numer. Math. 45 (2005) 761-787): 4 stages, order 3 with an embedded
+order-2 solution, L-stable and stiffly accurate, and a *W-method*: it keeps order 3 with any matrix in
+place of the Jacobian.  The coefficients (α, Γ, b, b̂ and the third-order dense output) are the ones
+PETSc registers as ``TSROSWRA34PW2`` (src/ts/impls/rosw/rosw.c); ``ros34pw2()`` holds them and the
+order tests in tests/physics/dynamics/test_dynamics_stiff.py check them.
+
+Why a W-method here: without wing added mass, the light wing's pitch about its hinge is damped by
+quadratic water drag through a tiny inertia, so explicit RK45 is held to steps far below what
+accuracy needs.  Being a W-method, the finite-difference Jacobian of ``kernel_loads.rhs`` (20 extra
+right-hand sides) is kept over many steps and refreshed only after a rejected step or every
+``JAC_EVERY`` accepted steps; the 20x20 iteration matrix is refactorised (LU, partial pivoting) each
+step, which costs far less than one right-hand side.  The explicit time dependence (the drive) needs
+no ∂f/∂t: autonomising with t as a state whose approximate Jacobian row and column are zero is again a
+W-method of the same order, and it puts every stage at t + α_i h exactly.
+
+The step is in the transformed variables of Hairer & Wanner (Solving ODEs II, sec. IV.7, eq. 7.25):
+u_i = Σ_j Γ_ij k_j, so each stage is one solve with (I/(hγ) - J) and no Jacobian-vector product.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .._numba import njit
+from .kernel_core import TIP_PITCH, TIP_ROLL
+from .kernel_loads import rhs
+
+JAC_EVERY = 20  # accepted steps between Jacobian refreshes (a rejected step refreshes it too)
+
+
+def ros34pw2():
+    """ROS34PW2 in transformed variables, and the Jacobian refresh interval: (A, C, M, E, P, alpha, gamma, jac_every).
+
+    A (4, 4): stage arguments Y_i = y + Σ_j A_ij u_j; C (4, 4): the right-hand side of stage i is
+    f(Y_i) + Σ_j C_ij u_j / h; M (4,): y_new = y + Σ M_i u_i; E (4,): the error Σ E_i u_i (order 3
+    minus embedded order 2); P (4, 3): dense output y(t + θh) = y + Σ_i u_i Σ_j P_ij θ^(j+1);
+    alpha (4,): stage times t + alpha_i h; gamma: the diagonal of Γ.
+    """
+    g = 4.3586652150845900e-01
+    alpha = np.array([[0.0, 0.0, 0.0, 0.0],
+                      [8.7173304301691801e-01, 0.0, 0.0, 0.0],
+                      [8.4457060015369423e-01, -1.1299064236484185e-01, 0.0, 0.0],
+                      [0.0, 0.0, 1.0, 0.0]])
+    Gam = np.array([[g, 0.0, 0.0, 0.0],
+                    [-8.7173304301691801e-01, g, 0.0, 0.0],
+                    [-9.0338057013044082e-01, 5.4180672388095326e-02, g, 0.0],
+                    [2.4212380706095346e-01, -1.2232505839045147e+00, 5.4526025533510214e-01, g]])
+    b = np.array([2.4212380706095346e-01, -1.2232505839045147e+00, 1.5452602553351020e+00, 4.3586652150845900e-01])
+    bhat = np.array([3.7810903145819369e-01, -9.6042292212423178e-02, 5.0000000000000000e-01,
+                     2.1793326075422950e-01])
+    # dense output of PETSc's TSROSWRA34PW2: B_i(θ) = Σ_j binterp[i, j] θ^(j+1), B_i(1) = b_i
+    binterp = np.array([[1.0564298455794094, -1.3864882699759573, 0.5721822314575016],
+                        [2.296429974281067, -8.262611700275677, 4.742931142090097],
+                        [-1.307599564525376, 7.250979895056055, -4.398120075195578],
+                        [-1.045260255335102, 2.398120075195581, -0.9169932983520199]])
+    Gi = np.linalg.inv(Gam)
+    A = alpha @ Gi
+    C = np.diag(np.diag(Gi)) - Gi
+    M = b @ Gi
+    E = (b - bhat) @ Gi
+    P = Gi.T @ binterp
+    return (np.ascontiguousarray(A), np.ascontiguousarray(C), np.ascontiguousarray(M), np.ascontiguousarray(E),
+            np.ascontiguousarray(P), np.ascontiguousarray(alpha.sum(axis=1)), g, JAC_EVERY)
+
+
+@njit(cache=True)
+def _lu(Mat, piv):
+    """In-place LU with partial pivoting of a square matrix; False if it is singular."""
+    n = Mat.shape[0]
+    for k in range(n):
+        p = k
+        big = abs(Mat[k, k])
+        for i in range(k + 1, n):
+            if abs(Mat[i, k]) > big:
+                big = abs(Mat[i, k])
+                p = i
+        if not big > 0.0:
+            return False
+        piv[k] = p
+        if p != k:
+            for j in range(n):
+                tmp = Mat[k, j]
+                Mat[k, j] = Mat[p, j]
+                Mat[p, j] = tmp
+        inv = 1.0 / Mat[k, k]
+        for i in range(k + 1, n):
+            m = Mat[i, k] * inv
+            Mat[i, k] = m
+            if m != 0.0:
+                for j in range(k + 1, n):
+                    Mat[i, j] -= m * Mat[k, j]
+    return True
+
+
+@njit(cache=True)
+def _lu_solve(LU, piv, b):
+    """Solve with the factors of ``_lu`` in place of ``b``."""
+    n = LU.shape[0]
+    for k in range(n):
+        p = piv[k]
+        if p != k:
+            tmp = b[k]
+            b[k] = b[p]
+            b[p] = tmp
+    for i in range(n):
+        s = b[i]
+        for j in range(i):
+            s -= LU[i, j] * b[j]
+        b[i] = s
+    for i in range(n - 1, -1, -1):
+        s = b[i]
+        for j in range(i + 1, n):
+            s -= LU[i, j] * b[j]
+        b[i] = s / LU[i, i]
+
+
+@njit(cache=True)
+def _jacobian(t, y, f, c, rs, chords, M6, thresh, J):
+    """Forward-difference Jacobian of ``rhs`` into J; the rows dq/dt = q̇ are exact (0 | I)."""
+    n = y.size
+    half = n // 2
+    yp = y.copy()
+    for j in range(n):
+        dj = 1.4901161193847656e-08 * max(abs(y[j]), thresh[j])
+        yp[j] = y[j] + dj
+        dj = yp[j] - y[j]
+        fp = rhs(t, yp, c, rs, chords, M6)
+        yp[j] = y[j]
+        for i in range(half, n):
+            J[i, j] = (fp[i] - f[i]) / dj
+    for i in range(half):
+        for j in range(n):
+            J[i, j] = 0.0
+        J[i, half + i] = 1.0
+
+
+@njit(cache=True)
+def _dense(y, U, P, x):
+    """y + Σ_i U_i Σ_j P_ij x^(j+1)."""
+    out = y.copy()
+    ns = U.shape[0]
+    for st in range(ns):
+        w = 0.0
+        xp = x
+        for j in range(P.shape[1]):
+            w += P[st, j] * xp
+            xp *= x
+        for i in range(y.size):
+            out[i] += w * U[st, i]
+    return out
+
+
+@njit(cache=True)
+def _tip(y):
+    return min(TIP_PITCH - abs(y[4]), TIP_ROLL - abs(y[3]))
+
+
+@njit(cache=True)
+def _norm(v, y, y_new, atol, rtol):
+    s = 0.0
+    for i in range(v.size):
+        sc = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol
+        e = v[i] / sc
+        s += e * e
+    return np.sqrt(s / v.size)
+
+
+@njit(cache=True)
+def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, chords, M6, RA, RC, RM, RE, RP,
+                   ralpha, rgamma, jac_every):
+    """ROS34PW2 (tables of ``ros34pw2``) as one compiled loop; returns (t, y, status, nfev) as ``integrate``.
+
+    status 0: reached t_end; 1: |pitch| reached 85 deg or |roll| 90 deg (the state there, located on the
+    dense output, is the last row); -1: the step size fell below the spacing of floats (rows up to the
+    failure are kept).  nfev counts every right-hand side, the Jacobian's included.
+    """
+    n = y0.size
+    ne = t_eval.size
+    ns = RM.size
+    Tout = np.empty(ne + 1)
+    Yout = np.empty((ne + 1, n))
+    nout = 0
+    y = y0.copy()
+    t = 0.0
+    f = rhs(t, y, c, rs, chords, M6)
+    nfev = 1
+    thresh = np.empty(n)
+    for i in range(n):
+        thresh[i] = max(atol[i] / rtol, 1e-8)
+    # initial step (Hairer, Norsett & Wanner, as scipy's select_initial_step, for an order-2 error estimate)
+    d0 = _norm(y, y, y, atol, rtol)
+    d1 = _norm(f, y, y, atol, rtol)
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    h0 = min(h0, t_end)
+    f1 = rhs(t + h0, y + h0 * f, c, rs, chords, M6)
+    nfev += 1
+    d2 = _norm(f1 - f, y, y, atol, rtol) / h0
+    if d1 <= 1e-15 and d2 <= 1e-15:
+        h1 = max(1e-6, h0 * 1e-3)
+    else:
+        h1 = (0.01 / max(d1, d2)) ** (1.0 / 3.0)
+    h = min(100 * h0, h1, max_step)
+    while nout < ne and t_eval[nout] <= t:
+        Tout[nout] = t
+        Yout[nout] = y
+        nout += 1
+    J = np.empty((n, n))
+    W = np.empty((n, n))
+    piv = np.empty(n, dtype=np.int64)
+    U = np.empty((ns, n))
+    Ys = np.empty(n)
+    r = np.empty(n)
+    _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
+    nfev += n
+    jac_fresh = True          # J was evaluated at the current (t, y)
+    age = 0
+    g_old = _tip(y)
+    nst = 0
+    nrej = 0
+    njac = 1
+    while t < t_end:
+        min_step = 10 * np.abs(np.nextafter(t, np.inf) - t)
+        h = min(h, max_step)
+        if h < min_step:
+            h = min_step
+        rejected = False
+        while True:
+            if h < min_step:
+                return Tout[:nout], Yout[:nout], -1, nfev
+            t_new = t + h
+            if t_new - t_end > 0:
+                t_new = t_end
+            hh = t_new - t
+            d = 1.0 / (hh * rgamma)
+            for i in range(n):
+                for j in range(n):
+                    W[i, j] = -J[i, j]
+                W[i, i] += d
+            ok = _lu(W, piv)
+            finite = ok
+            if ok:
+                for s in range(ns):
+                    if s == 0:
+                        for i in range(n):
+                            r[i] = f[i]
+                    else:
+                        for i in range(n):
+                            acc = y[i]
+                            for j in range(s):
+                                acc += RA[s, j] * U[j, i]
+                            Ys[i] = acc
+                        fs = rhs(t + ralpha[s] * hh, Ys, c, rs, chords, M6)
+                        nfev += 1
+                        for i in range(n):
+                            acc = fs[i]
+                            for j in range(s):
+                                acc += RC[s, j] * U[j, i] / hh
+                            r[i] = acc
+                    _lu_solve(W, piv, r)
+                    for i in range(n):
+                        U[s, i] = r[i]
+                y_new = y.copy()
+                for i in range(n):
+                    acc = 0.0
+                    ea = 0.0
+                    for s in range(ns):
+                        acc += RM[s] * U[s, i]
+                        ea += RE[s] * U[s, i]
+                    y_new[i] += acc
+                    r[i] = ea
+                en = _norm(r, y, y_new, atol, rtol)
+                finite = np.isfinite(en)
+            if not finite:
+                h = 0.2 * hh
+                rejected = True
+                if not jac_fresh:
+                    _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
+                    nfev += n
+                    jac_fresh = True
+                    age = 0
+                continue
+            if en < 1:
+                if en == 0:
+                    fac = 5.0
+                else:
+                    fac = min(5.0, 0.9 * en ** (-1.0 / 3.0))
+                if rejected:
+                    fac = min(1.0, fac)
+                h = hh * fac
+                break
+            h = hh * max(0.2, 0.9 * en ** (-1.0 / 3.0))
+            rejected = True
+            nrej += 1
+            if not jac_fresh:
+                _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
+                nfev += n
+                jac_fresh = True
+                age = 0
+        f_new = rhs(t_new, y_new, c, rs, chords, M6)
+        nfev += 1
+        # tip-over event on the dense output (bisection)
+        t_stop = t_new
+        g_new = _tip(y_new) if stop_on_tip else 1.0
+        hit = stop_on_tip and g_old > 0 and g_new <= 0
+        if hit:
+            a, b = 0.0, 1.0
+            for _ in range(60):
+                m = 0.5 * (a + b)
+                if _tip(_dense(y, U, RP, m)) > 0:
+                    a = m
+                else:
+                    b = m
+            t_stop = t + b * hh
+        while nout < ne and t_eval[nout] <= t_stop:
+            x = (t_eval[nout] - t) / hh
+            Tout[nout] = t_eval[nout]
+            Yout[nout] = _dense(y, U, RP, x) if t_eval[nout] < t_new else y_new
+            nout += 1
+        if hit:
+            Tout[nout] = t_stop
+            Yout[nout] = _dense(y, U, RP, (t_stop - t) / hh)
+            nout += 1
+            return Tout[:nout], Yout[:nout], 1, nfev
+        t, y, f, g_old = t_new, y_new, f_new, g_new
+        age += 1
+        nst += 1
+        jac_fresh = False
+        if age >= jac_every and t < t_end:
+            _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
+            nfev += n
+            jac_fresh = True
+            age = 0
+    print(nst, nrej, nfev)
+    return Tout[:nout], Yout[:nout], 0, nfev
