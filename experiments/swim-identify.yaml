@@ -47,6 +47,8 @@ params:
   backend: {value: auto, description: "numba kernels when numba is installed (10x faster), else the numpy reference route"}
   solver: {value: RK45, description: "explicit RK45 (non-stiff once wing added mass is on); Radau/BDF/LSODA for the paper's stiff model"}
   rtol: {value: 1e-4, description: "solver relative tolerance (absolute: 1 nm, 0.1 µrad, 1e-4 rad/s); 1e-6 changes the 11 Hz summary by < 0.01 %"}
+  paper_solver: {value: RK45, description: "solver of the paper's model (no wing added mass): RK45 is stability-limited there but no slower than ROS34PW2 at equal accuracy (benchmarks/bench_dynamics.py); ROS34PW2 at paper_rtol 1e-3 takes about half the CPU at ~0.1 mm / 0.003° final-state error"}
+  paper_rtol: {value: 1e-4, description: "relative tolerance of paper_solver"}
   samples_per_period: {value: 40, description: "output samples per flapping period"}
   strips: {value: 20, symbol: N, description: "blade elements per wing; 40 changes the 11 Hz summary by < 1 %"}
 assumptions:

@@ -19,7 +19,7 @@ from ..engine.errors import SpecError
 from ..engine.registry import Input, analysis
 from ..engine.result import Result
 from ..engine.units import from_si, to_si
-from ..params import choice, flag, integer
+from ..params import choice, flag, integer, quantity
 from ..physics.dynamics import runs
 from ..physics.dynamics.kinematics import ITHETA
 from ..physics.identify import observations as obs_mod, search
@@ -44,6 +44,9 @@ class IdentifyParams(SwimParams, ObservationSettings):
     refine_starts: int = integer("best samples refined locally (least_squares)", min=0, max=1000)
     refine_evaluations: int = integer("model evaluations allowed per refinement", min=0, max=1_000_000)
     refine_dimensions: int = integer("most sensitive unknowns a refinement moves (0: all)", min=0, max=1000)
+    paper_solver: str = choice(*runs.METHODS, doc="solver of the paper's model (no wing added mass); the shipped "
+                               "model uses `solver`", default="RK45")
+    paper_rtol: float = quantity("1", "relative tolerance of paper_solver", positive=True, max=1e-2, default=1e-4)
 
 
 def slug(unit: str) -> str:
@@ -61,9 +64,16 @@ def unknowns(ctx) -> dict[str, tuple[float, float, str]]:
     return out
 
 
+def model_settings(p, w: float):
+    """The spec of one model: wing_added_mass = w, and for the paper's model (w = 0) its own solver and rtol."""
+    if w == 0:
+        return replace(p, wing_added_mass=w, solver=p.paper_solver, rtol=p.paper_rtol)
+    return replace(p, wing_added_mass=w)
+
+
 def _run(ctx, p, models_values, keep=False):
     """measure() of each (model factor, {name: SI}) through the sweep executor."""
-    jobs = [(replace(p, wing_added_mass=w), v, p, keep) for w, v in models_values]
+    jobs = [(model_settings(p, w), v, p, keep) for w, v in models_values]
     runs.warm_kernels()  # compile once here, not once per worker process
     return ctx.map(obs_mod.measure, jobs, stage="identify runs")
 

@@ -204,6 +204,8 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
     else:
         h1 = (0.01 / max(d1, d2)) ** (1.0 / 3.0)
     h = min(100 * h0, h1, max_step)
+    if not h > 0:            # a non-finite start: let the step control shrink to its failure
+        h = min(1e-6, t_end)
     while nout < ne and t_eval[nout] <= t:
         Tout[nout] = t
         Yout[nout] = y
@@ -219,9 +221,6 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
     jac_fresh = True          # J was evaluated at the current (t, y)
     age = 0
     g_old = _tip(y)
-    nst = 0
-    nrej = 0
-    njac = 1
     while t < t_end:
         min_step = 10 * np.abs(np.nextafter(t, np.inf) - t)
         h = min(h, max_step)
@@ -229,7 +228,7 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
             h = min_step
         rejected = False
         while True:
-            if h < min_step:
+            if not h >= min_step:
                 return Tout[:nout], Yout[:nout], -1, nfev
             t_new = t + h
             if t_new - t_end > 0:
@@ -294,7 +293,6 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
                 break
             h = hh * max(0.2, 0.9 * en ** (-1.0 / 3.0))
             rejected = True
-            nrej += 1
             if not jac_fresh:
                 _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
                 nfev += n
@@ -327,12 +325,10 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
             return Tout[:nout], Yout[:nout], 1, nfev
         t, y, f, g_old = t_new, y_new, f_new, g_new
         age += 1
-        nst += 1
         jac_fresh = False
         if age >= jac_every and t < t_end:
             _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
             nfev += n
             jac_fresh = True
             age = 0
-    print(nst, nrej, nfev)
     return Tout[:nout], Yout[:nout], 0, nfev

@@ -40,7 +40,7 @@ class RunSettings:
     initial_yaw: float = quantity("deg", "ψ at t = 0", min=-np.pi, max=np.pi, symbol="ψ0", default=0.0)
     steady_periods: int = integer("K: the steady part is the last K flapping periods", min=1, max=1000,
                                   symbol="K", default=5)
-    solver: str = choice(*METHODS, doc="scipy solve_ivp method", default="RK45")
+    solver: str = choice(*METHODS, doc="solve_ivp method, or ROS34PW2 (compiled stiff Rosenbrock-W)", default="RK45")
     backend: str = choice(*BACKENDS, doc="right-hand side: the kernels (auto, numba) or the numpy reference route for D and C q̇",
                           default="auto")
     rtol: float = quantity("1", "relative tolerance of the solver", positive=True, max=1e-2, default=1e-4)
