@@ -12,7 +12,11 @@ Rows
   1. shipped: simulated seconds per CPU second, RHS calls, final-state error;
   2. previous path: the same, and the ratio shipped / previous at equal tolerances;
   3. one right-hand side called from Python: previous / shipped;
-  4. the cost and accuracy at rtol 1e-3 and 1e-5 beside the shipped 1e-4 (errors against the reference).
+  4. the cost and accuracy at rtol 1e-3 and 1e-5 beside the shipped 1e-4 (errors against the reference);
+  5. the paper's model (no wing added mass, the stiff one): compiled RK45 at rtol 1e-4 against the
+     compiled Rosenbrock-W ROS34PW2 at rtol 1e-3, 1e-4 and 1e-5, each against its own tight reference
+     (RK45 at rtol 1e-9), and the CPU time of one identification sample of each model (the three 2 s
+     swims at 9, 5 and 11 Hz and the clamped hover in air at 265 Hz for 0.0755 s) with each solver.
 """
 from __future__ import annotations
 
@@ -110,6 +114,52 @@ def _rows():
     for rt in (1e-3, 1e-5):
         s = simulate(P, DURATION, method="RK45", rtol=rt)
         rows.append((f"rtol {rt:g}: RHS calls / shipped's", s.nfev / new.nfev, _fmt_err(_errors(s, ref))))
+    rows.extend(_stiff_rows())
+    return rows
+
+
+def _timed(P, duration, **kw):
+    from beerepro.physics.dynamics import simulate
+
+    t0 = time.process_time()
+    s = simulate(P, duration, **kw)
+    return s, time.process_time() - t0
+
+
+def _stiff_rows():
+    """Rows for the paper's model: RK45 against ROS34PW2 at measured accuracy, and one identification sample."""
+    from dataclasses import replace
+
+    from beerepro.physics.dynamics import RobotParams
+
+    rows = []
+    P = RobotParams(frequency=10.0, wing_added_mass=0.0, hinge_stop=np.radians(70))
+    ref = _timed(P, DURATION, method="RK45", rtol=1e-9, atol=1e-13)[0]
+    for m in ("RK45", "ROS34PW2"):
+        _timed(P, 0.01, method=m, rtol=1e-4)  # compiled before timing
+    rk, cpu_rk = _timed(P, DURATION, method="RK45", rtol=1e-4)
+    rows.append(("paper model, RK45 rtol 1e-4: simulated s per CPU s, swim 2 s @ 10 Hz", rk.t_end / cpu_rk,
+                 f"{cpu_rk:.2f} CPU s, {rk.nfev} RHS calls, status {rk.status}; " + _fmt_err(_errors(rk, ref))))
+    for rt in (1e-3, 1e-4, 1e-5):
+        ro, cpu_ro = _timed(P, DURATION, method="ROS34PW2", rtol=rt)
+        rows.append((f"paper model, ROS34PW2 rtol {rt:g}: simulated s per CPU s", ro.t_end / cpu_ro,
+                     f"{cpu_ro:.2f} CPU s, {ro.nfev} RHS calls, status {ro.status}, "
+                     f"speed / RK45 rtol 1e-4 = {(ro.t_end / cpu_ro) / (rk.t_end / cpu_rk):.2f}; "
+                     + _fmt_err(_errors(ro, ref))))
+    # one identification sample (observations.measure's runs) at the default parameters
+    for w, name in ((0.0, "paper"), (1.0, "shipped")):
+        Pw = RobotParams(frequency=9.0, wing_added_mass=w, hinge_stop=np.radians(70))
+        air = replace(Pw, frequency=265.0, fluid_density=1.2)
+        base = None
+        for m, rt in (("RK45", 1e-4), ("ROS34PW2", 1e-4), ("ROS34PW2", 1e-3)):
+            cpu, nfev = 0.0, 0
+            for f in (9.0, 5.0, 11.0):
+                s, c = _timed(replace(Pw, frequency=f), DURATION, method=m, rtol=rt)
+                cpu, nfev = cpu + c, nfev + s.nfev
+            h, ch = _timed(air, 0.0755, method=m, rtol=rt, clamp_body=True)
+            base = base or cpu + ch
+            rows.append((f"{name} model, one identification sample, {m} rtol {rt:g}: speed / RK45 1e-4", base / (cpu + ch),
+                         f"{cpu + ch:.2f} CPU s: 3 swims {cpu:.2f} CPU s ({nfev} RHS), hover {ch:.3f} CPU s ({h.nfev} RHS)"))
     return rows
 
 

@@ -20,11 +20,14 @@ SPEC = RobotSpec(frequency=12.0, wing_added_mass=1.0, strips=8, hinge_stop=np.ra
 SETTINGS = RunSettings(duration=0.4, steady_periods=2, samples_per_period=20)
 
 
-@pytest.fixture(scope="module")
-def runs():
-    base = swim(SPEC.robot_params(), SETTINGS, np.random.default_rng(0))
+@pytest.fixture(scope="module", params=["RK45", "ROS34PW2"])
+def runs(request):
+    """The same run by each compiled integrator (both call kernel_loads.rhs)."""
+    s = replace(SETTINGS, solver=request.param)
+    base = swim(SPEC.robot_params(), s, np.random.default_rng(0))
     half = swim(replace(SPEC, lift_coefficient=SPEC.lift_coefficient / 2).robot_params(),
-                SETTINGS, np.random.default_rng(0))
+                s, np.random.default_rng(0))
+    assert base.sim.method == request.param
     return base, half
 
 
