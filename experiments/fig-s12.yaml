@@ -73,7 +73,7 @@ claims:
     where: "Text S7.2 para 8; Fig. S12 F"
     paper_value: true
     computed: amplitude_monotonic_decreasing
-    note: "Judged on the steady states of the sweep: a step smaller than the numerical error or than the spread over the plausible R, R', α0 is flat, and a flat step does not fall."
+    note: "Judged on the steady states of the sweep: a step counts as a fall only when it is beyond the numerical error and falls at every corner of the plausible R, R', α0 box; any other step is flat, and a flat step does not fall."
   - id: s7-bias-monotonic
     claim: "The magnitude of the mean pitch bias decreases monotonically as the flapping frequency increases."
     where: "Text S7.2 para 8; Fig. S12 F"

@@ -83,11 +83,18 @@ def fig_s12(ctx) -> Result:
         res.add_value(name, float(np.nanmin(spread)) if np.isfinite(spread).any() else math.nan, "rad",
                       description="half the range over the (R, R', α0) box corners, smaller of the two frequencies")
     d_amp = amp_hi - amp_lo
-    thr = max(r_amp[0] + r_amp[1], res.values["amplitude_spread_over_assumptions"].value)
+    thr = r_amp[0] + r_amp[1]
+    # the same difference at every corner of the plausible (R, R', α0) box: a direction holds only if
+    # every corner agrees in sign (the difference, not the level, is what must be robust)
+    c_amp_pair, _ = rd.corner_values(p, [f_lo, f_hi])
+    d_corners = c_amp_pair[1] - c_amp_pair[0]
     res.add_value("amplitude_difference", d_amp, "rad", resolution=thr, derived_from=("amplitude_low", "amplitude_high"),
-                  description="amp(high f) - amp(low f); resolution: numerical error or the spread over the assumptions")
-    direction = rd.classify([d_amp], [thr])[0]
-    amps = ("amplitude_difference", "amplitude_spread_over_assumptions")
+                  description="amp(high f) - amp(low f); resolution: numerical error by step doubling")
+    for name, fn in (("amplitude_difference_min_over_box", np.min), ("amplitude_difference_max_over_box", np.max)):
+        res.add_value(name, float(fn(d_corners)) if np.isfinite(d_corners).all() else math.nan, "rad",
+                      description="amp(high f) - amp(low f) over the corners of the plausible (R, R', α0) box")
+    direction = rd.classify_over_box([d_amp], [thr], [d_corners])[0]
+    amps = ("amplitude_difference", "amplitude_difference_min_over_box", "amplitude_difference_max_over_box")
     res.add_value("text_direction_holds", float(direction == "rises"), "1", derived_from=amps,
                   description="amplitude lower at the low frequency (Text S7.2's wording), beyond resolution")
     res.add_value("caption_direction_holds", float(direction == "falls"), "1", derived_from=amps,
@@ -98,9 +105,11 @@ def fig_s12(ctx) -> Result:
     steady = (f"Both are steady states (shooting; slowest Floquet multiplier {mu.min():.2f}–{mu.max():.2f} per "
               f"period, so a run from rest needs ~{sol.settling_periods_high:.0f} periods to settle).")
     if direction == "flat":
-        why = ("the numerical error" if thr == r_amp[0] + r_amp[1] else
-               f"the spread of the amplitude over the plausible R, R', α0 ({math.degrees(thr):.3g}°)")
-        text = (f"Flat: amp({f_hi:g} Hz) − amp({f_lo:g} Hz) = {math.degrees(d_amp):+.3g}° is within {why}, so the "
+        lo_c, hi_c = (math.degrees(float(np.nanmin(d_corners))), math.degrees(float(np.nanmax(d_corners))))
+        why = (f"within the numerical error ({math.degrees(thr):.2g}°)" if not abs(d_amp) > thr else
+               f"of one sign at some corners of the plausible R, R', α0 box and of the other at others "
+               f"({lo_c:+.3g}° to {hi_c:+.3g}°)")
+        text = (f"Flat: amp({f_hi:g} Hz) − amp({f_lo:g} Hz) = {math.degrees(d_amp):+.3g}° is {why}, so the "
                 "model supports neither direction. ")
     else:
         text = f"The model's amplitude {direction} from {f_lo:g} to {f_hi:g} Hz by {math.degrees(abs(d_amp)):.3g}°. "
@@ -111,28 +120,32 @@ def fig_s12(ctx) -> Result:
     gp = [p.at(f) for f in good["frequency_hz"]]
     gfine = rd.step_doubled(gp, p) if gp else None
     freqs = good["frequency_hz"].to_numpy()
-    for claim, value, col, coarse, fine_v, spread in (
+    c_amp, c_bias = rd.corner_values(p, freqs) if len(freqs) else (np.zeros((0, 8)), np.zeros((0, 8)))
+    for claim, value, col, coarse, fine_v, corners in (
             ("s7-amplitude-monotonic", "amplitude_monotonic_decreasing", "amplitude",
-             np.radians(good["pitch_amplitude_deg"].to_numpy()), None if gfine is None else gfine.amplitude, s_amp),
+             np.radians(good["pitch_amplitude_deg"].to_numpy()), None if gfine is None else gfine.amplitude, c_amp),
             ("s7-bias-monotonic", "bias_monotonic_decreasing", "|bias|",
              np.abs(np.radians(good["pitch_bias_deg"].to_numpy())), None if gfine is None else np.abs(gfine.bias),
-             s_bias)):
+             np.abs(c_bias))):
         r = rd.resolution(coarse, fine_v, p.tolerance) if fine_v is not None else np.zeros(0)
-        s = float(np.nanmin(spread)) if np.isfinite(spread).any() else 0.0
-        thr_i = np.maximum(r[:-1] + r[1:], s)
-        kinds = rd.classify(np.diff(coarse), thr_i)
+        thr_i = r[:-1] + r[1:]
+        kinds = rd.classify_over_box(np.diff(coarse), thr_i, np.diff(corners, axis=0))
+        noise = sum(not abs(d) > t for d, t in zip(np.diff(coarse), thr_i))
         holds = enough and all(k == "falls" for k in kinds)
         res.add_value(value, float(holds), "1", derived_from=(
-            ("amplitude_low", "amplitude_high", "amplitude_spread_over_assumptions") if col == "amplitude"
-            else ("bias_low", "bias_high", "bias_spread_over_assumptions")),
-                      description=f"{col} falling beyond resolution over every interval of the sweep")
+            ("amplitude_low", "amplitude_high") if col == "amplitude" else ("bias_low", "bias_high")),
+                      description=f"{col} falling beyond the numerical error, at every corner of the plausible box, "
+                                  "over every interval of the sweep")
         total = coarse[-1] - coarse[0] if len(coarse) else math.nan
         n = {k: kinds.count(k) for k in ("falls", "rises", "flat")}
+        level = float(np.mean(coarse)) if len(coarse) else math.nan
         res.note_claim(claim, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the steady {col} changes by "
-                              f"{math.degrees(total):+.3g}° in all; of {len(kinds)} intervals {n['falls']} fall, "
-                              f"{n['rises']} rise and {n['flat']} are flat (within the numerical error, largest "
-                              f"{math.degrees(float(r.max())) if r.size else math.nan:.2g}°, or the "
-                              f"{math.degrees(s):.3g}° spread over the plausible R, R', α0). " + steady)
+                              f"{math.degrees(total):+.3g}° in all ({total / level:+.2%} of its mean "
+                              f"{math.degrees(level):.3g}°); of {len(kinds)} intervals {n['falls']} fall, "
+                              f"{n['rises']} rise and {n['flat']} are flat ({noise} within the numerical error, "
+                              f"largest {math.degrees(float(r.max())) if r.size else math.nan:.2g}°; the rest of "
+                              "one sign at some corners of the plausible R, R', α0 box and of the other at others; "
+                              "a step counts only when every corner agrees). " + steady)
     res.add_value("buoyancy_weight_fraction", sol.buoyancy_weight_fraction, "1")
     res.add_value("mass_for_stated_fraction", sol.mass_for_stated_fraction, "kg",
                   description="robot mass for which F_b,b would be 25 % of the weight")

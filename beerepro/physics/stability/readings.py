@@ -156,6 +156,31 @@ def spread_over_box(p: FactorOfThreeParams, frequencies) -> tuple[np.ndarray, np
     return half(amp), half(bias)
 
 
+def corner_values(p: FactorOfThreeParams, frequencies) -> tuple[np.ndarray, np.ndarray]:
+    """Steady amplitude and bias at each frequency (rows) and each box corner (columns), rad; NaN where a
+    corner has no periodic orbit."""
+    corners = box_corners(p)
+    ss = solve_points([p.at(f, **c) for f in frequencies for c in corners], p)
+    ok = ss.status == "periodic"
+    shape = (len(frequencies), len(corners))
+    return np.where(ok, ss.amplitude, np.nan).reshape(shape), np.where(ok, ss.bias, np.nan).reshape(shape)
+
+
+def classify_over_box(diffs, thresholds, corner_diffs) -> list[str]:
+    """Each nominal difference ``falls`` or ``rises`` only when it is beyond its numerical threshold and
+    has the same sign at every corner of the plausible box (row i of ``corner_diffs``); else ``flat``.
+    A corner without a periodic orbit (NaN) settles nothing, so that difference is flat."""
+    out = []
+    for d, t, dc in zip(diffs, thresholds, np.atleast_2d(corner_diffs)):
+        kind = classify([d], [t])[0]
+        if kind == "falls" and not np.all(dc < 0):
+            kind = "flat"
+        elif kind == "rises" and not np.all(dc > 0):
+            kind = "flat"
+        out.append(kind)
+    return out
+
+
 def step_doubled(points, opts: ShootingOptions) -> SteadyState:
     """The same orbits with twice the RK4 steps and half the shooting tolerance (for error estimates)."""
     return solve_points(points, ShootingOptions(2 * opts.steps_per_period, opts.tolerance / 2,
