@@ -37,10 +37,12 @@ def mismatch_kind(basis: str) -> str:
 
 
 def _paper_run(resolved: Resolved) -> bool:
-    """The shipped spec of its id, run as shipped: no override, not a fit on the user's data."""
+    """The shipped spec of its id, with the paper's stated numbers as shipped: not a fit on the user's data,
+    and no override of anything but an assumption (a fragility sample moves assumptions only)."""
     from .runner import is_shipped_spec
 
-    return not resolved.user_fit and not resolved.overrides and is_shipped_spec(resolved.path, resolved.id)
+    stated_changed = [n for n in resolved.overrides if n not in resolved.spec.assumptions]
+    return not resolved.user_fit and not stated_changed and is_shipped_spec(resolved.path, resolved.id)
 
 
 def rounding_halfwidth(x: float) -> float:

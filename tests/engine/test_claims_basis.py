@@ -218,3 +218,14 @@ def test_a_value_moved_only_by_a_joint_nudge_rests_on_all_of_them(tmp_path):
                  "tolerance: {abs: 0.1}}\n")
     row = beerepro.run(p, write=False).claims.set_index("claim_id").loc["c"]
     assert row["depends_on"] == "a;b" and row["basis"] == "assumed" and row["verdict"] == "discrepancy"
+
+
+def test_an_overridden_assumption_keeps_the_erratum_of_values_that_do_not_read_it(tmp_path, monkeypatch):
+    # a fragility sample is a run with assumptions overridden: a value resting on stated numbers only
+    # stays an erratum there, while a stated number overridden is the user's and never gives one
+    p = _as_shipped(tmp_path, monkeypatch, SPEC)
+    c = beerepro.run(p, {"guess": "0.7 m"}, write=False).claims.set_index("claim_id")
+    assert c.loc["c-stated", "verdict"] == "erratum" and c.loc["c-stated", "depends_on"] == ""
+    assert c.loc["c-guess", "verdict"] == "discrepancy"
+    c = beerepro.run(p, {"stated": "1.1 m"}, write=False).claims.set_index("claim_id")
+    assert c.loc["c-stated", "verdict"] == "discrepancy" and "stated" in c.loc["c-stated", "depends_on"]
