@@ -104,7 +104,11 @@ def _figures(root: Path, spec, captions: dict[str, str]) -> str:
 
 
 def render(root: Path, claims: pd.DataFrame, specs, intro: str) -> str:
+    from .report import accepted_run
+
     captions = paper_captions()
+    # figures only of the runs the claims come from (shipped default runs, up to date)
+    shown = {s.id for s in specs if accepted_run(root, s.id, experiments_dir() / f"{s.id}.yaml") == "ok"}
     by_id = {s.id: s for s in specs}
     body = [f"<h1>beerepro claims report</h1><p>{_e(intro)}</p>"]
     groups: dict[str, list] = {}
@@ -131,7 +135,7 @@ def render(root: Path, claims: pd.DataFrame, specs, intro: str) -> str:
                     for r in bad) + "</ul>" if bad else "<p>None.</p>"))
             if s.assumptions:
                 body.append("<h4>Assumptions (not stated in the paper)</h4>" + _table(ledger_rows(by_id[s.id], df)))
-            figs = _figures(root, s, captions)
+            figs = _figures(root, s, captions) if s.id in shown else ""
             if figs:
                 body.append("<h4>Figures</h4>" + figs)
     return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>beerepro claims report</title>"

@@ -131,6 +131,34 @@ def _md_table(df: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def is_stale(manifest: dict, spec_path: Path) -> bool:
+    """Whether a stored run was made from another spec text, package source or input bytes than the
+    current ones (its results no longer describe what a run would give now)."""
+    from .runner import quick_key
+    from .store import files_unchanged
+
+    try:
+        now = quick_key(spec_path, None, None, False)
+    except OSError:
+        return True
+    if manifest.get("quick_key") != now:
+        return True
+    digests = {i["path"]: i["sha256"] for i in (manifest.get("inputs") or {}).values()
+               if isinstance(i, dict) and "path" in i and "sha256" in i}
+    return not files_unchanged(digests)
+
+
+def accepted_run(root: Path, spec_id: str, spec_path: Path) -> str:
+    """``"ok"`` for a shipped default run that is up to date, else why the report leaves it out
+    (``"none"``: not run; ``"other"``: an override, a user's spec or a fit; ``"stale"``)."""
+    m = read_manifest(root / spec_id)
+    if m is None:
+        return "none"
+    if not is_default_run(m, spec_id):
+        return "other"
+    return "stale" if is_stale(m, spec_path) else "ok"
+
+
 def is_default_run(manifest: dict | None, spec_id: str) -> bool:
     """A shipped default run: the shipped spec, no override, not a fit on a user's data."""
     from .runner import is_shipped_spec
@@ -175,8 +203,10 @@ def collect(results_root: Path) -> tuple[pd.DataFrame, list[str], list, list[str
         if not f.is_file():
             missing.append(spec.id)
             continue
-        if not is_default_run(read_manifest(results_root / spec.id), spec.id):
-            skipped.append(spec.id)
+        state = accepted_run(results_root, spec.id, path)
+        if state != "ok":
+            skipped.append(spec.id + (" (stale: its spec, source or inputs changed since it ran)"
+                                      if state == "stale" else ""))
             missing.append(spec.id)
             continue
         df = pd.read_csv(f, keep_default_na=False, dtype=str)
