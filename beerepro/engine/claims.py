@@ -193,7 +193,8 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
                                          f"claims.{i}.{field_name}"))
         if c.id in result.claim_notes:
             notes.append(result.claim_notes[c.id])
-        if c.target and not resolved.user_fit:
+        own_data = resolved.user_fit and "user-data" in resolved.input_basis.values()
+        if c.target and not own_data:  # a fit on a copy of the shipped file reads the same targets back
             verdict = "not-checkable"
             notes.insert(0, ("round trip holds: " if ok else "round trip FAILS: ") +
                          "the paper's value was an input to this result (a generator's target, a calibration or a back-solve), so agreement is not evidence.")

@@ -193,6 +193,26 @@ def _expand_sweep(name, entry, decl, where, key) -> list[Any]:
     return [_convert(name, v, decl, where, f"{key}[{i}]") for i, v in enumerate(entry)]
 
 
+def _shipped_basis(given: Path, entry, spec_path: Path) -> str | None:
+    """The shipped input's basis when ``given`` has the same bytes as the spec's own file, else None."""
+    if entry is None:
+        return None
+    import hashlib
+
+    shipped = Path(entry.path)
+    if not shipped.is_absolute():
+        shipped = spec_path.parent / shipped
+    try:
+        if given.stat().st_size != shipped.stat().st_size:
+            return None
+        same = hashlib.sha256(given.read_bytes()).digest() == hashlib.sha256(shipped.read_bytes()).digest()
+    except OSError:
+        return None
+    if not same:
+        return None
+    return "synthetic" if entry.synthetic else ("paper" if _shipped_file(shipped) else "user-data")
+
+
 def _shipped_file(p: Path) -> bool:
     """Whether data file ``p`` is one of the shipped transcriptions under experiments/ (the paper's own
     numbers); any other file a spec names is the user's data, whichever spec names it."""
@@ -288,7 +308,8 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
     for name in adef.inputs:
         if name in given:
             ipaths[name] = Path(given[name])
-            basis[name] = "user-data"
+            # a byte-for-byte copy of the file the spec ships is that file, not the user's data
+            basis[name] = _shipped_basis(ipaths[name], spec.inputs.get(name), path) or "user-data"
             continue
         if adef.inputs[name].optional and (name not in spec.inputs or user_fit):
             continue  # on a user's fit an optional input is used only when the user gives it

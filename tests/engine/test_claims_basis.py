@@ -229,3 +229,15 @@ def test_an_overridden_assumption_keeps_the_erratum_of_values_that_do_not_read_i
     assert c.loc["c-guess", "verdict"] == "discrepancy"
     c = beerepro.run(p, {"stated": "1.1 m"}, write=False).claims.set_index("claim_id")
     assert c.loc["c-stated", "verdict"] == "discrepancy" and "stated" in c.loc["c-stated", "depends_on"]
+
+
+def test_a_fit_on_a_copy_of_the_shipped_synthetic_file_is_still_a_round_trip(tmp_path):
+    # review F16: the 59 and 98 ohm are the generator's targets; a byte copy must not make them evidence
+    f = tmp_path / "p.csv"
+    f.write_bytes((EXPERIMENTS / "data" / "plate_resistance_synthetic.csv").read_bytes())
+    c = beerepro.fit("plate-resistance", {"data": f}, write=False).claims.set_index("claim_id")
+    assert c.loc["s1-r59", "verdict"] == "not-checkable" and c.loc["s1-r59", "basis"] == "synthetic"
+    # one byte changed: the user's data, and the claim is checked
+    f.write_bytes(f.read_bytes() + b"\n")
+    c = beerepro.fit("plate-resistance", {"data": f}, write=False).claims.set_index("claim_id")
+    assert c.loc["s1-r59", "basis"] == "user-data" and c.loc["s1-r59", "verdict"] != "not-checkable"
