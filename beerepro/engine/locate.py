@@ -40,13 +40,18 @@ def default_results_root() -> Path:
 def find_spec(ref: str | Path) -> Path:
     """An experiment id (``fig-s4``) or a path to a YAML spec file."""
     p = Path(ref)
-    if p.suffix in (".yaml", ".yml") or p.exists():
+    text = str(ref)
+    if p.suffix in (".yaml", ".yml") or "/" in text or (os.sep != "/" and os.sep in text):
         if not p.is_file():
             raise SpecError("no such spec file", where=str(p))
         return p
+    # a bare name is an id first: a file or folder of that name in the current directory
+    # (say results/fig-s4/ when standing in results/) must not shadow the experiment
     cand = experiments_dir() / f"{ref}.yaml"
     if cand.is_file():
         return cand
+    if p.is_file():
+        return p
     known = ", ".join(sorted(x.stem for x in experiments_dir().glob("*.yaml")))
     raise SpecError(f"no experiment {str(ref)!r}; known: {known}", where=str(experiments_dir()))
 

@@ -229,6 +229,8 @@ def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = N
     except OSError:
         return None
     m = store.read_manifest(outdir)
+    if not store.is_beerepro_manifest(m, spec_id):
+        m = None  # not beerepro's: the full resolution refuses it in one line, and nothing is tidied here
     if m is not None:
         with store.lock(outdir):
             store.recover(outdir)  # tidy what killed runs left, even when nothing needs running
@@ -267,7 +269,7 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
                                                                 resolved.overrides)
     key, digests = cache_key(resolved)
     if write:
-        store.check_replaceable(outdir)  # before computing: never find out after a long run
+        store.check_replaceable(outdir, resolved.id)  # before computing: never find out after a long run
         fresh = False
         if outdir.parent.is_dir():  # else there is nothing to check or tidy, and nothing is created
             with store.lock(outdir):

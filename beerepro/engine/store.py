@@ -120,9 +120,22 @@ def check_writable(outdir: Path) -> None:
                         where=str(p))
 
 
-def check_replaceable(outdir: Path) -> Path:
+def is_beerepro_manifest(m, experiment_id: str | None = None) -> bool:
+    """Whether ``m`` (a parsed manifest.json) is one the runner wrote: a JSON object carrying beerepro's
+    own keys (``id``, ``cache_key``, ``source_hash``), with ``id`` equal to ``experiment_id`` when given.
+    A ``manifest.json`` of another tool (a web-app manifest, say) is not."""
+    if not isinstance(m, dict):
+        return False
+    if not isinstance(m.get("id"), str) or not isinstance(m.get("cache_key"), str) or "source_hash" not in m:
+        return False
+    return experiment_id is None or m["id"] == experiment_id
+
+
+def check_replaceable(outdir: Path, experiment_id: str | None = None) -> Path:
     """The real folder results will be written to; refuses to replace anything beerepro did not write.
 
+    A folder is beerepro's only if its ``manifest.json`` parses as one the runner wrote for
+    ``experiment_id`` (:func:`is_beerepro_manifest`); a file merely called manifest.json is not enough.
     A symlinked ``results/ID`` that points to a beerepro folder is followed (the link stays).
     """
     from .errors import SpecError
@@ -138,10 +151,15 @@ def check_replaceable(outdir: Path) -> Path:
     if outdir.exists():
         if not outdir.is_dir():
             raise SpecError("exists and is not a folder; beerepro will not replace it", where=str(outdir))
-        if not (outdir / "manifest.json").is_file() and any(outdir.iterdir()):
-            raise SpecError("exists but holds no beerepro manifest.json: it is not a results folder beerepro "
-                            "wrote, and will not be replaced; move it away or choose another results folder",
-                            where=str(outdir))
+        try:
+            empty = not any(outdir.iterdir())
+        except OSError as exc:
+            raise _write_error(exc, outdir) from None
+        if not empty and not is_beerepro_manifest(read_manifest(outdir), experiment_id):
+            raise SpecError("exists but holds no beerepro manifest.json"
+                            + (f" for {experiment_id!r}" if experiment_id else "")
+                            + ": it is not a results folder beerepro wrote, and will not be replaced; "
+                              "move it away or choose another results folder", where=str(outdir))
     return outdir
 
 
@@ -199,7 +217,7 @@ def write_result(result: "Result", outdir: Path, manifest: dict, title: str, *, 
 def _write_result(result, outdir, manifest, title, *, figures, build_params) -> list[str]:
     from .stored import Stored
 
-    outdir = check_replaceable(outdir)
+    outdir = check_replaceable(outdir, manifest.get("id"))
     outdir.parent.mkdir(parents=True, exist_ok=True)
     tmp = outdir.parent / f".{outdir.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
     tmp.mkdir()
@@ -223,7 +241,7 @@ def _write_result(result, outdir, manifest, title, *, figures, build_params) -> 
                                            encoding="utf-8")
         with lock(outdir):
             recover(outdir)
-            check_replaceable(outdir)
+            check_replaceable(outdir, manifest.get("id"))
             _swap(tmp, outdir)
         return written
     except BaseException:
@@ -261,10 +279,13 @@ def _swap(tmp: Path, outdir: Path, attempts: int = 5) -> None:
 
 
 def read_manifest(outdir: Path) -> dict | None:
+    """The parsed manifest.json of ``outdir``, or None when there is none that reads as a JSON object
+    (missing, ``outdir`` a file or a link to one, manifest.json a folder, unreadable, not UTF-8, not JSON)."""
     try:
-        return json.loads((Path(outdir) / "manifest.json").read_text(encoding="utf-8"))
-    except (FileNotFoundError, json.JSONDecodeError):
+        m = json.loads((Path(outdir) / "manifest.json").read_text(encoding="utf-8"))
+    except (OSError, UnicodeError, ValueError, RecursionError):  # JSONDecodeError is a ValueError
         return None
+    return m if isinstance(m, dict) else None
 
 
 def files_unchanged(digests: dict[str, str]) -> bool:

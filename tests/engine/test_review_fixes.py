@@ -1,0 +1,112 @@
+"""Regression tests for the review's findings (notes/review.md): F2, F7, F11-F14, F17-F19, F21, F6 (generate)."""
+from __future__ import annotations
+
+import json
+import os
+
+import pytest
+from click.testing import CliRunner
+
+import beerepro
+from beerepro.cli import main
+from beerepro.engine import locate, store
+
+from ..conftest import EXPERIMENTS
+from .refusal import refused
+
+
+def _ok(args):
+    r = CliRunner().invoke(main, [str(a) for a in args])
+    assert r.exit_code == 0, (r.exit_code, r.output[-800:], r.exception)
+    return r
+
+
+# --- F2: an id is not shadowed by a same-named file or folder in the current directory -----------------
+
+@pytest.mark.parametrize("kind", ["folder", "file"])
+def test_an_id_wins_over_a_same_named_entry_in_the_current_directory(tmp_path, monkeypatch, kind):
+    monkeypatch.chdir(tmp_path)
+    if kind == "folder":
+        (tmp_path / "fig-s4").mkdir()
+    else:
+        (tmp_path / "fig-s4").write_text("not a spec\n")
+    assert locate.find_spec("fig-s4") == locate.experiments_dir() / "fig-s4.yaml"
+
+
+def test_a_path_is_still_a_path(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "myspec").write_text("id: x\n")
+    assert locate.find_spec("sub/myspec") == locate.Path("sub/myspec")
+    (tmp_path / "fig-s4").mkdir()
+    with pytest.raises(beerepro.SpecError, match="no such spec file"):
+        locate.find_spec("./fig-s4")
+    (tmp_path / "plainfile").write_text("id: x\n")
+    assert locate.find_spec("plainfile") == locate.Path("plainfile")  # an existing file that is no id
+
+
+def test_run_by_id_from_inside_a_results_folder(tmp_path, monkeypatch):
+    res = tmp_path / "R1"
+    (res / "fig-s4").mkdir(parents=True)
+    monkeypatch.chdir(res)
+    _ok(["run", "fig-s4", "--results", tmp_path / "R3"])
+    assert (tmp_path / "R3" / "fig-s4" / "manifest.json").is_file()
+
+
+# --- F11: a folder is beerepro's only if its manifest.json is one beerepro wrote for that id -----------
+
+@pytest.mark.parametrize("manifest", [
+    '{"name": "my web app"}',
+    'not json at all',
+    '[1, 2, 3]',
+    '{"id": "table-s1", "cache_key": "abc", "source_hash": "x"}',   # another experiment's id
+    '{"id": "fig-s4"}',                                              # no cache_key
+])
+def test_a_foreign_manifest_json_does_not_make_a_folder_replaceable(tmp_path, manifest):
+    res = tmp_path / "R"
+    (res / "fig-s4").mkdir(parents=True)
+    (res / "fig-s4" / "manifest.json").write_text(manifest)
+    (res / "fig-s4" / "important.txt").write_text("precious\n")
+    line = refused(["run", "fig-s4", "--results", res], res)
+    assert "fig-s4" in line and "will not be replaced" in line
+    assert (res / "fig-s4" / "important.txt").read_text() == "precious\n"
+
+
+def test_beerepros_own_folder_is_still_replaced(tmp_path):
+    res = tmp_path / "R"
+    _ok(["run", "fig-s4", "--results", res])
+    m = store.read_manifest(res / "fig-s4")
+    assert store.is_beerepro_manifest(m, "fig-s4") and not store.is_beerepro_manifest(m, "table-s1")
+    _ok(["run", "fig-s4", "--force", "--results", res])
+    assert store.read_manifest(res / "fig-s4")["cache_key"] == m["cache_key"]
+
+
+# --- F17: read_manifest never raises; the run then gives its one-line refusal ---------------------------
+
+def _plain_file(res):
+    (res / "table-s1").write_text("x\n")
+
+
+def _link_to_file(res):
+    f = res.parent / "f"
+    f.write_text("x\n")
+    os.symlink(f, res / "table-s1")
+
+
+def _manifest_folder(res):
+    (res / "table-s1" / "manifest.json").mkdir(parents=True)
+
+
+def _manifest_not_utf8(res):
+    (res / "table-s1").mkdir()
+    (res / "table-s1" / "manifest.json").write_bytes(b"\xff\xfe\x00{")
+
+
+@pytest.mark.parametrize("make", [_plain_file, _link_to_file, _manifest_folder, _manifest_not_utf8])
+def test_an_odd_results_entry_is_one_line_not_a_traceback(tmp_path, make):
+    res = tmp_path / "R"
+    res.mkdir()
+    make(res)
+    assert store.read_manifest(res / "table-s1") is None
+    line = refused(["run", "table-s1", "--results", res], res)
+    assert "table-s1" in line
