@@ -75,6 +75,10 @@ def ranges_of(resolved) -> list[sampling.Range]:
     return out
 
 
+#: the most engine runs one fragility design may ask for (each sample is a full run of the experiment)
+MAX_EVALUATIONS = 100_000
+
+
 def plan(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs") -> Plan:
     """Resolve ``ref`` at its own values and draw the design.  Bad options are :class:`SpecError`."""
     from . import runner
@@ -84,6 +88,9 @@ def plan(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs") -> Plan:
                         param="method", origin="option")
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
         raise SpecError(f"need at least 2 samples, got {samples!r}", param="samples", origin="option")
+    if samples > MAX_EVALUATIONS:
+        raise SpecError(f"at most {MAX_EVALUATIONS} samples (each is a full run), got {samples}", param="samples",
+                        origin="option")
     if method == "sobol" and samples & (samples - 1):
         raise SpecError(f"the Saltelli design needs a power of 2 samples, got {samples}", param="samples",
                         origin="option")
@@ -95,6 +102,11 @@ def plan(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs") -> Plan:
         raise SpecError("has no assumption with a range to sample", where=str(resolved.path), key="assumptions")
     if not resolved.spec.claims:
         raise SpecError("has no claims whose verdicts could flip", where=str(resolved.path), key="claims")
+    rows = samples * (len(ranges) + 2) if method == "sobol" else samples  # the Saltelli design: N (d + 2) rows
+    if rows > MAX_EVALUATIONS:
+        raise SpecError(f"the Saltelli design over {len(ranges)} assumptions would be {samples} x "
+                        f"{len(ranges) + 2} = {rows} runs, more than {MAX_EVALUATIONS}; use fewer samples",
+                        param="samples", origin="option")
     draw = sampling.latin_hypercube if method == "lhs" else sampling.saltelli
     return Plan(resolved, ranges, method, samples, seed, draw(ranges, samples, seed))
 

@@ -110,3 +110,25 @@ def test_an_odd_results_entry_is_one_line_not_a_traceback(tmp_path, make):
     assert store.read_manifest(res / "table-s1") is None
     line = refused(["run", "table-s1", "--results", res], res)
     assert "table-s1" in line
+
+
+# --- F7: fragility --samples is bounded, and so is the Saltelli design's row count ----------------------
+
+def test_fragility_samples_are_bounded(tmp_path):
+    from beerepro.engine.fragility import MAX_EVALUATIONS
+
+    res = tmp_path / "R"
+    res.mkdir()
+    line = refused(["fragility", "fig-s4", "--samples", MAX_EVALUATIONS + 1, "--results", res], res)
+    assert "--samples" in line and str(MAX_EVALUATIONS) in line
+
+
+def test_the_saltelli_row_count_is_bounded(tmp_path):
+    from beerepro.engine.fragility import MAX_EVALUATIONS
+
+    n = 1 << (MAX_EVALUATIONS.bit_length() - 1)  # a power of 2 <= the bound, whose N (d + 2) rows exceed it
+    assert n <= MAX_EVALUATIONS < 3 * n
+    res = tmp_path / "R"
+    res.mkdir()
+    line = refused(["fragility", "fig-s4", "--samples", n, "--method", "sobol", "--results", res], res)
+    assert "--samples" in line and "Saltelli" in line
