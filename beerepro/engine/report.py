@@ -161,6 +161,22 @@ def _with_fragility(df: pd.DataFrame, root: Path, spec_id: str) -> pd.DataFrame:
     return df
 
 
+def _recover_leftovers(folder: Path) -> None:
+    """Tidy what killed runs left in ``folder`` (``runs/`` or ``user/``): every ``.NAME.tmp-*`` and
+    ``.NAME.old-*`` there, whether or not ``NAME`` itself is still there (:func:`store.recover`)."""
+    if not folder.is_dir():
+        return
+    names = set()
+    for p in folder.iterdir():
+        if p.name.startswith("."):
+            for tag in (".tmp-", ".old-"):
+                if tag in p.name:
+                    names.add(p.name[1:].split(tag, 1)[0])
+    for name in sorted(n for n in names if n and n not in (".", "..")):
+        with lock(folder / name):
+            recover(folder / name)
+
+
 def collect(results_root: Path) -> tuple[pd.DataFrame, list[str], list, list[str]]:
     """Claims of every shipped default run under ``results_root``; also the ids not yet run and the
     result folders skipped (overridden runs, user specs with a shipped id, fits)."""
@@ -183,6 +199,7 @@ def collect(results_root: Path) -> tuple[pd.DataFrame, list[str], list, list[str
         df.insert(0, "experiment", spec.id)
         frames.append(_with_fragility(df, results_root, spec.id))
     for sub in ("runs", "user"):
+        _recover_leftovers(results_root / sub)
         if (results_root / sub).is_dir():
             skipped += [f"{sub}/{d.name}" for d in sorted((results_root / sub).iterdir())
                         if (d / "manifest.json").is_file()]
@@ -192,6 +209,9 @@ def collect(results_root: Path) -> tuple[pd.DataFrame, list[str], list, list[str
 
 
 def build(results_root: Path | None = None, *, strict: bool = False, update_baseline: bool = False) -> ReportOutcome:
+    if strict and update_baseline:
+        raise SpecError("cannot be combined with --update-baseline (a new baseline would always match); "
+                        "compare first, then update", param="strict", origin="option")
     root = results_root or default_results_root()
     claims, missing, specs, skipped = collect(root)
     baseline_path = spec_mod.experiments_dir() / BASELINE_NAME

@@ -132,3 +132,32 @@ def test_the_saltelli_row_count_is_bounded(tmp_path):
     res.mkdir()
     line = refused(["fragility", "fig-s4", "--samples", n, "--method", "sobol", "--results", res], res)
     assert "--samples" in line and "Saltelli" in line
+
+
+# --- F18: report tidies leftovers under runs/ and user/ too ---------------------------------------------
+
+def test_report_tidies_leftovers_under_runs_and_user(tmp_path):
+    res = tmp_path / "R"
+    dead_tmp = res / "runs" / ".fig-s4-d88ba5861d.tmp-99999999-abcd"   # a pid that is not alive
+    dead_tmp.mkdir(parents=True)
+    old = res / "user" / ".table-s1.old-deadbeef"                       # a swap cut between its renames
+    old.mkdir(parents=True)
+    (old / "manifest.json").write_text("{}")
+    kept = res / "runs" / "fig-s4-0123456789"
+    kept.mkdir()
+    beerepro.report(res)
+    assert not dead_tmp.exists()
+    assert not old.exists() and (res / "user" / "table-s1" / "manifest.json").is_file()  # put back
+    assert kept.is_dir()
+
+
+# --- F19: report --strict --update-baseline is refused ---------------------------------------------------
+
+def test_strict_with_update_baseline_is_refused(tmp_path):
+    res = tmp_path / "R"
+    res.mkdir()
+    baseline = EXPERIMENTS / "claims-baseline.csv"
+    before = baseline.read_bytes()
+    line = refused(["report", "--strict", "--update-baseline", "--results", res], res)
+    assert "--strict" in line and "--update-baseline" in line
+    assert baseline.read_bytes() == before
