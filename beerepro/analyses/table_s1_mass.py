@@ -8,11 +8,41 @@ from ..engine.result import Result
 from ..physics import mass
 from ..plots import table_s1_mass as _figures  # noqa: F401  (registers the figure)
 
+#: more of one component than any insect-scale robot could carry is a typo, not a mass budget
+MAX_QUANTITY = 1000
+
+
+def _check_rows(ctx, df) -> None:
+    """Refuse a component row that is no mass budget: a quantity that is not a whole number in
+    0..MAX_QUANTITY, a negative mass, or a low end above the high end (file:line: column: what)."""
+    import math
+
+    from ..engine.data import header_lines
+    from ..errors import SpecError
+
+    path = ctx.resolved.inputs.get("data")
+    first = len(header_lines(path)) + 2 if path is not None else 2  # 1-based line of the first data row
+    where = str(path) if path is not None else "data"
+    for i, r in enumerate(df.itertuples()):
+        at = f"{where}:{first + i}"
+        q = float(r.quantity)
+        if not (math.isfinite(q) and q == int(q) and 0 <= q <= MAX_QUANTITY):
+            raise SpecError(f"quantity must be a whole number from 0 to {MAX_QUANTITY}, got {q:g}", where=at,
+                            key="quantity")
+        for col in ("mass_mg_low", "mass_mg_high"):
+            if getattr(r, col) < 0:
+                raise SpecError(f"negative mass {getattr(r, col):g} mg", where=at, key=col)
+        if r.mass_mg_low > r.mass_mg_high:
+            raise SpecError(f"low end {r.mass_mg_low:g} mg is above the high end {r.mass_mg_high:g} mg", where=at,
+                            key="mass_mg_low")
+
+
 @analysis("table-s1", params=mass.MassParams,
           inputs={"data": Input(("component", "quantity", "mass_mg_low", "mass_mg_high"), text=("component",))})
 def mass_budget(ctx) -> Result:
     """Sum quantity × mass over the components (low and high ends of stated ranges)."""
     p: mass.MassParams = ctx.params
+    _check_rows(ctx, ctx.data["data"])
     comps = [mass.Component(r.component, int(r.quantity), r.mass_mg_low * 1e-6, r.mass_mg_high * 1e-6)
              for r in ctx.data["data"].itertuples()]
     sol = mass.solve(p, comps)

@@ -7,6 +7,7 @@ column.
 """
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -62,6 +63,27 @@ def _duplicate_column(path: Path, n_comments: int) -> tuple[str, int, int] | Non
     return None
 
 
+def _longer_row(path: Path, n_comments: int) -> tuple[int, int, int] | None:
+    """(line, fields, header fields) of the first row with more fields than the header, or None.
+
+    pandas would take such a row's first field as an index and shift every column left (a wrong
+    success), so it is refused instead."""
+    import csv
+
+    with open(path, encoding="utf-8", newline="") as fh:
+        for _ in range(n_comments):
+            fh.readline()
+        reader = csv.reader(fh, skipinitialspace=True)
+        try:
+            width = len(next(reader, []))
+            for row in reader:
+                if len(row) > width:
+                    return n_comments + reader.line_num, len(row), width
+        except csv.Error:  # a field longer than the csv module reads: pandas reads it and words what is wrong
+            return None
+    return None
+
+
 def header_lines(path: Path) -> list[str]:
     out = []
     with open(path, encoding="utf-8") as fh:
@@ -83,8 +105,17 @@ def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataF
         if dup:
             raise SpecError(f"column named twice (columns {dup[1]} and {dup[2]}); each column needs its own name",
                             where=f"{where}:{n_comments + 1}", key=clip(dup[0], COLUMN_CHARS).strip("'"))
-        # text columns are labels: read as written ("02" stays "02", "2" is not "2.0")
-        df = pd.read_csv(path, skiprows=n_comments, skipinitialspace=True, dtype={c: str for c in decl.text})
+        longer = _longer_row(path, n_comments)
+        if longer:
+            raise SpecError(f"row has {longer[1]} fields but the header names {longer[2]} columns",
+                            where=f"{where}:{longer[0]}")
+        # text columns are labels: read as written ("02" stays "02", "2" is not "2.0"); never an index column
+        with warnings.catch_warnings():  # index_col=False drops the extra fields of a longer row, with a warning
+            warnings.simplefilter("error", pd.errors.ParserWarning)
+            df = pd.read_csv(path, skiprows=n_comments, skipinitialspace=True, dtype={c: str for c in decl.text},
+                             index_col=False)
+    except pd.errors.ParserWarning:
+        raise SpecError("a row has more fields than the header names columns", where=where) from None
     except FileNotFoundError:
         raise SpecError("data file not found", where=where) from None
     except IsADirectoryError:

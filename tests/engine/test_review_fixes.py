@@ -161,3 +161,48 @@ def test_strict_with_update_baseline_is_refused(tmp_path):
     line = refused(["report", "--strict", "--update-baseline", "--results", res], res)
     assert "--strict" in line and "--update-baseline" in line
     assert baseline.read_bytes() == before
+
+
+# --- F14: a row with more fields than the header is refused; table-s1 refuses rows that are no budget ---
+
+HEADER = "component,quantity,mass_mg_low,mass_mg_high\n"
+
+
+def test_a_row_longer_than_the_header_is_refused_not_shifted(tmp_path):
+    res = tmp_path / "R"
+    res.mkdir()
+    f = tmp_path / "u.csv"
+    f.write_text(HEADER + "a,1,5,6\nb,1,5,6,7\n")
+    line = refused(["fit", "table-s1", "--data", f, "--results", res], res)
+    assert "u.csv:3" in line and "5 fields" in line and "4 columns" in line
+
+
+def test_a_well_formed_file_still_reads(tmp_path):
+    from beerepro.engine.data import read_table
+    from beerepro.engine.registry import Input
+
+    f = tmp_path / "u.csv"
+    f.write_text("# a comment\n" + HEADER + "a,1,5,6\n\"b, c\",2,5,6\n")
+    df = read_table(f, Input(("component", "quantity", "mass_mg_low", "mass_mg_high"), text=("component",)))
+    assert list(df["component"]) == ["a", "b, c"] and list(df["quantity"]) == [1.0, 2.0]
+
+
+@pytest.mark.parametrize("row, key", [
+    ("a,-1,5,6", "quantity"), ("a,1.5,5,6", "quantity"), ("a,1e23,5,6", "quantity"),
+    ("a,1,-5,6", "mass_mg_low"), ("a,1,5,-6", "mass_mg_high"), ("a,1,7,6", "mass_mg_low"),
+])
+def test_table_s1_refuses_rows_that_are_no_mass_budget(tmp_path, row, key):
+    res = tmp_path / "R"
+    res.mkdir()
+    f = tmp_path / "u.csv"
+    f.write_text(HEADER + "ok,1,5,6\n" + row + "\n")
+    line = refused(["fit", "table-s1", "--data", f, "--results", res], res)
+    assert "u.csv:3" in line and key in line
+
+
+def test_table_s1_accepts_a_plain_budget(tmp_path):
+    f = tmp_path / "u.csv"
+    f.write_text(HEADER + "a,2,5,6\nb,0,1,1\n")
+    out = beerepro.fit("table-s1", {"data": f}, results=tmp_path / "R")
+    v = out.values  # 2 x 5 mg + 0 x 1 mg low, 2 x 6 mg high (kg)
+    assert v["total_mass_low"] == pytest.approx(10e-6) and v["total_mass_high"] == pytest.approx(12e-6)
