@@ -307,6 +307,12 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
         except UnitError:
             raise SpecError(f"unknown unit {c.unit!r}", where=_where(path, lines, ("claims", i, "unit")),
                             key=f"claims.{i}.unit") from None
+        for field_name in ("note", "note_shipped"):  # formats and parameter names now, not after a long run
+            if getattr(c, field_name).strip():
+                from .claims import check_note_template
+
+                check_note_template(getattr(c, field_name), adef, _where(path, lines, ("claims", i, field_name)),
+                                    f"claims.{i}.{field_name}")
         for dep in c.depends_on:
             if dep not in adef.params:
                 raise SpecError(f"depends on unknown parameter {dep!r}",

@@ -206,3 +206,62 @@ def test_table_s1_accepts_a_plain_budget(tmp_path):
     out = beerepro.fit("table-s1", {"data": f}, results=tmp_path / "R")
     v = out.values  # 2 x 5 mg + 0 x 1 mg low, 2 x 6 mg high (kg)
     assert v["total_mass_low"] == pytest.approx(10e-6) and v["total_mass_high"] == pytest.approx(12e-6)
+
+
+# --- F12, F13: note templates are checked at spec validation; int parameters are shown ----------------
+
+NOTE = "With θc = 0 the soapy-water limit is {max_radius_wetting|um:.0f} µm."
+
+
+def _spec_with_note(tmp_path, note: str):
+    text = (EXPERIMENTS / "fig-s4.yaml").read_text()
+    assert NOTE in text
+    p = tmp_path / "t.yaml"
+    p.write_text(text.replace("id: fig-s4", "id: tfig", 1).replace(NOTE, note), encoding="utf-8")
+    return p
+
+
+def _prepare(p):
+    from beerepro import api
+
+    return api._engine().prepare(str(p))
+
+
+@pytest.mark.parametrize("field, what", [
+    ("{max_radius_wetting:>999999999}", "width 999999999"),
+    ("{max_radius_wetting:.500f}", "precision 500"),
+    ("{max_radius_wetting:*^41}", "width 41"),
+    ("{max_radius_wetting:.1q}", "not a format spec"),
+    ("{n_points:.2s}", "cannot show a number"),
+])
+def test_a_bad_note_format_is_refused_at_spec_validation(tmp_path, field, what):
+    p = _spec_with_note(tmp_path, f"limit {field} here")
+    with pytest.raises(beerepro.SpecError) as e:
+        _prepare(p)  # resolution only: nothing has run
+    msg = str(e.value)
+    assert "t.yaml:" in msg and "claims.1.note" in msg and what in msg
+    res = tmp_path / "R"
+    res.mkdir()
+    line = refused(["run", p, "--results", res], res)
+    assert "claims.1.note" in line and what in line
+
+
+def test_bounded_formats_and_int_parameters_are_shown(tmp_path):
+    p = _spec_with_note(tmp_path, "limit {max_radius_wetting|um:>12.3f} µm over {n_points} points ({n_points:04d})")
+    _prepare(p)
+    out = beerepro.run(p, write=False)
+    note = out.claims.set_index("claim_id")["note"].iloc[1]
+    um = out.values["max_radius_wetting"] * 1e6
+    assert f"limit {um:>12.3f} µm over 200 points (0200)" in note
+
+
+def test_a_note_naming_a_non_numeric_parameter_says_so(tmp_path, monkeypatch):
+    from beerepro.engine import claims
+    from beerepro.params import Param
+
+    class Adef:  # the check reads only the declared parameters' kinds
+        params = {"flag": Param(kind="bool"), "n": Param(kind="int")}
+
+    claims.check_note_template("{n} and {value_known_only_after_the_run:.2g}", Adef, "t.yaml:3", "claims.0.note")
+    with pytest.raises(beerepro.SpecError, match="note names parameter 'flag', a bool, which is not a number"):
+        claims.check_note_template("{flag}", Adef, "t.yaml:3", "claims.0.note")
