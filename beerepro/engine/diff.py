@@ -44,13 +44,30 @@ def _experiments(root: Path) -> dict[str, Path]:
     return found
 
 
-def _read(path: Path, key: str) -> dict[str, dict]:
+def _read(path: Path, key: str, *needed: str) -> dict[str, dict]:
+    """``{row[key]: row}`` of a values.csv/claims.csv; a damaged file is one line naming it."""
     import csv
 
     if not path.is_file():
         return {}
-    with path.open(newline="", encoding="utf-8") as fh:
-        return {row[key]: row for row in csv.DictReader(fh)}
+    try:
+        with path.open(newline="", encoding="utf-8") as fh:
+            reader = csv.DictReader(fh)
+            lost = [c for c in (key, *needed) if c not in (reader.fieldnames or [])]
+            if lost:
+                raise SpecError(f"has no {lost[0]!r} column: not a {path.name} beerepro wrote", where=f"{path}:1")
+            out = {}
+            for row in reader:
+                if any(row.get(c) is None for c in (key, *needed)) or None in row:
+                    raise SpecError("row does not have one field per column", where=f"{path}:{reader.line_num}")
+                out[row[key]] = row
+            return out
+    except UnicodeError:
+        raise SpecError("is not a UTF-8 text CSV file", where=str(path)) from None
+    except csv.Error as exc:
+        raise SpecError(f"cannot parse CSV ({str(exc)[:80]})", where=str(path)) from None
+    except OSError as exc:
+        raise SpecError(f"cannot read it ({exc.strerror or type(exc).__name__})", where=str(path)) from None
 
 
 def _number(text: str) -> float | None:
@@ -90,16 +107,16 @@ def diff(dir_a: Path, dir_b: Path, *, rtol: float = 1e-9, atol: float = 0.0) -> 
     rows: list[Row] = []
     for exp in sorted(set(ea) | set(eb)):
         pa, pb = ea.get(exp), eb.get(exp)
-        va = _read(pa / "values.csv", "name") if pa else {}
-        vb = _read(pb / "values.csv", "name") if pb else {}
+        va = _read(pa / "values.csv", "name", "value") if pa else {}
+        vb = _read(pb / "values.csv", "name", "value") if pb else {}
         for name in sorted(set(va) | set(vb)):
             ra, rb = va.get(name), vb.get(name)
             change, within = _compare(ra and ra["value"], rb and rb["value"], rtol, atol)
             unit = (ra or rb).get("unit", "")
             rows.append(Row(exp, "value", name, ra["value"] if ra else "", rb["value"] if rb else "", unit,
                             change, within))
-        ca = _read(pa / "claims.csv", "claim_id") if pa else {}
-        cb = _read(pb / "claims.csv", "claim_id") if pb else {}
+        ca = _read(pa / "claims.csv", "claim_id", "computed_value", "verdict") if pa else {}
+        cb = _read(pb / "claims.csv", "claim_id", "computed_value", "verdict") if pb else {}
         for cid in sorted(set(ca) | set(cb)):
             ra, rb = ca.get(cid), cb.get(cid)
             unit = (ra or rb).get("unit", "")

@@ -265,3 +265,52 @@ def test_a_note_naming_a_non_numeric_parameter_says_so(tmp_path, monkeypatch):
     claims.check_note_template("{n} and {value_known_only_after_the_run:.2g}", Adef, "t.yaml:3", "claims.0.note")
     with pytest.raises(beerepro.SpecError, match="note names parameter 'flag', a bool, which is not a number"):
         claims.check_note_template("{flag}", Adef, "t.yaml:3", "claims.0.note")
+
+
+# --- F21: diff on a damaged values.csv / claims.csv is one line naming the file -------------------------
+
+@pytest.fixture(scope="module")
+def fig_s4_results(tmp_path_factory):
+    res = tmp_path_factory.mktemp("diff") / "R"
+    beerepro.run("fig-s4", results=res)
+    return res / "fig-s4"
+
+
+@pytest.mark.parametrize("name, content", [
+    ("values.csv", b"x,y\n1,2\n"),                        # no name/value columns
+    ("values.csv", b"name,value,unit\n\xff\xfe,1,m\n"),     # not UTF-8
+    ("values.csv", b"name,value,unit\na,1,m,extra\n"),      # a longer row
+    ("values.csv", b"name,value,unit\na\n"),                # a shorter row
+    ("claims.csv", b"claim_id,verdict\nc1,reproduced\n"),   # no computed_value
+])
+def test_diff_on_a_damaged_csv_is_one_line(tmp_path, fig_s4_results, name, content):
+    import shutil
+
+    d1, d2 = tmp_path / "D1", tmp_path / "D2"
+    shutil.copytree(fig_s4_results, d1)
+    shutil.copytree(fig_s4_results, d2)
+    (d2 / name).write_bytes(content)
+    line = refused(["diff", d1, d2], tmp_path)
+    assert f"D2/{name}" in line
+
+
+def test_diff_of_two_sound_folders_still_works(tmp_path, fig_s4_results):
+    r = _ok(["diff", fig_s4_results, fig_s4_results])
+    assert r.exit_code == 0
+
+
+# --- F6 (second half): generate --out to a place that cannot be written --------------------------------
+
+@pytest.mark.parametrize("out", ["/proc/x/y.csv", "{tmp}/afile/y.csv"])
+def test_generate_to_an_unwritable_place_is_one_line(tmp_path, out):
+    (tmp_path / "afile").write_text("x\n")
+    out = out.format(tmp=tmp_path)
+    line = refused(["generate", "pressure-sealed", "--out", out], tmp_path)
+    assert out.rsplit("/", 1)[0] in line or out in line
+
+
+def test_generate_writes_the_same_file_as_the_shipped_one(tmp_path):
+    out = tmp_path / "new" / "sealed.csv"
+    _ok(["generate", "pressure-sealed", "--out", out])
+    assert out.read_bytes() == (EXPERIMENTS / "data" / "pressure_fig_s7_sealed.csv").read_bytes()
+    assert sorted(p.name for p in out.parent.iterdir()) == ["sealed.csv"]  # no temporary file left
