@@ -338,7 +338,7 @@ def calibrate(ref: str | Path, params: dict[str, Any] | None = None, *, target: 
     if write:
         store.check_writable(run_dir)
         if run_dir.exists():
-            store.check_replaceable(run_dir)
+            store.check_replaceable(run_dir, resolved.id)
         with store.writing(run_dir.parent):  # some places refuse only when written to (/proc for root)
             run_dir.parent.mkdir(parents=True, exist_ok=True)
     text, summary = calibration_report(resolved.analysis.build_params(resolved.params), target=target, grid=grid)
