@@ -135,7 +135,8 @@ def test_get_executor_errors():
 
 def test_user_fit_goes_to_user_folder_with_user_basis(tmp_path, monkeypatch):
     monkeypatch.setattr(runner, "default_results_root", lambda: tmp_path / "res")
-    data = EXPERIMENTS / "data" / "plate_resistance_synthetic.csv"
+    data = tmp_path / "mine.csv"  # the user's own file (not a byte copy of the shipped one: see F16)
+    data.write_bytes((EXPERIMENTS / "data" / "plate_resistance_synthetic.csv").read_bytes() + b"\n")
     out = beerepro.fit("plate-resistance", {"data": data})
     assert out.outdir == tmp_path / "res" / "user" / "plate-resistance"
     c = out.claims.set_index("claim_id")
