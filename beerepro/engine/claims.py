@@ -38,11 +38,13 @@ def mismatch_kind(basis: str) -> str:
 
 def _paper_run(resolved: Resolved) -> bool:
     """The shipped spec of its id, with the paper's stated numbers as shipped: not a fit on the user's data,
-    and no override of anything but an assumption (a fragility sample moves assumptions only)."""
+    and no stated number overridden (assumptions, as a fragility sample moves them, and numerical
+    settings may be)."""
     from .runner import is_shipped_spec
 
-    stated_changed = [n for n in resolved.overrides if n not in resolved.spec.assumptions]
-    return not resolved.user_fit and not stated_changed and is_shipped_spec(resolved.path, resolved.id)
+    from .spec import stated_overrides
+
+    return not resolved.user_fit and not stated_overrides(resolved) and is_shipped_spec(resolved.path, resolved.id)
 
 
 def rounding_halfwidth(x: float) -> float:
@@ -259,7 +261,7 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
             if verdict == "erratum" and not _paper_run(resolved):
                 verdict = "discrepancy"
                 notes.insert(0, "the value rests on stated numbers only, but this is not the shipped spec's own run "
-                                "(a --set, a user's spec or a fit), so the mismatch is not called an erratum of the paper.")
+                                "(a stated value overridden, a user's spec or a fit), so the mismatch is not called an erratum of the paper.")
             if c.mismatch and asserting and c.mismatch != verdict:
                 raise SpecError(f"the spec asserts {c.mismatch}, but the value rests on {basis} "
                                 f"({', '.join(val.depends_on) or 'stated numbers only'}), which makes it {verdict}",

@@ -351,12 +351,13 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
     checkable = [c for c in claims if not c.target and c.verdict != "not-checkable"]
     read = set(ctx.params_read)
     assumed = [a for a in resolved.spec.assumptions if a in read]
-    # an overridden stated parameter (--set, the API's params) is the user's number, not the paper's; a
+    # an overridden stated parameter (an override of the run) is the user's number, not the paper's; a
     # nudge cannot show that a yes/no does not rest on it, so every value of such a run is taken to rest
     # on each overridden stated parameter the run read (an overridden assumption stays an assumption:
     # the nudges decide what rests on it, as for a fragility sample)
-    overridden = sorted(n for n in resolved.overrides if n in read and n in resolved.analysis.params
-                        and n not in resolved.spec.assumptions)
+    from .spec import stated_overrides
+
+    overridden = [n for n in stated_overrides(resolved) if n in read and n in resolved.analysis.params]
     # a sweep of a simulator over many assumptions costs minutes per rerun; its values are taken to
     # rest on every assumption read (conservative: it can turn an erratum into a discrepancy, never back)
     costly = ctx.swept and len(assumed) > depends.SINGLE_LIMIT

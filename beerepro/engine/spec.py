@@ -193,6 +193,22 @@ def _expand_sweep(name, entry, decl, where, key) -> list[Any]:
     return [_convert(name, v, decl, where, f"{key}[{i}]") for i, v in enumerate(entry)]
 
 
+def stated_overrides(resolved: "Resolved") -> list[str]:
+    """The overridden names that are numbers the paper states: a spec ``params`` entry, unless it is a
+    numerical setting (an entry that gives a description and no source).  Overriding an assumption, a
+    setting, an analysis default the spec does not list, or a sweep grid leaves the paper's stated
+    numbers as they are."""
+    out = []
+    for name in resolved.overrides:
+        if name not in resolved.spec.params or name in resolved.spec.assumptions:
+            continue
+        entry = resolved.spec.params[name]
+        setting = isinstance(entry, dict) and not str(entry.get("source") or "").strip()
+        if not setting:
+            out.append(name)
+    return sorted(out)
+
+
 def _shipped_basis(given: Path, entry, spec_path: Path) -> str | None:
     """The shipped input's basis when ``given`` has the same bytes as the spec's own file, else None."""
     if entry is None:

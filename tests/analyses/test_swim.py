@@ -32,10 +32,15 @@ def test_swim_tables_values_and_claims():
     assert v == pytest.approx((last["z_m"].iloc[-1] - last["z_m"].iloc[0]) / (2 / 20), rel=1e-6)
     assert bool(sm["stable"][0]) == (v > 0 and sm["max_abs_pitch_deg"][0] < 90)
     c = out.claims.set_index("claim_id")
-    assert c.loc["s5-eq12-misprint", "verdict"] == "erratum"
-    assert c.loc["s5-eq22-misprint", "verdict"] == "erratum"
-    assert c.loc["s5-eq25-misprint", "verdict"] == "erratum"
+    # FAST overrides the stated frequency: not the paper's own run, so no erratum is called
+    for cid in ("s5-eq12-misprint", "s5-eq22-misprint", "s5-eq25-misprint"):
+        assert c.loc[cid, "verdict"] == "discrepancy" and "frequency" in c.loc[cid, "depends_on"].split(";")
     assert c.loc["s5-eq23-ok", "verdict"] == "reproduced"
+    # numerical settings only (no stated number changed): the misprints are errata of the paper
+    settings = {k: v for k, v in FAST.items() if k not in ("frequency", "backend")}
+    c = beerepro.run("swim", params=settings, write=False).claims.set_index("claim_id")
+    for cid in ("s5-eq12-misprint", "s5-eq22-misprint", "s5-eq25-misprint"):
+        assert c.loc[cid, "verdict"] == "erratum", cid
 
 
 def test_no_fluid_no_drive_is_free_fall():
