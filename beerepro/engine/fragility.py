@@ -138,14 +138,15 @@ def evaluate_sample(job) -> list[tuple[str, str, float]] | str:
     from . import spec as spec_mod
     from .sweep import SerialExecutor
 
-    path, overrides, loader = job
+    path, overrides, loader = job[:3]
+    deps = job[3] if len(job) > 3 else None
     if loader is not None and registry._LOADER is None:
         registry.set_loader(*loader)
     digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()
     spec, spath, lines = _loaded(path, digest)
     try:
         resolved = spec_mod.resolve(spec, spath, lines, overrides)
-        out = runner.execute(resolved, executor=SerialExecutor(), write=False)
+        out = runner.execute(resolved, executor=SerialExecutor(), write=False, dependencies=deps)
     except Exception as exc:  # noqa: BLE001 - a sample the model cannot run is recorded, not fatal
         text = exc.one_line() if isinstance(exc, SpecError) else str(exc)
         return f"{type(exc).__name__}: {text}"
@@ -158,19 +159,22 @@ def _number(v) -> float:
     return float(v)
 
 
-def jobs(p: Plan) -> list[tuple]:
-    """The default point, then every row of the design, as jobs for :func:`evaluate_sample`."""
+def jobs(p: Plan, deps: dict | None = None) -> list[tuple]:
+    """The default point, then every row of the design, as jobs for :func:`evaluate_sample`.
+
+    ``deps`` (the default run's :func:`runner.dependency_map`) is handed to every sample, which then
+    skips its own perturbation pass; without it each sample traces its own."""
     loader = (registry._LOADER, registry._LISTER) if registry._LOADER is not None else None
     path = str(Path(p.resolved.path).resolve())
-    return [(path, {}, loader)] + [(path, _overrides(p.ranges, row), loader) for row in p.design]
+    return [(path, {}, loader, deps)] + [(path, _overrides(p.ranges, row), loader, deps) for row in p.design]
 
 
-def sample(p: Plan, executor) -> tuple[pd.DataFrame, dict[int, str]]:
+def sample(p: Plan, executor, deps: dict | None = None) -> tuple[pd.DataFrame, dict[int, str]]:
     """Run the default and every sample on ``executor``: (samples frame, {sample: error})."""
     from .progress import labelled
 
     with labelled(f"{p.id}: fragility samples"):
-        outs = executor.map(evaluate_sample, jobs(p))
+        outs = executor.map(evaluate_sample, jobs(p, deps))
     rows, failed = [], {}
     for i, out in enumerate(outs):
         k = DEFAULT_SAMPLE if i == 0 else i - 1
@@ -300,7 +304,9 @@ def run(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs", executor=
         p = plan(ref, samples=samples, seed=seed, method=method)
     default = runner.execute(p.resolved, results_root=results_root, executor=executor)
     if not committed:
-        frame, failed = sample(p, executor)
+        # the default run's dependencies, traced once here, stand for every sample's (see jobs)
+        traced = runner.execute(p.resolved, executor=executor, write=False)
+        frame, failed = sample(p, executor, runner.dependency_map(traced.result))
         origin = {"kind": "sampled", "date": started.date().isoformat()}
     dframe = design_frame(p.ranges, p.design)
     units = {c.id: c.unit for c in p.resolved.spec.claims}

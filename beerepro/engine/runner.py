@@ -259,7 +259,8 @@ def load_inputs(resolved: "spec_mod.Resolved") -> dict:
 
 
 def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, force: bool = False,
-            executor: "Executor | None" = None, write: bool = True, outdir: Path | None = None) -> RunOutcome:
+            executor: "Executor | None" = None, write: bool = True, outdir: Path | None = None,
+            dependencies: dict | None = None) -> RunOutcome:
     """Run ``resolved`` and write its results to :func:`outdir_for` (or ``outdir``, for a command such as
     ``identify`` whose results have a fixed home of their own)."""
     from . import claims as claims_mod
@@ -297,7 +298,7 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
     if not isinstance(result, Result):
         raise TypeError(f"analysis {resolved.analysis.name!r} returned {type(result).__name__}, not Result")
     t1 = time.perf_counter()
-    record_dependencies(resolved, data, executor, ctx, result)
+    record_dependencies(resolved, data, executor, ctx, result, given=dependencies)
     result.add_timing("dependency_pass_s", time.perf_counter() - t1)
     result.claims = claims_mod.evaluate(resolved, result)
     wall = time.perf_counter() - t0
@@ -338,8 +339,12 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
 
 
 def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Executor", ctx: Context,
-                        result: "Result") -> None:
-    """Set each value's ``depends_on`` and ``basis`` from what the run read (engine/depends.py)."""
+                        result: "Result", given: dict | None = None) -> None:
+    """Set each value's ``depends_on`` and ``basis`` from what the run read (engine/depends.py).
+
+    ``given`` (``{value: assumption names}``, from :func:`dependency_map` of the default run) replaces
+    the perturbation pass: a fragility sample takes the default run's map (a value the map lacks rests
+    on every assumption read), so each sample costs one run, not one per nudge."""
     from . import depends
 
     def run_analysis(r2):
@@ -361,8 +366,11 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
     # a sweep of a simulator over many assumptions costs minutes per rerun; its values are taken to
     # rest on every assumption read (conservative: it can turn an erratum into a discrepancy, never back)
     costly = ctx.swept and len(assumed) > depends.SINGLE_LIMIT
-    result.dependency_pass = "skipped" if costly or not checkable else "perturbation"
-    if checkable and not costly:
+    result.dependency_pass = "given" if given is not None else ("skipped" if costly or not checkable
+                                                                 else "perturbation")
+    if given is not None:
+        deps = {n: (set(given[n]) & set(assumed)) if n in given else set(assumed) for n in result.values}
+    elif checkable and not costly:
         needed = {c.computed for c in checkable}
         while True:  # and the values they are derived from
             more = {s for n in needed if n in result.values for s in result.values[n].derived_from or ()} - needed
@@ -404,3 +412,8 @@ def prepare(ref: str | Path, overrides: dict[str, Any] | None = None, inputs: di
     resolved = spec_mod.resolve(spec, path, lines, overrides, inputs, user_fit)
     resolved.quick_key = quick_key(path, overrides, inputs, user_fit)
     return resolved
+
+
+def dependency_map(result: "Result") -> dict[str, tuple[str, ...]]:
+    """``{value: assumptions it rests on}`` of a finished run (its inputs left out), for ``execute(dependencies=)``."""
+    return {n: tuple(d for d in (v.depends_on or ()) if not d.startswith("input:")) for n, v in result.values.items()}

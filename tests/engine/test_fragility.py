@@ -219,3 +219,15 @@ def test_stale_committed_samples_are_refused(experiments, results, tmp_path):
     (results / "text-s1" / "fragility" / "manifest.json").unlink()
     s = api.fragility_summary(results, "text-s1")
     assert list(s["sampled"]["stale"]) == [df.loc[i, "claim_id"]]
+
+
+@pytest.mark.parametrize("eid", ["text-s1", "fig-s4"])
+def test_samples_given_the_default_dependency_map_give_the_traced_verdicts(eid):
+    """A sample that takes the default run's dependency map (no perturbation pass of its own) gets the
+    verdicts and bases a run of its own would give."""
+    p = frag.plan(eid, samples=4, seed=3)
+    deps = runner.dependency_map(runner.execute(p.resolved, write=False).result)
+    for fast, slow in zip(frag.jobs(p, deps), frag.jobs(p)):
+        assert frag.evaluate_sample(fast) == frag.evaluate_sample(slow)
+    r = runner.execute(runner.prepare(eid, frag.jobs(p, deps)[1][1]), write=False, dependencies=deps)
+    assert r.result.dependency_pass == "given"
