@@ -70,7 +70,8 @@ def fig_s12(ctx) -> Result:
     fine = rd.step_doubled([p.at(f_lo), p.at(f_hi)], p)
     r_amp = rd.resolution(pair.amplitude, fine.amplitude, p.tolerance)
     r_bias = rd.resolution(pair.bias, fine.bias, p.tolerance)
-    s_amp, s_bias = rd.spread_over_box(p, [f_lo, f_hi])
+    pair_corners = rd.corner_values(p, [f_lo, f_hi])  # solved once: the spreads and the direction read them
+    s_amp, s_bias = rd.spread_over_box(p, [f_lo, f_hi], pair_corners)
     res.add_value("amplitude_low", amp_lo, "rad", resolution=r_amp[0],
                   description=f"steady pitch amplitude at {f_lo:g} Hz")
     res.add_value("amplitude_high", amp_hi, "rad", resolution=r_amp[1],
@@ -86,7 +87,7 @@ def fig_s12(ctx) -> Result:
     thr = r_amp[0] + r_amp[1]
     # the same difference at every corner of the plausible (R, R', α0) box: a direction holds only if
     # every corner agrees in sign (the difference, not the level, is what must be robust)
-    c_amp_pair, _ = rd.corner_values(p, [f_lo, f_hi])
+    c_amp_pair = pair_corners[0]
     d_corners = c_amp_pair[1] - c_amp_pair[0]
     res.add_value("amplitude_difference", d_amp, "rad", resolution=thr, derived_from=("amplitude_low", "amplitude_high"),
                   description="amp(high f) - amp(low f); resolution: numerical error by step doubling")

@@ -213,7 +213,7 @@ def _shipped_basis(given: Path, entry, spec_path: Path) -> str | None:
     """The shipped input's basis when ``given`` has the same bytes as the spec's own file, else None."""
     if entry is None:
         return None
-    import hashlib
+    from .provenance import file_digest
 
     shipped = Path(entry.path)
     if not shipped.is_absolute():
@@ -221,7 +221,7 @@ def _shipped_basis(given: Path, entry, spec_path: Path) -> str | None:
     try:
         if given.stat().st_size != shipped.stat().st_size:
             return None
-        same = hashlib.sha256(given.read_bytes()).digest() == hashlib.sha256(shipped.read_bytes()).digest()
+        same = file_digest(given) == file_digest(shipped)
     except OSError:
         return None
     if not same:

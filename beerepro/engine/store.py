@@ -209,10 +209,11 @@ SUBOUTPUTS = ("fragility", "calibration")
 
 
 def _sha256(path) -> str | None:
-    import hashlib
+    """provenance.file_digest of ``path``, None when it cannot be read."""
+    from .provenance import file_digest
 
     try:
-        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+        return file_digest(Path(path))
     except (OSError, TypeError):
         return None
 

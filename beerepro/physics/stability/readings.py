@@ -141,17 +141,12 @@ def box_corners(p: FactorOfThreeParams) -> list[dict]:
             for a in (b.low.stroke_amplitude, b.high.stroke_amplitude)]
 
 
-def spread_over_box(p: FactorOfThreeParams, frequencies) -> tuple[np.ndarray, np.ndarray]:
+def spread_over_box(p: FactorOfThreeParams, frequencies, corners=None) -> tuple[np.ndarray, np.ndarray]:
     """Half the range of the steady amplitude and bias over the box corners at each frequency (rad).
 
-    NaN where a corner has no periodic orbit.  A difference in f smaller than this is smaller than
-    what the unstated R, R', α0 change the value by: it does not settle a direction."""
-    corners = box_corners(p)
-    pts = [p.at(f, **c) for f in frequencies for c in corners]
-    ss = solve_points(pts, p)
-    ok = ss.status == "periodic"
-    amp = np.where(ok, ss.amplitude, np.nan).reshape(len(frequencies), len(corners))
-    bias = np.where(ok, ss.bias, np.nan).reshape(len(frequencies), len(corners))
+    NaN where a corner has no periodic orbit.  ``corners``: the :func:`corner_values` at these
+    frequencies, if already solved."""
+    amp, bias = corner_values(p, frequencies) if corners is None else corners
     half = lambda x: (np.max(x, axis=1) - np.min(x, axis=1)) / 2  # noqa: E731 - NaN stays NaN
     return half(amp), half(bias)
 
