@@ -47,6 +47,14 @@ class IdentifyParams(SwimParams, ObservationSettings):
     paper_solver: str = choice(*runs.METHODS, doc="solver of the paper's model (no wing added mass); the shipped "
                                "model uses `solver`", default="RK45")
     paper_rtol: float = quantity("1", "relative tolerance of paper_solver", positive=True, max=1e-2, default=1e-4)
+    screen_rtol: float = quantity("1", "relative tolerance of the screening and refinement runs (both models); "
+                                  "the reference reruns use rtol / paper_rtol", positive=True, max=1e-2, default=1e-2)
+    screen_paper_solver: str = choice(*runs.METHODS, doc="solver of the paper's model in the screening and "
+                                      "refinement runs (the shipped model keeps `solver`)", default="ROS34PW2")
+    confirm_samples: int = integer("best screened sets per model rerun at the reference settings; the identified "
+                                   "set is the best of those", min=1, max=10_000, default=10)
+    accuracy_samples: int = integer("further Latin-hypercube samples per model, drawn at random, rerun at the "
+                                    "reference settings to measure the screening error", min=0, max=10_000, default=8)
 
 
 def slug(unit: str) -> str:
@@ -69,16 +77,23 @@ def _ranges(names, unk) -> list[smp.Range]:
     return [smp.Range(n, unk[n][0], unk[n][1], unk[n][0], unk[n][2]) for n in names]
 
 
-def model_settings(p, w: float):
-    """The spec of one model: wing_added_mass = w, and for the paper's model (w = 0) its own solver and rtol."""
+def model_settings(p, w: float, screen: bool = False):
+    """The spec of one model: wing_added_mass = w, and for the paper's model (w = 0) its own solver and rtol.
+
+    ``screen``: the settings of the screening and refinement runs (``screen_rtol``, and
+    ``screen_paper_solver`` for the paper's model), whose error the reference reruns measure.
+    """
+    if screen:
+        return replace(p, wing_added_mass=w, rtol=p.screen_rtol,
+                       solver=p.screen_paper_solver if w == 0 else p.solver)
     if w == 0:
         return replace(p, wing_added_mass=w, solver=p.paper_solver, rtol=p.paper_rtol)
     return replace(p, wing_added_mass=w)
 
 
-def _run(ctx, p, models_values, keep=False):
+def _run(ctx, p, models_values, keep=False, screen=False):
     """measure() of each (model factor, {name: SI}) through the sweep executor."""
-    jobs = [(model_settings(p, w), v, p, keep) for w, v in models_values]
+    jobs = [(model_settings(p, w, screen), v, p, keep) for w, v in models_values]
     runs.warm_kernels()  # compile once here, not once per worker process
     return ctx.map(obs_mod.measure, jobs, stage="identify runs")
 
@@ -109,9 +124,16 @@ def _sensitivity(model, df, names, unk, obs, seed):
 
 
 def _search(ctx, p, names, unk, obs):
+    """Screening (Latin hypercube), refinement, then reference reruns of the best and of a random subset.
+
+    The screening and refinement run at ``screen_rtol``; rows of stage ``reference`` rerun a screened
+    row (``of_sample``) at the reference settings (``rtol``, ``paper_solver``/``paper_rtol``): the best
+    ``confirm_samples`` screened sets and ``accuracy_samples`` random ones.  Only reference rows are
+    eligible as the identified set; the pairs give the screening error (:func:`accuracy`).
+    """
     ranges = _ranges(names, unk)
     X = smp.latin_hypercube(ranges, p.samples, ctx.seed)
-    meas = _run(ctx, p, [(w, dict(zip(names, x))) for _, w in MODELS for x in X])
+    meas = _run(ctx, p, [(w, dict(zip(names, x))) for _, w in MODELS for x in X], screen=True)
     frames, sens = [], []
     for i, (model, w) in enumerate(MODELS):
         df = _frame(model, "lhs", names, unk, X, meas[i * len(X):(i + 1) * len(X)], obs)
@@ -126,15 +148,60 @@ def _search(ctx, p, names, unk, obs):
 
             def evaluate(us, w=w, seen=seen):
                 xs = [smp.from_unit(u, ranges) for u in us]
-                m = _run(ctx, p, [(w, dict(zip(names, x))) for x in xs])
+                m = _run(ctx, p, [(w, dict(zip(names, x))) for x in xs], screen=True)
                 seen.extend(zip(xs, m))
                 return [obs_mod.residuals(obs, mm) for mm in m]
             search.refine(evaluate, smp.to_unit(X[k], ranges), dims=dims, max_evaluations=p.refine_evaluations)
             if seen:
                 df = pd.concat([df, _frame(model, f"refine-{k}", names, unk, np.array([x for x, _ in seen]),
                                            [m for _, m in seen], obs)], ignore_index=True)
-        frames.append(df.assign(sample=np.arange(len(df))))
+        df = df.assign(sample=np.arange(len(df)), of_sample=-1)
+        frames.append(pd.concat([df, _reference(ctx, p, model, w, df, names, unk, obs)], ignore_index=True))
     return pd.concat(frames, ignore_index=True), pd.concat(sens, ignore_index=True)
+
+
+def _reference(ctx, p, model, w, df, names, unk, obs):
+    """The ``reference`` rows of one model: its best screened rows and a seeded random subset of its
+    Latin-hypercube rows, rerun at the reference settings."""
+    ok = df[df["status"] == "ok"]
+    R = ok[["residual_" + o.id for o in obs]].to_numpy(float)
+    near = obs[0]
+    dev = np.abs(ok[near.quantity + slug(near.unit)].to_numpy(float) - near.target * from_si(1.0, near.unit))
+    best = list(ok["sample"].to_numpy()[np.lexsort((np.nan_to_num(dev, nan=np.inf), search.total(R)))]
+                [:p.confirm_samples])
+    rest = [k for k in ok.loc[ok["stage"] == "lhs", "sample"] if k not in best]
+    rng = np.random.default_rng([ctx.seed, int(w * 1000), 7])
+    picks = best + sorted(rng.choice(rest, size=min(p.accuracy_samples, len(rest)), replace=False).tolist())
+    if not picks:
+        return df.iloc[:0]
+    X = _si(df.set_index("sample").loc[picks], names, unk)
+    m = _run(ctx, p, [(w, dict(zip(names, x))) for x in X])
+    ref = _frame(model, "reference", names, unk, X, m, obs)
+    return ref.assign(sample=len(df) + np.arange(len(ref)), of_sample=picks)
+
+
+def accuracy(samples: pd.DataFrame, obs) -> pd.DataFrame:
+    """The screening error of each observation, from the ``reference`` rows and the screened rows they rerun.
+
+    Columns: model, observation, pairs, max_abs_error, median_abs_error, unit, scale (the residual's unit:
+    the tolerance of the observation), max_error_over_scale, verdict_flips (pairs whose met/unmet differs).
+    """
+    rows = []
+    for model, _ in MODELS:
+        d = samples[samples["model"] == model]
+        ref = d[d["stage"] == "reference"]
+        scr = d.set_index("sample").loc[ref["of_sample"]] if len(ref) else d.iloc[:0]
+        for o in obs:
+            col, f = o.quantity + slug(o.unit), from_si(1.0, o.unit)
+            a, b = ref[col].to_numpy(float), scr[col].to_numpy(float)
+            e = np.abs(a - b)
+            e = e[np.isfinite(e)]
+            flips = int(np.sum((ref["residual_" + o.id].to_numpy() == 0) != (scr["residual_" + o.id].to_numpy() == 0)))
+            mx = float(e.max()) if e.size else float("nan")
+            rows.append({"model": model, "observation": o.id, "pairs": int(len(ref)), "max_abs_error": mx,
+                         "median_abs_error": float(np.median(e)) if e.size else float("nan"), "unit": o.unit,
+                         "scale": o.scale * f, "max_error_over_scale": mx / (o.scale * f), "verdict_flips": flips})
+    return pd.DataFrame(rows)
 
 
 def _best_rows(df, names, unk, obs):
@@ -170,7 +237,7 @@ def swim_identify(ctx) -> Result:
     obs = obs_mod.observations(p)
     if p.search:
         samples, sens = _search(ctx, p, names, unk, obs)
-        best = _best_rows(samples, names, unk, obs)
+        best = _best_rows(samples[samples["stage"] == "reference"], names, unk, obs)
     else:
         best, samples = _committed(ctx)
         missing = [n for n in names if n + slug(unk[n][2]) not in samples.columns]
@@ -188,6 +255,13 @@ def swim_identify(ctx) -> Result:
                                                   names, unk), _ranges(names, unk))) for m, _ in MODELS}
     _report(res, p, samples, again, obs, cover)
     res.add_table("sensitivity", sens)
+    if "of_sample" in samples.columns:
+        acc = accuracy(samples, obs)
+        res.add_table("accuracy", acc)
+        for r in acc.itertuples():
+            res.add_value(f"screen_error_{r.observation.replace('-', '_')}_{r.model.replace('-', '_')}",
+                          r.max_error_over_scale, description="largest screening error of this observation over "
+                          "the reference reruns, in units of its tolerance")
     return _calibrated(res)
 
 
@@ -214,8 +288,10 @@ def _report(res: Result, p, samples, again, obs, cover) -> None:
         R = d[["residual_" + o.id for o in obs]].to_numpy(float)
         sat = R == 0
         lhs = d[d["stage"] == "lhs"]
-        res.add_value(f"feasible_{key}", float(d["feasible"].astype(bool).any()), basis="calibrated",
-                      description="1 if some sample of the box meets every observation")
+        ref = d[d["stage"] == "reference"]
+        checked = ref if len(ref) else d  # sets run at the reference settings (all rows in older searches)
+        res.add_value(f"feasible_{key}", float(checked["feasible"].astype(bool).any()), basis="calibrated",
+                      description="1 if some sample of the box meets every observation at the reference settings")
         res.add_value(f"best_feasible_{key}", float(np.all(r == 0)), basis="calibrated")
         res.add_value(f"best_total_residual_{key}", float(np.sum(r ** 2)), basis="calibrated")
         res.add_value(f"samples_{key}", float(len(lhs)))
@@ -227,10 +303,15 @@ def _report(res: Result, p, samples, again, obs, cover) -> None:
         pairs = search.conflicts(sat)
         never = [o.id for k, o in enumerate(obs) if not sat[:, k].any()]
         best_r = ", ".join(f"{o.id} {ri:.3g}" for o, ri in zip(obs, r))
+        screened = d[d["stage"] != "reference"]
         evidence = (f"{len(lhs)} Latin-hypercube samples ({int((lhs['status'] == 'ok').sum())} ran) and "
-                    f"{len(d) - len(lhs)} refinement points (no range has an empty stretch wider than "
-                    f"{100 * cover[model]:.2g} % of it); {int(d['feasible'].astype(bool).sum())} meet every "
-                    f"observation. Residuals of the identified set (0 = met): {best_r}.")
+                    f"{len(screened) - len(lhs)} refinement points (no range has an empty stretch wider than "
+                    f"{100 * cover[model]:.2g} % of it); {int(screened['feasible'].astype(bool).sum())} meet every "
+                    f"observation as screened")
+        if len(ref):
+            evidence += (f", and {int(ref['feasible'].astype(bool).sum())} of the {len(ref)} sets rerun at the "
+                         f"reference settings")
+        evidence += f". Residuals of the identified set (0 = met): {best_r}."
         if pairs:
             evidence += " No sample meets both of: " + "; ".join(f"{obs[i].id} and {obs[j].id}" for i, j in pairs) + "."
         if never:

@@ -114,3 +114,36 @@ def test_sweep_runs_under_the_identified_set(searched):
     # the identified set here is the test's own file given at run time: the engine ranks that as user data,
     # above the analysis's own "calibrated"
     assert sw.result.values["resonant_ascent_speed"].basis == "user-data"
+
+
+def test_reference_reruns_pair_with_screened_rows_and_give_the_identified_set(searched):
+    _, out, _ = searched
+    smp, best = out.tables["samples"], out.tables["best"]
+    for model in ("paper", "added-mass"):
+        d = smp[smp["model"] == model].set_index("sample")
+        ref = d[d["stage"] == "reference"]
+        assert len(ref) >= 1
+        # each reference row reruns a screened row of the same model with the same unknowns
+        scr = d.loc[ref["of_sample"]]
+        assert set(scr["stage"]) <= {"lhs"} | {s for s in scr["stage"] if s.startswith("refine-")}
+        cols = [c for c in d.columns if c.startswith("actuator_amplitude") or c.startswith("pivot_height")]
+        assert np.allclose(ref[cols].to_numpy(float), scr[cols].to_numpy(float), rtol=1e-12)
+        # the identified set is one of the reference rows
+        b = best[(best["model"] == model) & (best["parameter"] == "pivot_height")]["value"].iloc[0]
+        assert np.isclose(ref["pivot_height_mm"].to_numpy(float), b, rtol=1e-9).any()
+    acc = out.tables["accuracy"]
+    assert set(acc["model"]) == {"paper", "added-mass"} and (acc["pairs"] >= 1).all()
+    assert list(acc.columns) == ["model", "observation", "pairs", "max_abs_error", "median_abs_error", "unit",
+                                 "scale", "max_error_over_scale", "verdict_flips"]
+
+
+def test_screening_error_is_zero_when_screening_runs_at_the_reference_settings(tmp_path):
+    same = {"screen_rtol": 1e-4, "screen_paper_solver": "RK45", "paper_rtol": 1e-4, "rtol": 1e-4,
+            "confirm_samples": 1, "accuracy_samples": 1}
+    out, _ = api.identify("swim", samples=2, seed=3, results=tmp_path / "r", data_dir=tmp_path / "d",
+                          params={**RUN, **OBS, **SEARCH, "refine_starts": 0, **same})
+    acc = out.tables["accuracy"]
+    assert (acc["pairs"] >= 1).all()
+    # the same runs again, up to the unit round trip of the table's columns
+    assert np.nanmax(acc["max_error_over_scale"].to_numpy(float)) < 1e-5
+    assert (acc["verdict_flips"] == 0).all()
