@@ -27,6 +27,8 @@ params:
   flight_frequency: {value: 265 Hz, source: "Movie S1 legend (265 wingbeats per second); Fig. S8 (driving frequency 265 Hz)"}
   air_density: {value: 1.2 kg/m^3, source: "air at 20 °C"}
   flight_duration: {value: 0.0755 s, description: "20 periods at 265 Hz from rest, body clamped (as experiments/hover.yaml)"}
+  flight_solver: {value: RK45, description: "solver of the run in air for both models and at every stage (the air run is not stiff)"}
+  flight_rtol: {value: 1e-4, description: "its relative tolerance: screen_rtol is too coarse for the lift-to-weight ratio near the hinge resonance (it flipped that observation in a trial search), and the air run is cheap, so it keeps the reference tolerance at every stage"}
   frequency: {value: 9 Hz, symbol: f, source: "replaced by each observation's frequency below"}
   duration: {value: 2 s, description: "simulated time from rest; not stated"}
   fluid_density: {value: 1000 kg/m^3, symbol: ρ, source: "water (Text S5.3.1: ~900x air); 1.2 kg/m^3 for air"}

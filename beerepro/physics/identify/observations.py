@@ -17,9 +17,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ...params import quantity
+from ...params import choice, quantity
 from ..dynamics import runs
-from ..dynamics.simulate import summarize
+from ..dynamics.simulate import METHODS, summarize
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -42,6 +42,9 @@ class ObservationSettings:
                                        default=265.0)
     air_density: float = quantity("kg/m^3", "ρ of air for the flight observation", positive=True, default=1.2)
     flight_duration: float = quantity("s", "length of the (tethered) run in air", positive=True, default=0.0755)
+    flight_solver: str = choice(*METHODS, doc="solver of the run in air (not stiff there), whatever the swimming "
+                                "runs use", default="RK45")
+    flight_rtol: float = quantity("1", "relative tolerance of the run in air", positive=True, max=1e-2, default=1e-4)
 
 
 @dataclass(frozen=True)
@@ -132,7 +135,8 @@ def measure(job: tuple) -> dict:
         out.update({f"{k}_{tag}": v for k, v in m.items()})
         sims[tag] = sim
     air = replace(P, frequency=o.flight_frequency, fluid_density=o.air_density)
-    h = runs.hover(air, replace(s, duration=o.flight_duration), clamp_body=True)
+    h = runs.hover(air, replace(s, duration=o.flight_duration, solver=o.flight_solver, rtol=o.flight_rtol),
+                   clamp_body=True)
     out["lift_to_weight_air"] = h.lift_to_weight if h.complete else np.nan
     if keep:
         out["sims"] = sims
