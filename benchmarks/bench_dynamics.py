@@ -151,7 +151,8 @@ def _stiff_rows():
         Pw = RobotParams(frequency=9.0, wing_added_mass=w, hinge_stop=np.radians(70))
         air = replace(Pw, frequency=265.0, fluid_density=1.2)
         base = None
-        for m, rt in (("RK45", 1e-4), ("ROS34PW2", 1e-4), ("ROS34PW2", 1e-3)):
+        # the last two: the identification's screening settings (screen_rtol 1e-2; ROS34PW2 for the paper model)
+        for m, rt in (("RK45", 1e-4), ("ROS34PW2", 1e-4), ("ROS34PW2", 1e-3), ("ROS34PW2", 1e-2), ("RK45", 1e-2)):
             cpu, nfev = 0.0, 0
             for f in (9.0, 5.0, 11.0):
                 s, c = _timed(replace(Pw, frequency=f), DURATION, method=m, rtol=rt)

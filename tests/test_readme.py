@@ -31,6 +31,12 @@ def test_the_rendering_follows_the_data(tmp_path):
     s.loc[s["model"] == "paper", [c for c in s.columns if c.startswith("residual_")]] = 0.0
     s.to_csv(tmp_path / "swim_identified_samples.csv", index=False)
     text = tool.render(tmp_path)
-    ok = int(((s["model"] == "paper") & (s["status"] == "ok")).sum())
-    assert f"**paper's model (no wing added mass)**: {ok} of {ok} runs meet every observation" in text
+    screened = s["stage"] != "reference"
+    ok = int(((s["model"] == "paper") & (s["status"] == "ok") & screened).sum())
+    runs = "screened runs" if (~screened).any() else "runs"
+    assert f"**paper's model (no wing added mass)**: {ok} of {ok} {runs} meet every observation" in text
     assert "The best set meets all of them." in text
+    if (~screened).any():  # the reference reruns are counted apart, and their error is tabulated
+        ref = int(((s["model"] == "paper") & (s["status"] == "ok") & ~screened).sum())
+        assert f"Of the {ref} sets rerun at the reference settings, {ref} meet every observation." in text
+        assert "Screening error" in text

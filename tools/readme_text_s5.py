@@ -50,6 +50,7 @@ def _column(samples: pd.DataFrame, quantity: str) -> str:
 
 
 def render(data_dir: Path = REPO / "experiments" / "data") -> str:
+    from beerepro.engine.units import from_si
     from beerepro.physics.identify.observations import observations
 
     samples = pd.read_csv(data_dir / "swim_identified_samples.csv")
@@ -63,23 +64,36 @@ def render(data_dir: Path = REPO / "experiments" / "data") -> str:
                  f"within their spec ranges: a Latin hypercube of {meta['samples']} samples per model "
                  f"(seed {meta['seed']}), then up to {meta['refine_starts']} least-squares refinements of "
                  f"{meta['refine_evaluations']} runs each, {meta['duration_s']:g} s from rest per swimming run.")
+    staged = "reference" in set(samples["stage"])
+    if staged:
+        lines.append(f"Screening and refinement ran at rtol {meta['screen_rtol']:g} (the paper's model on "
+                     f"{meta['screen_paper_solver']}, the shipped one on {meta['solver']}); the "
+                     f"{meta['confirm_samples']} best screened sets and {meta['accuracy_samples']} random ones "
+                     f"per model were run again at the reference settings ({meta['paper_solver']} at rtol "
+                     f"{meta['paper_rtol']:g} for the paper's model, {meta['solver']} at {meta['rtol']:g} for the "
+                     "shipped one), and the identified set is the best of those.")
     lines.append("")
     head = ["observation (paper)", "target"]
     per_model = {}
+    near = obs[0]
     for key, _ in MODELS:
         d = samples[samples["model"] == key]
+        ref = d[d["stage"] == "reference"] if staged else d
+        d = d[d["stage"] != "reference"] if staged else d
         ok = d[d["status"] == "ok"] if "status" in d else d
         met = (ok[res_cols].to_numpy() == 0.0)
-        total = (ok[res_cols].to_numpy() ** 2).sum(axis=1)
-        best = ok.iloc[int(np.argmin(total))] if len(ok) else None
-        per_model[key] = (d, ok, met, best)
+        rok = ref[ref["status"] == "ok"] if "status" in ref else ref
+        total = (rok[res_cols].to_numpy() ** 2).sum(axis=1)
+        dev = np.abs(rok[_column(samples, near.quantity)].to_numpy(float) - from_si(near.target, near.unit))
+        best = rok.iloc[int(np.lexsort((np.nan_to_num(dev, nan=np.inf), total))[0])] if len(rok) else None
+        per_model[key] = (d, ok, met, best, rok)
         head += [f"met by ({key})", f"best set ({key})"]
     lines.append("| " + " | ".join(head) + " |")
     lines.append("|" + "---|" * len(head))
     for j, o in enumerate(obs):
         row = [f"{o.id} ({o.where.replace('(', '').replace(')', '')})", _target_text(o)]
         for key, _ in MODELS:
-            d, ok, met, best = per_model[key]
+            d, ok, met, best, _ = per_model[key]
             row.append(f"{int(met[:, j].sum())} of {len(ok)}")
             if best is None:
                 row.append("—")
@@ -89,15 +103,18 @@ def render(data_dir: Path = REPO / "experiments" / "data") -> str:
         lines.append("| " + " | ".join(row) + " |")
     lines.append("")
     for key, label in MODELS:
-        d, ok, met, best = per_model[key]
+        d, ok, met, best, rok = per_model[key]
         feasible = int(met.all(axis=1).sum())
         failed = len(d) - len(ok)
         never = [o.id for j, o in enumerate(obs) if not met[:, j].any()]
         pairs = [(obs[a].id, obs[b].id) for a, b in itertools.combinations(range(len(obs)), 2)
                  if met[:, a].any() and met[:, b].any() and not (met[:, a] & met[:, b]).any()]
-        s = (f"- **{label}**: {feasible} of {len(ok)} runs meet every observation"
+        s = (f"- **{label}**: {feasible} of {len(ok)} {'screened ' if staged else ''}runs meet every observation"
              + (f" ({failed} run{'s' if failed > 1 else ''} failed and count{'' if failed > 1 else 's'} as "
                f"{'misses' if failed > 1 else 'a miss'})" if failed else "") + ".")
+        if staged:
+            s += (f" Of the {len(rok)} sets rerun at the reference settings, "
+                  f"{int((rok[res_cols].to_numpy() == 0).all(axis=1).sum())} meet every observation.")
         if never:
             s += f" No run meets {', '.join(never)}."
         if pairs:
@@ -107,6 +124,20 @@ def render(data_dir: Path = REPO / "experiments" / "data") -> str:
             s += (" The best set meets all of them." if not missed else
                   f" The best set (least summed squared residual) misses {', '.join(missed)}.")
         lines.append(s)
+    if staged:
+        from beerepro.analyses.text_s5_identify import accuracy
+
+        acc = accuracy(samples, obs)
+        lines += ["", "Screening error (reference rerun against its screened run, largest over the pairs, in units "
+                  "of each observation's tolerance; flips: pairs whose met/unmet differs):", ""]
+        lines.append("| observation | " + " | ".join(f"error ({k}) | flips ({k})" for k, _ in MODELS) + " |")
+        lines.append("|---|" + "---|---|" * len(MODELS))
+        for o in obs:
+            row = [o.id]
+            for k, _ in MODELS:
+                r = acc[(acc["model"] == k) & (acc["observation"] == o.id)].iloc[0]
+                row += [f"{r.max_error_over_scale:.2g}", f"{int(r.verdict_flips)} of {int(r.pairs)}"]
+            lines.append("| " + " | ".join(row) + " |")
     lines += ["", "The identified sets are in `experiments/data/swim_identified.csv` (pass a row back with "
               "`beerepro run swim --set NAME=VALUE ...`); `results/swim-identify/` holds the samples, the "
               "sensitivity of each observation to each constant and the figures, and `swim-sweep-identified` "

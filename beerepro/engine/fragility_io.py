@@ -137,6 +137,15 @@ def commit(p, samples: pd.DataFrame, failed: dict, manifest: dict) -> dict[str, 
     return paths
 
 
+def _read_json(path: Path) -> dict | None:
+    """``path`` parsed as a JSON object, or None (missing, unreadable, not UTF-8, not JSON, not an object)."""
+    try:
+        m = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeError, ValueError, RecursionError):
+        return None
+    return m if isinstance(m, dict) else None
+
+
 def load_committed(ref):
     """(plan, samples frame, failed, origin) from the committed samples of ``ref``; a SpecError when there
     are none or when the spec's ranges are no longer the ones that were sampled."""
@@ -148,7 +157,10 @@ def load_committed(ref):
     if not has_committed(resolved.id):
         raise SpecError(f"no committed fragility samples for {resolved.id!r} (expected {paths['manifest']})",
                         param="committed", origin="option")
-    m = json.loads(paths["manifest"].read_text(encoding="utf-8"))
+    m = _read_json(paths["manifest"])
+    if m is None or not {"ranges", "method", "samples", "seed", "failed"} <= set(m):
+        raise SpecError("the committed fragility manifest does not read as one (not UTF-8, not JSON, or keys "
+                        "missing); sample it again with --commit", where=str(paths["manifest"]))
     ranges = ranges_of(resolved)
     now = [[r.name, r.low, r.high] for r in ranges]
     then = [[r["name"], r["low_si"], r["high_si"]] for r in m["ranges"]]
@@ -182,9 +194,11 @@ def fragility_summary(results_dir: Path | None, experiment_id: str) -> dict | No
     root = Path(results_dir) if results_dir is not None else default_results_root()
     d = root / experiment_id / "fragility"
     try:
-        m = json.loads((d / "manifest.json").read_text(encoding="utf-8"))
+        m = store.read_manifest(d)
+        if m is None:
+            raise FileNotFoundError(d / "manifest.json")
         table = pd.read_csv(d / "tables" / "fragility.csv", keep_default_na=False)
-    except (FileNotFoundError, json.JSONDecodeError):
+    except (OSError, UnicodeError, ValueError):  # missing or unreadable: as if it was not run here
         if not has_committed(experiment_id):
             return None
         m, table = _from_committed(experiment_id)  # not run here: summarised from the committed samples

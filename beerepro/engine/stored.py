@@ -7,12 +7,13 @@ tables, values or manifest do not hold.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
 import pandas as pd
+
+from .errors import SpecError
 
 
 @dataclass
@@ -43,7 +44,12 @@ class Stored:
              manifest: dict | None = None) -> "Stored":
         d = Path(directory)
         if manifest is None:
-            manifest = json.loads((d / "manifest.json").read_text(encoding="utf-8"))
+            from .store import read_manifest
+
+            manifest = read_manifest(d)
+            if manifest is None:
+                raise SpecError("no readable beerepro manifest here (missing, not UTF-8 or not a JSON object)",
+                                where=str(d / "manifest.json"))
         tables = {p.stem: pd.read_csv(p) for p in sorted((d / "tables").glob("*.csv"))}
         values: dict[str, float] = {}
         units: dict[str, str] = {}

@@ -9,7 +9,6 @@ assumption that flips it.  Claims whose value does not move are listed beneath.
 """
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -18,6 +17,7 @@ import pandas as pd
 
 from ..engine import figures as figs
 from ..engine.fragility import moves
+from ..engine.store import read_manifest
 
 NAME = "tornado"
 
@@ -43,7 +43,7 @@ def tornado(outdir: Path, title: str = ""):
     samples = pd.read_csv(t / "samples.csv")
     design = pd.read_csv(t / "design.csv")
     ranges = pd.read_csv(t / "ranges.csv", keep_default_na=False)
-    m = json.loads((Path(outdir) / "manifest.json").read_text(encoding="utf-8"))
+    m = read_manifest(Path(outdir)) or {}
     names = list(ranges["assumption"])
     units = dict(zip(ranges["assumption"], ranges["unit"]))
     default = samples[samples["sample"] < 0].set_index("claim_id")["computed_value"].astype(float)

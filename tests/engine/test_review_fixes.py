@@ -314,3 +314,21 @@ def test_generate_writes_the_same_file_as_the_shipped_one(tmp_path):
     _ok(["generate", "pressure-sealed", "--out", out])
     assert out.read_bytes() == (EXPERIMENTS / "data" / "pressure_fig_s7_sealed.csv").read_bytes()
     assert sorted(p.name for p in out.parent.iterdir()) == ["sealed.csv"]  # no temporary file left
+
+
+def test_unreadable_manifests_are_one_line_errors_or_absent(tmp_path):
+    """stored.Stored.read, the report's fragility summary and the tornado figure read manifest.json through
+    one guarded reader: a manifest that is not JSON is a located SpecError, or 'not run here'."""
+    from beerepro.engine import fragility_io
+    from beerepro.engine.stored import Stored
+    from beerepro.errors import SpecError as _SpecError
+
+    d = tmp_path / "x"
+    (d / "tables").mkdir(parents=True)
+    (d / "manifest.json").write_bytes(b"\xff{not json")
+    with pytest.raises(_SpecError, match="manifest"):
+        Stored.read(d)
+    f = tmp_path / "r" / "no-such-experiment" / "fragility"
+    (f / "tables").mkdir(parents=True)
+    (f / "manifest.json").write_text("[1, 2", encoding="utf-8")
+    assert fragility_io.fragility_summary(tmp_path / "r", "no-such-experiment") is None
