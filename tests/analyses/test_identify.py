@@ -37,7 +37,10 @@ def test_identify_writes_the_committed_sets_format(searched):
     meta = json.loads((d / "data" / "swim_identified.json").read_text())
     assert meta["seed"] == 5 and meta["samples"] == 3
     assert {"beerepro", "numpy", "scipy", "SALib"} <= set(meta["versions"])
-    for t in ("samples", "best", "observations", "sensitivity", "trajectories"):
+    # the search is an overridden run (search: true), so its manifest does not call it the shipped default
+    run_manifest = json.loads((d / "results" / "swim-identify" / "manifest.json").read_text())
+    assert run_manifest["shipped_default"] is False and run_manifest["overrides"]["search"] is True
+    for t in ("samples", "best", "observations", "sensitivity", "trajectories", "accuracy"):
         assert (d / "results" / "swim-identify" / "tables" / f"{t}.csv").is_file(), t
     for fig in ("identify_pairs", "identify_pareto", "identify_trajectories"):
         assert (d / "results" / "swim-identify" / "figures" / f"{fig}.png").is_file(), fig

@@ -332,3 +332,15 @@ def test_unreadable_manifests_are_one_line_errors_or_absent(tmp_path):
     (f / "tables").mkdir(parents=True)
     (f / "manifest.json").write_text("[1, 2", encoding="utf-8")
     assert fragility_io.fragility_summary(tmp_path / "r", "no-such-experiment") is None
+
+
+def test_manifest_shipped_default_follows_the_report_rule(tmp_path):
+    """F20: shipped_default is true only for the shipped spec in its own folder with no override."""
+    from beerepro.engine.report import is_default_run
+
+    a = beerepro.run("fig-s4", results=tmp_path)
+    b = beerepro.run("fig-s4", {"contact_angle": "80 deg"}, results=tmp_path)
+    for out, expected in ((a, True), (b, False)):
+        m = json.loads((out.outdir / "manifest.json").read_text(encoding="utf-8"))
+        assert m["shipped_default"] is expected
+        assert is_default_run(m, "fig-s4") is expected
