@@ -72,6 +72,9 @@ def save(fig, directory: Path, name: str) -> list[Path]:
     with style():
         png = directory / f"{name}.png"
         fig.savefig(png, metadata={"Software": None})
+        # keep the layout the PNG was drawn with: constrained layout run again at the PDF's 72 dpi collapses
+        # figures with legends expanded above their axes (a warning, and a PDF laid out unlike the PNG)
+        fig.set_layout_engine("none")
         pdf = directory / f"{name}.pdf"
         fig.savefig(pdf, metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
         out += [png, pdf]
