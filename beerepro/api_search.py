@@ -59,7 +59,8 @@ def identify(model: str, *, samples: int | None = None, seed: int | None = None,
             "flight_duration_s": p["flight_duration"], "screen_rtol": p["screen_rtol"],
             "screen_paper_solver": p["screen_paper_solver"], "rtol": p["rtol"], "solver": p["solver"],
             "paper_solver": p["paper_solver"], "paper_rtol": p["paper_rtol"], "confirm_samples": p["confirm_samples"],
-            "accuracy_samples": p["accuracy_samples"], "files": [f"{stem}.csv", f"{stem}_samples.csv"],
+            "accuracy_samples": p["accuracy_samples"], "flight_solver": p["flight_solver"],
+            "flight_rtol": p["flight_rtol"], "files": [f"{stem}.csv", f"{stem}_samples.csv"],
             "versions": {k: ver(k) for k in ("beerepro", "numpy", "scipy", "SALib", "numba")}}
     (where / f"{stem}.json").write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n", encoding="utf-8")
     return out, [where / f"{stem}.csv", where / f"{stem}_samples.csv", where / f"{stem}.json"]

@@ -138,6 +138,14 @@ def render(data_dir: Path = REPO / "experiments" / "data") -> str:
                 r = acc[(acc["model"] == k) & (acc["observation"] == o.id)].iloc[0]
                 row += [f"{r.max_error_over_scale:.2g}", f"{int(r.verdict_flips)} of {int(r.pairs)}"]
             lines.append("| " + " | ".join(row) + " |")
+        air = obs[-1]
+        worst = acc[acc["observation"] == air.id]["max_error_over_scale"].max()
+        if meta.get("flight_rtol") is not None and worst > 0.1:
+            lines += ["", f"The run in air ({air.id}) is made with the same solver and tolerance at both stages, "
+                      "so its error is how far the result moves when the parameters change by round-off "
+                      "(the reference rerun reads them back from the table): where that is large, the flight "
+                      "run is sensitive to its inputs at that set, and the ratio is a spread rather than a number "
+                      "(docs/dynamics.md)."]
     lines += ["", "The identified sets are in `experiments/data/swim_identified.csv` (pass a row back with "
               "`beerepro run swim --set NAME=VALUE ...`); `results/swim-identify/` holds the samples, the "
               "sensitivity of each observation to each constant and the figures, and `swim-sweep-identified` "

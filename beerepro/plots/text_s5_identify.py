@@ -23,6 +23,13 @@ def _unknown_columns(samples, sens, model, k):
     return cols
 
 
+def _wrapped(column: str, width: int = 18) -> str:
+    """A sample column as an axis label on lines of at most ``width`` characters (the names are long)."""
+    import textwrap
+
+    return "\n".join(textwrap.wrap(column.replace("_", " "), width))
+
+
 def _residual_columns(t):
     return [c for c in t.columns if c.startswith("residual_")]
 
@@ -50,9 +57,9 @@ def identify_pairs(s):
                 ax.plot(d[cols[j]], d[cols[i]], ".", color="0.85", ms=1.5)
                 ax.plot(d[cols[j]][shown], d[cols[i]][shown], ".", color="C2" if feas.any() else "C1", ms=2.5)
                 if i == k - 1:
-                    ax.set_xlabel(cols[j], fontsize=4)
+                    ax.set_xlabel(_wrapped(cols[j]), fontsize=4)
                 if j == 0:
-                    ax.set_ylabel(cols[i], fontsize=4)
+                    ax.set_ylabel(_wrapped(cols[i]), fontsize=4)
         axes[0, m * k].set_title(f"{model} model: {what}", fontsize=6, loc="left")
     return fg
 

@@ -150,3 +150,32 @@ def test_screening_error_is_zero_when_screening_runs_at_the_reference_settings(t
     # the same runs again, up to the unit round trip of the table's columns
     assert np.nanmax(acc["max_error_over_scale"].to_numpy(float)) < 1e-5
     assert (acc["verdict_flips"] == 0).all()
+
+
+def _committed_air_run(model, *, rtol, nudge=0.0):
+    """Lift-to-weight of the committed identified set of ``model`` in the clamped run in air."""
+    from dataclasses import replace
+
+    from beerepro.analyses.text_s5_identify import IdentifyParams, identified_values
+    from beerepro.physics.dynamics import runs
+
+    r = runner.prepare("swim-identify")
+    p = IdentifyParams(**{k: v for k, v in r.params.items() if k in IdentifyParams.__dataclass_fields__})
+    best = pd.read_csv(EXPERIMENTS / "data" / "swim_identified.csv")
+    s = replace(p, **identified_values(best, model))
+    P = s.robot_params()
+    air = replace(P, frequency=p.flight_frequency, fluid_density=p.air_density,
+                  actuator_amplitude=P.actuator_amplitude * (1.0 + nudge))
+    return runs.hover(air, replace(s, duration=p.flight_duration, solver="RK45", rtol=rtol),
+                      clamp_body=True).lift_to_weight
+
+
+def test_finding_the_paper_models_air_run_is_sensitive_to_its_inputs():
+    """docs/dynamics.md: a 1e-13 change of the drive moves the paper model's lift in air by a sizeable
+    fraction of the weight, at any tolerance; the shipped model's converges as the tolerance tightens."""
+    for rtol in (1e-4, 1e-8):
+        a, b = _committed_air_run("paper", rtol=rtol), _committed_air_run("paper", rtol=rtol, nudge=1e-13)
+        assert abs(a - b) > 0.05, (rtol, a, b)
+        assert min(a, b) >= 1.0  # the verdict (lift >= weight) holds over the spread
+    a, b = _committed_air_run("added-mass", rtol=1e-8), _committed_air_run("added-mass", rtol=1e-8, nudge=1e-13)
+    assert abs(a - b) < 1e-3
