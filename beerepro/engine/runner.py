@@ -322,7 +322,6 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
         "inputs": {n: {"path": str(p), "sha256": digests[n], "basis": resolved.input_basis[n]}
                    for n, p in resolved.inputs.items()},
         "user_fit": resolved.user_fit,
-        # the rule of report.is_default_run: the shipped spec in its own folder, no override, not a fit
         "shipped_default": (outdir == root / resolved.id and not resolved.overrides and not resolved.user_fit
                             and is_shipped_spec(resolved.path, resolved.id)),
         "extra_files": ctx.extra_files,
