@@ -137,15 +137,6 @@ def commit(p, samples: pd.DataFrame, failed: dict, manifest: dict) -> dict[str, 
     return paths
 
 
-def _read_json(path: Path) -> dict | None:
-    """``path`` parsed as a JSON object, or None (missing, unreadable, not UTF-8, not JSON, not an object)."""
-    try:
-        m = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeError, ValueError, RecursionError):
-        return None
-    return m if isinstance(m, dict) else None
-
-
 def load_committed(ref):
     """(plan, samples frame, failed, origin) from the committed samples of ``ref``; a SpecError when there
     are none or when the spec's ranges are no longer the ones that were sampled."""
@@ -157,7 +148,7 @@ def load_committed(ref):
     if not has_committed(resolved.id):
         raise SpecError(f"no committed fragility samples for {resolved.id!r} (expected {paths['manifest']})",
                         param="committed", origin="option")
-    m = _read_json(paths["manifest"])
+    m = store.read_json(paths["manifest"])
     if m is None or not {"ranges", "method", "samples", "seed", "failed"} <= set(m):
         raise SpecError("the committed fragility manifest does not read as one (not UTF-8, not JSON, or keys "
                         "missing); sample it again with --commit", where=str(paths["manifest"]))

@@ -316,14 +316,20 @@ def _swap(tmp: Path, outdir: Path, attempts: int = 5) -> None:
         shutil.rmtree(old, ignore_errors=True)
 
 
-def read_manifest(outdir: Path) -> dict | None:
-    """The parsed manifest.json of ``outdir``, or None when there is none that reads as a JSON object
-    (missing, ``outdir`` a file or a link to one, manifest.json a folder, unreadable, not UTF-8, not JSON)."""
+def read_json(path: Path) -> dict | None:
+    """``path`` parsed as a JSON object, or None when it does not read as one (missing, a folder,
+    unreadable, not UTF-8, not JSON, not an object)."""
     try:
-        m = json.loads((Path(outdir) / "manifest.json").read_text(encoding="utf-8"))
+        m = json.loads(Path(path).read_text(encoding="utf-8"))
     except (OSError, UnicodeError, ValueError, RecursionError):  # JSONDecodeError is a ValueError
         return None
     return m if isinstance(m, dict) else None
+
+
+def read_manifest(outdir: Path) -> dict | None:
+    """The parsed manifest.json of ``outdir`` (:func:`read_json`; None also when ``outdir`` is a file or a
+    link to one)."""
+    return read_json(Path(outdir) / "manifest.json")
 
 
 def files_unchanged(digests: dict[str, str]) -> bool:
