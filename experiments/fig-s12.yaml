@@ -44,6 +44,10 @@ assumptions:
     range: [15 deg, 60 deg]
     symbol: α0
     source: "no underwater stroke amplitude is reported; ±20-35° from the quasi-static actuator torque over the stroke stiffness (robobee-parameters sheet, estimate), widened to 15-60°"
+  visible_change:
+    value: 5 %
+    range: [1 %, 10 %]
+    source: "not stated; the smallest change over the sweep, as a share of a curve's mean level, that a reader of Fig. S12 F could see on its axes (1 % of the level is about a line width on a figure of this size, 10 % is plain to see)"
   wing_span_min: {value: 7.8 mm, source: "lower end of the R range (calibration box)"}
   wing_span_max: {value: 17 mm, source: "upper end of the R range (calibration box)"}
   mean_chord_min: {value: 2.9 mm, source: "lower end of the R' range (calibration box)"}
@@ -79,6 +83,12 @@ claims:
     where: "Text S7.2 para 8; Fig. S12 F"
     paper_value: true
     computed: bias_monotonic_decreasing
+  - id: s7-bias-monotonic-from-rest
+    claim: "Read over the window of Fig. S12 D/E from rest, the magnitude of the mean pitch bias decreases monotonically as the flapping frequency increases."
+    where: "Text S7.2 para 8; Fig. S12 D-F"
+    paper_value: true
+    computed: bias_from_rest_monotonic_decreasing
+    note: "A reading, not the paper's stated method: the mean of θ(t) over trace_duration from rest at each frequency of the sweep, judged by the same rule as the steady curves."
   - id: s7-bias-nonzero
     claim: "The bias torque gives a non-zero mean pitch offset."
     where: "Text S7.2 para 8; Fig. S12 F"

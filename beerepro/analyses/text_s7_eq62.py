@@ -12,6 +12,7 @@ import pandas as pd
 from ..engine.errors import SpecError
 from ..engine.registry import analysis
 from ..engine.result import Result
+from ..params import quantity
 from ..physics import stability as st
 from ..physics.stability import readings as rd
 from ..plots import text_s7_eq62 as _figures  # noqa: F401  (registers the figures)
@@ -21,6 +22,9 @@ from .text_s7_sweep import Batching, run_sweep
 @dataclass(frozen=True)
 class Fig12Params(Batching, rd.FactorOfThreeParams):
     """Eq. 62 at its nominal point, the sweep's solver and batch limit, and the readings' settings (SI)."""
+
+    visible_change: float = quantity("1", "smallest change over the sweep, as a share of the curve's mean level, "
+                                     "that a reader of Fig. S12 F could see", positive=True, max=1)
 
 
 def _check(p: Fig12Params) -> None:
@@ -45,6 +49,102 @@ def _reading(name, amp, ratio, bias) -> dict:
             "ratio": ratio, "bias_low_deg": math.degrees(bias[0]), "bias_high_deg": math.degrees(bias[1])}
 
 
+def _with_rest_columns(p: Fig12Params, table: pd.DataFrame) -> pd.DataFrame:
+    """The sweep table with what a run from rest shows beside each steady state: the e-folding time of
+    the slowest Floquet mode, the bias the period-averaged balance predicts from the steady amplitude,
+    and the mean and half peak-to-peak of θ over ``trace_duration`` from rest (Fig. S12 D/E's window)."""
+    f = table["frequency_hz"].to_numpy()
+    rest = rd.from_rest(p, f, p.trace_duration, n_steps=p.steps_per_period)
+    out = table.copy()
+    out["from_rest_error_rad"] = [float(f"{v:.2g}") for v in rest.error]
+    out["slow_mode_time_s"] = np.round(rd.slow_mode_time(f, table["floquet_max_abs"]), 6)
+    out["bias_averaged_balance_deg"] = np.degrees(rd.averaged_bias(p, np.radians(table["pitch_amplitude_deg"])))
+    out["bias_from_rest_deg"] = np.degrees(rest.window.mean)
+    out["amplitude_from_rest_deg"] = np.degrees(rest.window.whole)
+    for col in ("bias_averaged_balance_deg", "bias_from_rest_deg", "amplitude_from_rest_deg"):
+        out[col] = out[col].round(7)
+    return out
+
+
+def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: str) -> None:
+    """Fig. S12 F's 'decreases monotonically', judged three ways over the sweep: the steady amplitude, the
+    steady |bias|, and |mean θ| over the traces' window from rest.  A curve falls only when every step is
+    beyond its numerical error (step doubling) and falls at every corner of the plausible box, and the
+    whole fall is one a reader could see (``visible_change`` of its level)."""
+    good = table[table["status"] == "periodic"].sort_values("frequency_hz")
+    enough = len(good) >= 2 and len(good) == len(table)
+    freqs = good["frequency_hz"].to_numpy()
+    N, T = p.steps_per_period, p.trace_duration
+    good = good.copy()
+    good["from_rest_error_rad"] = good["from_rest_error_rad"].fillna(np.inf)
+    if len(freqs):
+        fine = rd.step_doubled([p.at(f) for f in freqs], p)
+        c_amp, c_bias = rd.corner_values(p, freqs)
+        rest_c = rd.from_rest(p, freqs, T, n_steps=N, corners=True).window.mean
+    else:
+        fine, c_amp, c_bias, rest_c = None, np.zeros((0, 8)), np.zeros((0, 8)), np.zeros((0, 8))
+    amp = np.radians(good["pitch_amplitude_deg"].to_numpy())
+    bias = np.abs(np.radians(good["pitch_bias_deg"].to_numpy()))
+    rest = np.abs(np.radians(good["bias_from_rest_deg"].to_numpy()))
+    cases = (
+        ("s7-amplitude-monotonic", "amplitude_monotonic_decreasing", "amplitude", "steady amplitude", amp,
+         rd.resolution(amp, fine.amplitude, p.tolerance) if fine is not None else amp, c_amp, ("amplitude_low", "amplitude_high")),
+        ("s7-bias-monotonic", "bias_monotonic_decreasing", "bias", "steady |bias|", bias,
+         rd.resolution(bias, np.abs(fine.bias), p.tolerance) if fine is not None else bias, np.abs(c_bias),
+         ("bias_low", "bias_high")),
+        ("s7-bias-monotonic-from-rest", "bias_from_rest_monotonic_decreasing", "bias_from_rest",
+         f"|mean θ| over {T:g} s from rest", rest, good["from_rest_error_rad"].to_numpy(), np.abs(rest_c), ()),
+    )
+    for claim, value, stem, label, coarse, r, corners, derived in cases:
+        thr = r[:-1] + r[1:]
+        kinds = rd.classify_over_box(np.diff(coarse), thr, np.diff(corners, axis=0))
+        noise = sum(not abs(d) > t for d, t in zip(np.diff(coarse), thr))
+        total = coarse[-1] - coarse[0] if len(coarse) else math.nan
+        level = float(np.mean(coarse)) if len(coarse) else math.nan
+        seen = rd.visible(total, level, p.visible_change)
+        res.add_value(f"{stem}_relative_change", total / level if level else math.nan, "1",
+                      description=f"{label}: change over the sweep as a share of its mean")
+        holds = enough and all(k == "falls" for k in kinds) and seen
+        res.add_value(value, float(holds), "1", derived_from=derived + (f"{stem}_relative_change", "visible_change"),
+                      description=f"{label} falling beyond the numerical error, at every corner of the plausible "
+                                  "box, over every interval of the sweep, by a visible share of its level")
+        n = {k: kinds.count(k) for k in ("falls", "rises", "flat")}
+        res.note_claim(claim, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the {label} changes by "
+                              f"{math.degrees(total):+.3g}° in all ({total / level:+.2%} of its mean "
+                              f"{math.degrees(level):.3g}°; a change shows on the figure from {p.visible_change:.0%} of the level: "
+                              f"{'visible' if seen else 'not visible, so the curve is flat'}); of {len(kinds)} "
+                              f"intervals {n['falls']} fall, {n['rises']} rise and {n['flat']} are flat ({noise} "
+                              f"within the numerical error, largest {math.degrees(float(r.max())) if r.size else math.nan:.2g}°; "
+                              "the rest of one sign at some corners of the plausible R, R', α0 box and of the "
+                              "other at others; a step counts only when every corner agrees).")
+    res.note_claim("s7-amplitude-monotonic", steady)
+    if len(freqs):
+        _bias_finding(res, p, good, steady)
+
+
+def _bias_finding(res: Result, p: Fig12Params, good: pd.DataFrame, steady: str) -> None:
+    """Why the steady bias does not follow f, and what a run from rest shows instead (s7-bias-monotonic)."""
+    pred, b = good["bias_averaged_balance_deg"].to_numpy(), good["pitch_bias_deg"].to_numpy()
+    tau = good["slow_mode_time_s"].to_numpy()
+    rest = good["bias_from_rest_deg"].to_numpy()
+    f = good["frequency_hz"].to_numpy()
+    res.add_value("bias_balance_error_max", float(np.max(np.abs(np.radians(pred - b)))), "rad",
+                  description="largest |steady bias − asin(−τ_o / (F_b,b l J0(a)))| over the sweep")
+    res.add_value("slow_mode_time_low_f", float(tau[0]), "s", description="slowest mode's e-folding time, lowest f")
+    res.add_value("slow_mode_time_high_f", float(tau[-1]), "s",
+                  description="slowest mode's e-folding time, highest f")
+    text = (f"The steady bias is pinned by the period-averaged balance sin b = −τ_o / (F_b,b l J0(a)), where f "
+            f"enters only through the amplitude a: that balance gives the steady bias within "
+            f"{np.max(np.abs(pred - b)):.2g}° at every frequency. The slowest Floquet mode, the bias relaxing towards "
+            f"it, decays with an e-folding time of {tau[0]:.2g} s at {f[0]:g} Hz and {tau[-1]:.2g} s at {f[-1]:g} Hz "
+            f"(longer at high f), so a {p.trace_duration:g} s run from rest is far from the steady bias, and "
+            f"further at high f: its mean θ is {rest[0]:.3g}° at {f[0]:g} Hz and {rest[-1]:.3g}° at {f[-1]:g} Hz. "
+            "Fig. S12 F's falling bias is what such a window shows (s7-bias-monotonic-from-rest), not the steady "
+            "state. ")
+    res.note_claim("s7-bias-monotonic", text + steady)
+    res.note_claim("s7-bias-monotonic-from-rest", text)
+
+
 @analysis("fig-s12", params=Fig12Params, sweeps=True)
 def fig_s12(ctx) -> Result:
     """Eq. 62 driven by eq. 61: steady pitch amplitude and bias against frequency (Fig. S12 F),
@@ -53,7 +153,7 @@ def fig_s12(ctx) -> Result:
     _check(p)
     res = Result()
     points = ctx.points()
-    table = run_sweep(ctx, points, p.batch_size)
+    table = _with_rest_columns(p, run_sweep(ctx, points, p.batch_size))
     res.add_table("pitch_vs_frequency", table)
     _failed_note(res, table)
     f_lo, f_hi = p.low_frequency, p.high_frequency
@@ -95,7 +195,13 @@ def fig_s12(ctx) -> Result:
         res.add_value(name, float(fn(d_corners)) if np.isfinite(d_corners).all() else math.nan, "rad",
                       description="amp(high f) - amp(low f) over the corners of the plausible (R, R', α0) box")
     direction = rd.classify_over_box([d_amp], [thr], [d_corners])[0]
-    amps = ("amplitude_difference", "amplitude_difference_min_over_box", "amplitude_difference_max_over_box")
+    mean_amp = 0.5 * (amp_lo + amp_hi)
+    unseen = direction != "flat" and not rd.visible(d_amp, mean_amp, p.visible_change)
+    direction = "flat" if unseen else direction
+    res.add_value("visible_change", p.visible_change, "1",
+                  description="smallest change a reader of Fig. S12 F could see, as a share of the curve's level")
+    amps = ("amplitude_difference", "amplitude_difference_min_over_box", "amplitude_difference_max_over_box",
+            "visible_change")
     res.add_value("text_direction_holds", float(direction == "rises"), "1", derived_from=amps,
                   description="amplitude lower at the low frequency (Text S7.2's wording), beyond resolution")
     res.add_value("caption_direction_holds", float(direction == "falls"), "1", derived_from=amps,
@@ -107,7 +213,9 @@ def fig_s12(ctx) -> Result:
               f"period, so a run from rest needs ~{sol.settling_periods_high:.0f} periods to settle).")
     if direction == "flat":
         lo_c, hi_c = (math.degrees(float(np.nanmin(d_corners))), math.degrees(float(np.nanmax(d_corners))))
-        why = (f"within the numerical error ({math.degrees(thr):.2g}°)" if not abs(d_amp) > thr else
+        why = (f"only {abs(d_amp) / mean_amp:.2%} of the mean amplitude, below the {p.visible_change:.0%} a reader "
+               "of the figure could see" if unseen else
+               f"within the numerical error ({math.degrees(thr):.2g}°)" if not abs(d_amp) > thr else
                f"of one sign at some corners of the plausible R, R', α0 box and of the other at others "
                f"({lo_c:+.3g}° to {hi_c:+.3g}°)")
         text = (f"Flat: amp({f_hi:g} Hz) − amp({f_lo:g} Hz) = {math.degrees(d_amp):+.3g}° is {why}, so the "
@@ -116,37 +224,7 @@ def fig_s12(ctx) -> Result:
         text = f"The model's amplitude {direction} from {f_lo:g} to {f_hi:g} Hz by {math.degrees(abs(d_amp)):.3g}°. "
     for cid in ("s7-text-direction", "s7-caption-direction"):
         res.note_claim(cid, text + steady)
-    good = table[table["status"] == "periodic"].sort_values("frequency_hz")
-    enough = len(good) >= 2 and len(good) == len(table)
-    gp = [p.at(f) for f in good["frequency_hz"]]
-    gfine = rd.step_doubled(gp, p) if gp else None
-    freqs = good["frequency_hz"].to_numpy()
-    c_amp, c_bias = rd.corner_values(p, freqs) if len(freqs) else (np.zeros((0, 8)), np.zeros((0, 8)))
-    for claim, value, col, coarse, fine_v, corners in (
-            ("s7-amplitude-monotonic", "amplitude_monotonic_decreasing", "amplitude",
-             np.radians(good["pitch_amplitude_deg"].to_numpy()), None if gfine is None else gfine.amplitude, c_amp),
-            ("s7-bias-monotonic", "bias_monotonic_decreasing", "|bias|",
-             np.abs(np.radians(good["pitch_bias_deg"].to_numpy())), None if gfine is None else np.abs(gfine.bias),
-             np.abs(c_bias))):
-        r = rd.resolution(coarse, fine_v, p.tolerance) if fine_v is not None else np.zeros(0)
-        thr_i = r[:-1] + r[1:]
-        kinds = rd.classify_over_box(np.diff(coarse), thr_i, np.diff(corners, axis=0))
-        noise = sum(not abs(d) > t for d, t in zip(np.diff(coarse), thr_i))
-        holds = enough and all(k == "falls" for k in kinds)
-        res.add_value(value, float(holds), "1", derived_from=(
-            ("amplitude_low", "amplitude_high") if col == "amplitude" else ("bias_low", "bias_high")),
-                      description=f"{col} falling beyond the numerical error, at every corner of the plausible box, "
-                                  "over every interval of the sweep")
-        total = coarse[-1] - coarse[0] if len(coarse) else math.nan
-        n = {k: kinds.count(k) for k in ("falls", "rises", "flat")}
-        level = float(np.mean(coarse)) if len(coarse) else math.nan
-        res.note_claim(claim, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the steady {col} changes by "
-                              f"{math.degrees(total):+.3g}° in all ({total / level:+.2%} of its mean "
-                              f"{math.degrees(level):.3g}°); of {len(kinds)} intervals {n['falls']} fall, "
-                              f"{n['rises']} rise and {n['flat']} are flat ({noise} within the numerical error, "
-                              f"largest {math.degrees(float(r.max())) if r.size else math.nan:.2g}°; the rest of "
-                              "one sign at some corners of the plausible R, R', α0 box and of the other at others; "
-                              "a step counts only when every corner agrees). " + steady)
+    _monotonic_claims(res, p, table, steady)
     res.add_value("buoyancy_weight_fraction", sol.buoyancy_weight_fraction, "1")
     res.add_value("mass_for_stated_fraction", sol.mass_for_stated_fraction, "kg",
                   description="robot mass for which F_b,b would be 25 % of the weight")

@@ -41,10 +41,13 @@ def fig_s12_f(s):
                 label="amplitude")
         ax.plot(ok["frequency_hz"], ok["pitch_bias_deg"].abs(), ":", color="k", marker="s", ms=2.5,
                 label="|bias|")
+        if "bias_from_rest_deg" in t:
+            ax.plot(t["frequency_hz"], t["bias_from_rest_deg"].abs(), "--", color="C0", marker="^", ms=2.5,
+                    label=f"|mean θ|, first {s.params.trace_duration:g} s from rest")
         for r in t[t["status"] != "periodic"].itertuples():
             ax.axvline(r.frequency_hz, color="C3", lw=0.6, alpha=0.5)
         ax.set_xlabel("flapping frequency (Hz)")
-        ax.set_ylabel("steady pitch (deg)")
+        ax.set_ylabel("pitch (deg)")
         ax.set_ylim(bottom=0)
         ax.legend(loc="lower left")
         ax.set_title(title)

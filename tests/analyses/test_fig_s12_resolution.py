@@ -31,12 +31,67 @@ def test_direction_and_monotonic_claims_do_not_hang_on_noise_or_the_sweep_start(
         # the resolution kept is the numerical error alone (review F15), not a spread of the level
         assert v["amplitude_difference"].resolution == pytest.approx(r + v["amplitude_high"].resolution)
         assert float(c.loc["s7-factor-three", "resolution"]) > 0
-    # the bias: on the shipped sweep the 3 -> 3.5 Hz step is not of one sign over the box, so the claim is
-    # not supported; from 3.5 Hz every step falls beyond the error at every corner, by a fraction of a percent
-    shipped, later = (r.claims.set_index("claim_id").loc["s7-bias-monotonic"] for r in runs)
-    assert shipped["verdict"] == "discrepancy" and "1 are flat" in shipped["note"]
-    assert later["verdict"] == "reproduced" and "0 are flat" in later["note"]
-    assert "% of its mean" in later["note"]
+    # the bias is settled by the steady state, not by where the sweep starts: over the sweep it moves by a
+    # fraction of a percent of its level, too little to see on Fig. S12 F, from 3 Hz and from 3.5 Hz alike
+    for out in runs:
+        c = out.claims.set_index("claim_id")
+        bias = c.loc["s7-bias-monotonic"]
+        assert bias["verdict"] == "discrepancy" and "not visible" in bias["note"]
+        v = out.result.values
+        assert 0 < abs(v["bias_relative_change"].value) < 0.01 < v["visible_change"].value
+        # the period-averaged balance sin b = -τ_o / (F_b,b l J0(a)) predicts the steady bias to a fraction of
+        # a degree at every frequency; a run from rest is still far from it, and shows the paper's trend
+        assert v["bias_balance_error_max"].value < math.radians(0.5)
+        assert v["slow_mode_time_high_f"].value > v["slow_mode_time_low_f"].value
+        assert c.loc["s7-bias-monotonic-from-rest", "verdict"] == "reproduced"
+        assert v["bias_from_rest_relative_change"].value < -0.5
+    # the visibility rule, not noise, is what flattens the bias: with a threshold below its change, the
+    # later sweep (every step falling at every corner) would count it as falling
+    tiny = beerepro.run("fig-s12", {"sweep.frequency": {"start": "3.5 Hz", "stop": "15 Hz", "num": 24},
+                                    "visible_change": 1e-5}, write=False)
+    assert tiny.claims.set_index("claim_id").loc["s7-bias-monotonic", "verdict"] == "reproduced"
+
+
+def test_the_averaged_balance_and_the_slow_mode():
+    from beerepro import api
+    r = api.show("fig-s12")
+    p = r.analysis.build_params(r.params)
+    # a = 0: the buoyancy holds the bias torque alone, sin b = -τ_o / (F_b,b l)
+    assert rd.averaged_bias(p, 0.0) == pytest.approx(math.asin(-p.bias_torque / (p.buoyancy_force * p.buoyancy_arm)))
+    # J0 shrinks the buoyancy's mean torque, so the bias grows with the amplitude
+    assert abs(rd.averaged_bias(p, 0.5)) > abs(rd.averaged_bias(p, 0.0))
+    assert np.isnan(rd.averaged_bias(p, 2.405))  # J0's first zero: buoyancy cannot hold τ_o
+    assert rd.slow_mode_time(2.0, math.exp(-1.0)) == pytest.approx(0.5)
+    assert rd.slow_mode_time(2.0, 1.0) == math.inf
+
+
+def test_a_run_from_rest_keeps_its_own_window_beside_other_frequencies():
+    """Each point of a fixed-length run from rest ends after its own whole periods, whatever frequencies
+    are integrated beside it (a 5 Hz point beside a 15 Hz one once ran three times too long)."""
+    from beerepro import api
+    r = api.show("fig-s12")
+    p = r.analysis.build_params(r.params)
+    alone = rd.from_rest(p, [5.0], 2.0, n_steps=200)
+    beside = rd.from_rest(p, [5.0, 15.0], 2.0, n_steps=200)
+    for a, b in zip((alone.window.whole, alone.window.last, alone.window.mean),
+                    (beside.window.whole, beside.window.last, beside.window.mean)):
+        assert a[0] == b[0]
+    # and the reading is resolved: doubling the steps moves the mean by less than the accepted error
+    assert 0 < alone.error[0] <= rd.FROM_REST_ACCURACY
+
+
+def test_a_run_from_rest_beyond_the_explicit_limit_is_refined():
+    """At the strongest-drag corner of the box, 200 RK4 steps per period blow up from rest; the reading is
+    run again with more steps rather than reported as NaN or dropped."""
+    from beerepro import api
+    r = api.show("fig-s12")
+    p = r.analysis.build_params(r.params)
+    corner = rd.box_corners(p)[-1]
+    q = p.at(10.0, **corner)
+    from beerepro.physics.stability import eq62
+    assert not np.isfinite(eq62.window_amplitude(eq62.stack([q]), 3.0, n_steps=200)[2]).all()
+    w = rd.from_rest(p, [10.0], 3.0, n_steps=200, corners=True)
+    assert np.isfinite(w.window.mean).all() and w.steps[0, -1] > 200
 
 
 def test_a_step_counts_only_when_every_corner_agrees():

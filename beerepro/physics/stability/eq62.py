@@ -84,6 +84,7 @@ class Eq62Kernel:
         self.Ra0w = arr["wing_span"] * arr["stroke_amplitude"] * w  # R α0 ω (m/s)
         self.Rp = arr["mean_chord"]
         self.compiled = compiled  # numba is imported on the first integration, not here
+        self._tables: dict[int, np.ndarray] = {}  # the drive table per step count, built once
 
     def acc(self, th, om, cs):
         x = self.Ra0w * cs + self.Rp * om  # wing chord speed R α̇ + R' θ̇ (eq. 60)
@@ -95,6 +96,11 @@ class Eq62Kernel:
         ax, aw = cache
         return (-self.Fl * np.cos(th) * self.invA0,
                 -(2 * self.A1 * ax * self.Rp + 2 * self.A2 * aw) * self.invA0)
+
+    def _table(self, n_steps: int) -> np.ndarray:
+        if n_steps not in self._tables:
+            self._tables[n_steps] = shooting.drive_table(n_steps)
+        return self._tables[n_steps]
 
     def integrate_periods(self, th, om, n_steps: int, n_periods: int, jacobian: bool, record: bool):
         """:func:`.shooting.integrate_periods` for this kernel, compiled (None when numba is missing)."""
@@ -111,7 +117,7 @@ class Eq62Kernel:
         c = np.ascontiguousarray
         th1, om1, phi, smp = _eq62_rk4.integrate(th, om, c(self.A1), c(self.A2), c(self.invA0), c(self.Fl),
                                                  c(self.tau), c(self.Ra0w), c(self.Rp), c(self.period),
-                                                 shooting.drive_table(n_steps), int(n_periods), bool(jacobian),
+                                                 self._table(n_steps), int(n_periods), bool(jacobian),
                                                  bool(record))
         return th1, om1, (phi if jacobian else None), (smp if record else None)
 
@@ -135,11 +141,29 @@ def simulate(model, duration: float, *, n_steps: int = 200, theta0=0.0, thetadot
 def window_amplitude(model: PitchModel, duration: float, *, n_steps: int = 200):
     """A fixed-length simulation from rest (another reading of Fig. S12 D/E).
 
-    Returns (half peak-to-peak over the whole window, over its last period, window mean) in rad.
+    Each point runs for ``duration`` rounded up to its own whole periods (points with the same count
+    are integrated together).  Returns (half peak-to-peak over the whole window, over its last
+    period, window mean) in rad.  The mean is that of the period-averaged pitch over exactly
+    ``duration`` (a last, partial period weighted by its fraction), so it follows the slow drift
+    smoothly in f and is not stepped by where the window cuts an oscillation.
     """
-    t, th = simulate(model, duration, n_steps=n_steps)
-    last = th[-(n_steps + 1):]
-    return 0.5 * (th.max(0) - th.min(0)), 0.5 * (last.max(0) - last.min(0)), th.mean(0)
+    arr = model.arrays()
+    periods = np.ceil(duration * arr["frequency"] - 1e-9).astype(int)
+    whole, last, mean = (np.full(periods.shape, np.nan) for _ in range(3))
+    for m in np.unique(periods):
+        idx = np.flatnonzero(periods == m)
+        _, th = simulate(Eq62Kernel({k: v[idx] for k, v in arr.items()}), m / arr["frequency"][idx].max(),
+                         n_steps=n_steps)
+        tail = th[-(n_steps + 1):]
+        whole[idx], last[idx] = 0.5 * (th.max(0) - th.min(0)), 0.5 * (tail.max(0) - tail.min(0))
+        ends = th[::n_steps]  # θ at the start of each period and at the end of the last, (m + 1, points)
+        per = (th[:-1].reshape(m, n_steps, -1).sum(1) + 0.5 * (ends[1:] - ends[:-1])) / n_steps  # trapezoid
+        x = duration * arr["frequency"][idx]  # periods inside the window
+        k = np.minimum(np.floor(x + 1e-9).astype(int), m)
+        full = np.vstack([np.zeros((1, len(idx))), np.cumsum(per, axis=0)])[k, np.arange(len(idx))]
+        part = np.where(k < m, (x - k) * per[np.minimum(k, m - 1), np.arange(len(idx))], 0.0)
+        mean[idx] = (full + part) / x
+    return whole, last, mean
 
 
 # --------------------------------------------------------------------- sweeps

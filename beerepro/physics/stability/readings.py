@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy import special
 
 from ...params import integer, quantity
 from .calibration import Calibration, Wing, WingBox, calibrate_ratio
@@ -174,6 +175,71 @@ def classify_over_box(diffs, thresholds, corner_diffs) -> list[str]:
             kind = "flat"
         out.append(kind)
     return out
+
+
+@dataclass(frozen=True)
+class FromRest:
+    """Fixed-length runs from rest: the window's shape per point, its numerical error, the steps used."""
+
+    window: Window          # whole-window half peak-to-peak, last period's, window mean (rad)
+    error: np.ndarray       # |window mean at N − at 2N| (rad), the resolution of ``window.mean``
+    steps: np.ndarray       # RK4 steps per period that met the accuracy (NaN results where none did)
+
+
+#: a run from rest is accepted when doubling its RK4 steps moves the window mean by less than this (rad)
+FROM_REST_ACCURACY = 1e-4
+
+
+def from_rest(p: FactorOfThreeParams, frequencies, duration: float, *, n_steps: int, corners: bool = False,
+              max_refine: int = 3) -> FromRest:
+    """Fixed-length simulations of ``duration`` from rest at each frequency (Fig. S12 D/E's reading).
+
+    Arrays of shape (frequencies,), or (frequencies, 8) over the box corners with ``corners``.  Each
+    point is checked against the same run with twice the RK4 steps; a point that differs by more than
+    ``FROM_REST_ACCURACY`` or is not finite (explicit RK4 beyond its stability limit where the drag is
+    strongest) is run again with 2N, 4N, ... steps, up to ``max_refine`` times."""
+    changes = box_corners(p) if corners else [{}]
+    models = [p.at(f, **c) for f in frequencies for c in changes]
+    n = len(models)
+    out = [np.full(n, np.nan) for _ in range(3)]
+    err, steps = np.full(n, np.nan), np.zeros(n, dtype=int)
+    todo, N = np.arange(n), n_steps
+    for _ in range(max_refine + 1):
+        if not todo.size:
+            break
+        group = stack([models[i] for i in todo])
+        coarse, fine = window_amplitude(group, duration, n_steps=N), window_amplitude(group, duration, n_steps=2 * N)
+        e = np.abs(coarse[2] - fine[2])
+        ok = np.isfinite(e) & np.isfinite(coarse[0]) & (e <= FROM_REST_ACCURACY)
+        for k in range(3):
+            out[k][todo[ok]] = coarse[k][ok]
+        err[todo[ok]], steps[todo[ok]] = e[ok], N
+        todo, N = todo[~ok], 2 * N
+    shape = (len(frequencies), len(changes)) if corners else (len(frequencies),)
+    return FromRest(Window(*(a.reshape(shape) for a in out)), err.reshape(shape), steps.reshape(shape))
+
+
+def averaged_bias(p: PitchModel, amplitude) -> np.ndarray:
+    """The bias that eq. 62 averaged over one period predicts for a sinusoid of ``amplitude`` (rad):
+    with θ = b + a sin ωt the buoyancy term averages to F_b,b l J0(a) sin b, and the drag terms, odd
+    in the chord speed, average to nearly zero, so sin b = −τ_o / (F_b,b l J0(a)).  No f enters
+    except through a.  NaN where the buoyancy cannot hold τ_o."""
+    s = -np.asarray(p.bias_torque) / (np.asarray(p.buoyancy_force) * np.asarray(p.buoyancy_arm)
+                                      * special.j0(np.asarray(amplitude, dtype=float)))
+    return np.where(np.abs(s) <= 1, np.arcsin(np.clip(s, -1, 1)), np.nan)
+
+
+def slow_mode_time(frequency, floquet_max_abs) -> np.ndarray:
+    """e-folding time (s) of the slowest Floquet mode, −1 / (f ln |μ|max); inf when it does not decay."""
+    mu = np.asarray(floquet_max_abs, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where((mu > 0) & (mu < 1), -1.0 / (np.asarray(frequency) * np.log(mu)), np.inf)
+
+
+def visible(total: float, level: float, share: float) -> bool:
+    """A change of ``total`` on a curve at ``level`` is one a reader of the figure could see: at least
+    ``share`` of |level|."""
+    return bool(abs(total) >= share * abs(level)) if math.isfinite(total) and math.isfinite(level) else False
 
 
 def step_doubled(points, opts: ShootingOptions) -> SteadyState:

@@ -117,12 +117,13 @@ def simulate(kern, duration: float, *, n_steps: int = 200, theta0=0.0, thetadot0
     m = int(periods.max())
     th = np.full(n, float(theta0))
     om = np.full(n, float(thetadot0))
-    ts, ths = [np.zeros(n)], [th.copy()]
+    ths = np.empty((m * n_steps + 1, n))
+    ths[0] = th
     for j in range(m):
         th, om, _, smp = integrate_periods(th, om, c, n_steps, 1, record=True)
-        ths.extend(smp[1:])
-        ts.extend((j + np.arange(1, n_steps + 1)[:, None] / n_steps * np.ones((1, n))) * c.period)
-    return np.array(ts), np.array(ths)
+        ths[j * n_steps + 1:(j + 1) * n_steps + 1] = smp[1:]
+    ts = (np.arange(m * n_steps + 1) / n_steps)[:, None] * np.asarray(c.period, dtype=float)[None, :]
+    return ts, ths
 
 
 STATUSES = ("periodic", "unstable-orbit", "not-converged", "inaccurate", "tumbling", "diverged")
