@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import beerepro
-from beerepro.physics.stability import readings as rd
+from beerepro.physics.stability import eq62, readings as rd
 
 
 def test_classify_and_resolution():
@@ -72,10 +72,18 @@ def test_a_run_from_rest_keeps_its_own_window_beside_other_frequencies():
     r = api.show("fig-s12")
     p = r.analysis.build_params(r.params)
     alone = rd.from_rest(p, [5.0], 2.0, n_steps=200)
-    beside = rd.from_rest(p, [5.0, 15.0], 2.0, n_steps=200)
-    for a, b in zip((alone.window.whole, alone.window.last, alone.window.mean),
-                    (beside.window.whole, beside.window.last, beside.window.mean)):
-        assert a[0] == b[0]
+    # 15 Hz runs more periods; 4.55-4.99 Hz the same count, integrated in one batch: bit for bit either way
+    for mates in ([5.0, 15.0], [5.0, *np.linspace(4.55, 4.99, 15)]):
+        beside = rd.from_rest(p, mates, 2.0, n_steps=200)
+        for a, b in zip((alone.window.whole, alone.window.last, alone.window.mean),
+                        (beside.window.whole, beside.window.last, beside.window.mean)):
+            assert a[0] == b[0]
+    # the box corners at two frequencies of one period count, integrated together and one by one
+    ms = [p.at(f, **c) for f in (3.0, 3.2) for c in rd.box_corners(p)]
+    together = eq62.window_amplitude(eq62.stack(ms), 3.0, n_steps=200)
+    for k, m in enumerate(ms):
+        one = eq62.window_amplitude(eq62.stack([m]), 3.0, n_steps=200)
+        assert all(np.array_equal(t[k], o[0], equal_nan=True) for t, o in zip(together, one))
     # and the reading is resolved: doubling the steps moves the mean by less than the accepted error
     assert 0 < alone.error[0] <= rd.FROM_REST_ACCURACY
 
@@ -88,7 +96,6 @@ def test_a_run_from_rest_beyond_the_explicit_limit_is_refined():
     p = r.analysis.build_params(r.params)
     corner = rd.box_corners(p)[-1]
     q = p.at(10.0, **corner)
-    from beerepro.physics.stability import eq62
     assert not np.isfinite(eq62.window_amplitude(eq62.stack([q]), 3.0, n_steps=200)[2]).all()
     w = rd.from_rest(p, [10.0], 3.0, n_steps=200, corners=True)
     assert np.isfinite(w.window.mean).all() and w.steps[0, -1] > 200

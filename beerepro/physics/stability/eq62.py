@@ -157,7 +157,9 @@ def window_amplitude(model: PitchModel, duration: float, *, n_steps: int = 200):
         tail = th[-(n_steps + 1):]
         whole[idx], last[idx] = 0.5 * (th.max(0) - th.min(0)), 0.5 * (tail.max(0) - tail.min(0))
         ends = th[::n_steps]  # θ at the start of each period and at the end of the last, (m + 1, points)
-        per = (th[:-1].reshape(m, n_steps, -1).sum(1) + 0.5 * (ends[1:] - ends[:-1])) / n_steps  # trapezoid
+        # trapezoid per period; cumsum adds in sample order whatever the batch (a sum may pair differently)
+        left = np.cumsum(th[:-1].reshape(m, n_steps, -1), axis=1)[:, -1]
+        per = (left + 0.5 * (ends[1:] - ends[:-1])) / n_steps
         x = duration * arr["frequency"][idx]  # periods inside the window
         k = np.minimum(np.floor(x + 1e-9).astype(int), m)
         full = np.vstack([np.zeros((1, len(idx))), np.cumsum(per, axis=0)])[k, np.arange(len(idx))]

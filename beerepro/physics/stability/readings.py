@@ -204,17 +204,17 @@ def from_rest(p: FactorOfThreeParams, frequencies, duration: float, *, n_steps: 
     out = [np.full(n, np.nan) for _ in range(3)]
     err, steps = np.full(n, np.nan), np.zeros(n, dtype=int)
     todo, N = np.arange(n), n_steps
+    coarse = window_amplitude(stack(models), duration, n_steps=N)
     for _ in range(max_refine + 1):
         if not todo.size:
             break
-        group = stack([models[i] for i in todo])
-        coarse, fine = window_amplitude(group, duration, n_steps=N), window_amplitude(group, duration, n_steps=2 * N)
+        fine = window_amplitude(stack([models[i] for i in todo]), duration, n_steps=2 * N)
         e = np.abs(coarse[2] - fine[2])
         ok = np.isfinite(e) & np.isfinite(coarse[0]) & (e <= FROM_REST_ACCURACY)
         for k in range(3):
             out[k][todo[ok]] = coarse[k][ok]
         err[todo[ok]], steps[todo[ok]] = e[ok], N
-        todo, N = todo[~ok], 2 * N
+        todo, N, coarse = todo[~ok], 2 * N, tuple(a[~ok] for a in fine)  # the finer run is the next level's coarse
     shape = (len(frequencies), len(changes)) if corners else (len(frequencies),)
     return FromRest(Window(*(a.reshape(shape) for a in out)), err.reshape(shape), steps.reshape(shape))
 
