@@ -1,7 +1,7 @@
 """The tornado figure of a fragility run, drawn from ``results/ID/fragility/tables/`` only.
 
-One panel per claim whose computed value moves over the plausible ranges.  For each assumption the
-bar runs from the mean computed value over the samples in the lowest fifth of that assumption's
+One panel per claim whose computed value moves over the plausible ranges.  For each of the ``TOP``
+assumptions that move it most (the others are counted under the panel) the bar runs from the mean computed value over the samples in the lowest fifth of that assumption's
 range to the mean over the highest fifth (hatched when low beats high), so the longest bar is the
 assumption that moves the value most; the dotted line is the value at the spec's own assumptions.
 A panel title in red marks a fragile verdict (it flips inside the ranges) and names the
@@ -20,6 +20,8 @@ from ..engine.fragility import moves
 from ..engine.store import read_manifest
 
 NAME = "tornado"
+#: bars drawn per panel: the assumptions that move the value most (the rest are counted beneath)
+TOP = 6
 
 
 def swings(samples: pd.DataFrame, design: pd.DataFrame, names: list[str], claim_id: str,
@@ -59,12 +61,14 @@ def tornado(outdir: Path, title: str = ""):
         return None
     ncols = 2 if len(panels) > 1 else 1
     nrows = math.ceil(len(panels) / ncols)
-    height = 0.6 + nrows * (1.0 + 0.2 * len(names)) + (0.3 if still else 0)
+    height = 0.6 + nrows * (1.0 + 0.2 * min(len(names), TOP)) + (0.3 if still else 0)
     fig, axes = figs.new(nrows, ncols, width=figs.DOUBLE, height=height, squeeze=False)
     for ax in axes.flat[len(panels):]:
         ax.set_visible(False)
     for ax, (row, sw) in zip(axes.flat, panels):
         sw = sorted(sw, key=lambda s: abs(s[2] - s[1]) if np.isfinite(s[2] - s[1]) else -1)
+        rest, sw = sw[:-TOP], sw[-TOP:]
+        more = f"\n{len(rest)} assumptions with shorter bars not drawn" if rest else ""
         for k, (n, a, b) in enumerate(sw):
             lo, hi = min(a, b), max(a, b)
             ax.barh(k, hi - lo, left=lo, height=0.6, color="C0" if b >= a else "white", edgecolor="C0",
@@ -73,11 +77,11 @@ def tornado(outdir: Path, title: str = ""):
         ax.axvline(default.get(row.claim_id, np.nan), color="k", lw=0.7, ls=":")
         y = samples.loc[samples["claim_id"] == row.claim_id, "computed_value"].astype(float)
         if y.isin([0.0, 1.0]).all():
-            ax.set_xlabel("share of samples where it holds (true = 1)", fontsize=7)
+            ax.set_xlabel("share of samples where it holds (true = 1)" + more, fontsize=7)
             ax.set_xlim(-0.02, 1.02)
         else:
             unit = "" if row.unit in ("", "1") else f" ({row.unit})"
-            ax.set_xlabel(f"computed value{unit}", fontsize=7)
+            ax.set_xlabel(f"computed value{unit}" + more, fontsize=7)
         rob = m.get("robustness", {}).get(row.claim_id)
         f = m.get("flips", {}).get(row.claim_id)
         head = f"{row.claim_id}: {row.verdict_default}"
