@@ -51,6 +51,7 @@ def _column(samples: pd.DataFrame, quantity: str) -> str:
 
 def render(data_dir: Path = REPO / "experiments" / "data") -> str:
     from beerepro.engine.units import from_si
+    from beerepro.physics.identify import search
     from beerepro.physics.identify.observations import observations
 
     samples = pd.read_csv(data_dir / "swim_identified_samples.csv")
@@ -83,9 +84,9 @@ def render(data_dir: Path = REPO / "experiments" / "data") -> str:
         ok = d[d["status"] == "ok"] if "status" in d else d
         met = (ok[res_cols].to_numpy() == 0.0)
         rok = ref[ref["status"] == "ok"] if "status" in ref else ref
-        total = (rok[res_cols].to_numpy() ** 2).sum(axis=1)
-        dev = np.abs(rok[_column(samples, near.quantity)].to_numpy(float) - from_si(near.target, near.unit))
-        best = rok.iloc[int(np.lexsort((np.nan_to_num(dev, nan=np.inf), total))[0])] if len(rok) else None
+        # the identified set, picked over the same rows and by the same rule as the analysis
+        best = ref.iloc[search.best_index(ref[res_cols].to_numpy(float), ref[_column(samples, near.quantity)]
+                                          .to_numpy(float), near.target * from_si(1.0, near.unit))] if len(ref) else None
         per_model[key] = (d, ok, met, best, rok)
         head += [f"met by ({key})", f"best set ({key})"]
     lines.append("| " + " | ".join(head) + " |")

@@ -211,8 +211,7 @@ def _best_rows(df, names, unk, obs):
     for model, w in MODELS:
         d = df[df["model"] == model]
         R = d[["residual_" + o.id for o in obs]].to_numpy(float)
-        dev = np.abs(d[near.quantity + slug(near.unit)].to_numpy(float) - near.target * from_si(1.0, near.unit))
-        k = np.lexsort((np.nan_to_num(dev, nan=np.inf), search.total(R)))[0]
+        k = search.best_index(R, d[near.quantity + slug(near.unit)].to_numpy(float), near.target * from_si(1.0, near.unit))
         for n in names:
             f = from_si(1.0, unk[n][2])
             rows.append((model, n, float(f"{d.iloc[k][n + slug(unk[n][2])]:.10g}"), unk[n][2], unk[n][0] * f,

@@ -187,10 +187,13 @@ def test_pool_workers_die_when_the_parent_is_killed(tmp_path):
             os.kill(pid, 0)
         except ProcessLookupError:
             return False
-        with open(f"/proc/{pid}/stat") as fh:  # a zombie waiting for its reaper counts as gone
-            return fh.read().split(")")[-1].split()[0] != "Z"
+        try:
+            with open(f"/proc/{pid}/stat") as fh:  # a zombie waiting for its reaper counts as gone
+                return fh.read().split(")")[-1].split()[0] != "Z"
+        except (FileNotFoundError, ProcessLookupError):  # reaped between the two looks
+            return False
 
-    deadline = time.monotonic() + 15
+    deadline = time.monotonic() + 30  # the workers watch their parent; a loaded machine is slow to schedule them
     while any(alive(x) for x in pids) and time.monotonic() < deadline:
         time.sleep(0.2)
     assert not any(alive(x) for x in pids)

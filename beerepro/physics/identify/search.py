@@ -97,6 +97,14 @@ def total(r: np.ndarray) -> np.ndarray:
     return np.where(np.isfinite(t), t, np.inf)
 
 
+def best_index(r: np.ndarray, near_value: np.ndarray, near_target: float) -> int:
+    """The identified row of a set of runs: least summed squared residual (:func:`total`), ties broken by
+    the observation value nearest its target (``near_value`` per row, NaN last).  The analysis and the
+    README's Text S5 block both pick with this."""
+    dev = np.abs(np.asarray(near_value, float) - near_target)
+    return int(np.lexsort((np.nan_to_num(dev, nan=np.inf), total(r)))[0])
+
+
 def pareto_mask(r: np.ndarray) -> np.ndarray:
     """Rows of ``r`` (residuals, smaller is better) that no other row dominates."""
     r = np.atleast_2d(np.asarray(r, float))
