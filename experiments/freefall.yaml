@@ -14,6 +14,7 @@ params:
   duration: {value: 1.5 s, description: "constant-speed simulations; about a 10 m fall at terminal speed"}
   eq57_decay_times: {value: 3, description: "the eq. 57 check runs over this many decay times 2/a"}
   n_points: {value: 600}
+  eq57_max_cycles: {value: 1000, description: "most cycles of eq. 57's chirp the check covers; its cost grows with the square of its length (speed only: at the spec's values the decay times end it first)"}
 assumptions:
   inertia:
     value: 8e-9 kg*m^2

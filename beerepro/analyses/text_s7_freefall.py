@@ -130,7 +130,10 @@ def freefall(ctx) -> Result:
         "at rest (θ̇0 = 0), where eq. 54 is undamped and only the nonlinear drag remains.")
     res.notes.append(
         f"Eq. 57 closed form agrees with numerical integration to {e57.max_error:.1e} rad over {e57.horizon:.3g} s "
-        f"({p.eq57_decay_times:g} decay times 2/a). Eq. 58 as printed does not solve eq. 57; each printed element "
+        + (f"({p.eq57_decay_times:g} decay times 2/a). " if e57.horizon * e57.a >= 2 * p.eq57_decay_times * (1 - 1e-12)
+           or e57.horizon <= p.duration else f"(cut at {p.eq57_max_cycles:g} cycles of its chirp, short of "
+                                           f"{p.eq57_decay_times:g} decay times 2/a). ")
+        + "Eq. 58 as printed does not solve eq. 57; each printed element "
         "was swapped into the derived solution alone, and each one breaks it (tables/eq58_errata.csv).")
     res.notes.append(
         f"With ż = -g t there is no restoring torque at release (b t² = 0), so a tumble rate of "

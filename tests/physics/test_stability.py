@@ -1,5 +1,6 @@
 """Text S7 physics: free-fall stability (eqs. 52-58) and the swimming pitch model (eq. 62)."""
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -260,6 +261,21 @@ def test_freefall_solve_hand_values():
     assert not r.eq58.as_printed_solves and r.eq58.derived_solves
     assert [e.key for e in r.eq58.elements] == ["exponent", "argument", "sign", "second", "factor"]
     assert not any(e.solves for e in r.eq58.elements)
+
+
+def test_eq57_check_ends_after_its_cycle_cap():
+    """A weakly damped start (small c2 |θ̇0|) asks for many decay times 2/a of a chirp whose frequency
+    grows with t; the check stops after eq57_max_cycles cycles (a fragility sample once ran 25 min)."""
+    p = freefall.FreefallParams(inertia=3.0e-9, drag_coefficient=1.32e-4, moment_arm=4.4e-3, rotational_damping=1.55e-10,
+                                descent_speed=4.7, gravity=9.8, initial_pitch=0.19, initial_pitch_rate=3.5,
+                                duration=0.3, eq57_decay_times=3, n_points=200, eq57_max_cycles=40)
+    c = freefall.solve_eq57(p, p.rotational_damping * p.initial_pitch_rate)
+    cycles = math.sqrt(c.b) * c.horizon ** 2 / (4 * math.pi)
+    assert cycles == pytest.approx(40) and c.horizon < 3 * 2 / c.a  # cut short of three decay times
+    assert c.matches
+    loose = freefall.solve_eq57(replace(p, eq57_max_cycles=1e9, eq57_decay_times=0.01),
+                                p.rotational_damping * p.initial_pitch_rate)
+    assert loose.horizon == pytest.approx(max(0.01 * 2 / c.a, p.duration))  # the decay times end it first
 
 
 def test_natural_frequency_and_settling():

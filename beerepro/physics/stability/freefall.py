@@ -135,6 +135,9 @@ class FreefallParams:
     duration: float = quantity("s", "length of the constant-speed simulations", positive=True)
     eq57_decay_times: float = quantity("1", "length of the eq. 57 check in decay times 2/a", positive=True, max=50)
     n_points: int = integer("samples per trace", min=20, max=20000)
+    eq57_max_cycles: float = quantity("1", "the eq. 57 check ends after at most this many cycles of its chirp "
+                                      "(angular frequency √b t), whatever its decay times ask", positive=True,
+                                      default=1000.0)
 
 
 @dataclass(frozen=True)
@@ -217,6 +220,10 @@ def solve_eq57(p: FreefallParams, alpha2: float) -> Eq57Check:
     th0, w0 = p.initial_pitch, p.initial_pitch_rate
     a, b = e57.eq57_coefficients(p.inertia, alpha2, p.drag_coefficient, p.gravity, p.moment_arm)
     horizon = p.eq57_decay_times * 2.0 / a if a > 0 else p.duration
+    # ω = √b t, so the check's cost grows with the square of its length: a weakly damped start (small
+    # c2 |θ̇0|) would otherwise ask for ten thousand cycles and a quarter of an hour of DOP853 at 1e-12
+    if b > 0:
+        horizon = min(horizon, math.sqrt(4 * math.pi * p.eq57_max_cycles / math.sqrt(b)))
     horizon = max(horizon, p.duration)
     tt = np.linspace(0.0, horizon, p.n_points)
     closed = e57.eq57_closed_form(tt, a, b, th0, w0)
