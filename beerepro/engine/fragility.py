@@ -304,8 +304,10 @@ def run(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs", executor=
         p = plan(ref, samples=samples, seed=seed, method=method)
     default = runner.execute(p.resolved, results_root=results_root, executor=executor)
     if not committed:
-        # the default run's dependencies, traced once here, stand for every sample's (see jobs)
-        traced = runner.execute(p.resolved, executor=executor, write=False)
+        # the default run's dependencies, traced once, stand for every sample's (see jobs): a default run
+        # computed just now traced them already; one found up to date on disk does not carry them
+        traced = default if default.status == "ran" else runner.execute(p.resolved, executor=executor,
+                                                                    write=False)
         frame, failed = sample(p, executor, runner.dependency_map(traced.result))
         origin = {"kind": "sampled", "date": started.date().isoformat()}
     dframe = design_frame(p.ranges, p.design)
