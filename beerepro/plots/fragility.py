@@ -1,8 +1,8 @@
 """The tornado figure of a fragility run, drawn from ``results/ID/fragility/tables/`` only.
 
 One panel per claim whose computed value moves over the plausible ranges.  For each of the ``TOP``
-assumptions that move it most (the others are counted under the panel) the bar runs from the mean computed value over the samples in the lowest fifth of that assumption's
-range to the mean over the highest fifth (hatched when low beats high), so the longest bar is the
+assumptions that move it most (the others are counted under the panel) the bar runs from the mean
+computed value over the samples in the lowest fifth of that assumption's range to the mean over the highest fifth (hatched when low beats high), so the longest bar is the
 assumption that moves the value most; the dotted line is the value at the spec's own assumptions.
 A panel title in red marks a fragile verdict (it flips inside the ranges) and names the
 assumption that flips it.  Claims whose value does not move are listed beneath.

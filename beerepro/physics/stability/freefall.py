@@ -221,7 +221,7 @@ def solve_eq57(p: FreefallParams, alpha2: float) -> Eq57Check:
     a, b = e57.eq57_coefficients(p.inertia, alpha2, p.drag_coefficient, p.gravity, p.moment_arm)
     horizon = p.eq57_decay_times * 2.0 / a if a > 0 else p.duration
     # ω = √b t, so the check's cost grows with the square of its length: a weakly damped start (small
-    # c2 |θ̇0|) would otherwise ask for ten thousand cycles and a quarter of an hour of DOP853 at 1e-12
+    # c2 |θ̇0|) would otherwise ask for ten thousand cycles and over 25 minutes of DOP853 at 1e-12
     if b > 0:
         horizon = min(horizon, math.sqrt(4 * math.pi * p.eq57_max_cycles / math.sqrt(b)))
     horizon = max(horizon, p.duration)

@@ -183,7 +183,7 @@ class FromRest:
 
     window: Window          # whole-window half peak-to-peak, last period's, window mean (rad)
     error: np.ndarray       # |window mean at N − at 2N| (rad), the resolution of ``window.mean``
-    steps: np.ndarray       # RK4 steps per period that met the accuracy (NaN results where none did)
+    steps: np.ndarray       # RK4 steps per period that met the accuracy (0, with NaN results, where none did)
 
 
 #: a run from rest is accepted when doubling its RK4 steps moves the window mean by less than this (rad)
@@ -239,7 +239,7 @@ def slow_mode_time(frequency, floquet_max_abs) -> np.ndarray:
 def visible(total: float, level: float, share: float) -> bool:
     """A change of ``total`` on a curve at ``level`` is one a reader of the figure could see: at least
     ``share`` of |level|."""
-    return bool(abs(total) >= share * abs(level)) if math.isfinite(total) and math.isfinite(level) else False
+    return math.isfinite(total) and math.isfinite(level) and abs(total) >= share * abs(level)
 
 
 def step_doubled(points, opts: ShootingOptions) -> SteadyState:
