@@ -105,3 +105,26 @@ def test_a_step_counts_only_when_every_corner_agrees():
     assert rd.classify_over_box([-1.0, -1.0, 1.0, 0.05], [0.1] * 4,
                                 [[-1, -2], [-1, 0.5], [1, 1], [1, 1]]) == ["falls", "flat", "rises", "flat"]
     assert rd.classify_over_box([-1.0], [0.1], [[-1, np.nan]]) == ["flat"]  # a corner without an orbit
+
+
+def test_the_compiled_window_reads_exactly_what_the_recorded_samples_give():
+    """eq62.window_amplitude reads a run from rest on the fly in one compiled call; the route through
+    recorded θ samples (no numba) must give the same bits, and both NaN where the run blows up."""
+    from beerepro.physics._numba import available
+    if not available():
+        pytest.skip("numba is not installed: only the recorded-samples route exists")
+    from beerepro import api
+    r = api.show("fig-s12")
+    p = r.analysis.build_params(r.params)
+    # 3.0 and 3.4 Hz: a window cut inside a period (part of a period weighted), every corner of the box
+    # (the strongest-drag one blows up at 200 steps), and a duration of whole periods
+    ms = eq62.stack([p.at(f, **c) for f in (3.0, 3.4, 12.5) for c in rd.box_corners(p)])
+    arr = ms.arrays()
+    for duration in (3.0, 2.0):
+        periods = np.ceil(duration * arr["frequency"] - 1e-9).astype(int)
+        fast = eq62.window_amplitude(ms, duration, n_steps=200)
+        slow = eq62._window_from_samples(arr, periods, duration, 200)
+        for a, b in zip(fast, slow):
+            assert np.array_equal(np.isfinite(a), np.isfinite(b))
+            assert np.array_equal(a[np.isfinite(b)], b[np.isfinite(b)])
+        assert not np.isfinite(fast[2]).all() and np.isfinite(fast[2]).sum() >= 20

@@ -92,3 +92,66 @@ def integrate(th_in, om_in, A1v, A2v, invA0v, Flv, tauv, Ra0wv, Rpv, period, tab
             phi[i, 0, 0], phi[i, 0, 1] = pt0, pt1
             phi[i, 1, 0], phi[i, 1, 1] = po0, po1
     return th_out, om_out, phi, samples
+
+
+@njit(cache=True)
+def window(A1v, A2v, invA0v, Flv, tauv, Ra0wv, Rpv, period, table, n_periods, x):
+    """Runs from rest of ``n_periods[i]`` periods, read on the fly: (whole, last, mean), each (n,).
+
+    whole and last are half the peak-to-peak of θ over all the run's step points and over its last
+    period's; mean is the window mean of :func:`.eq62.window_amplitude` over ``x[i]`` periods (the
+    per-period trapezoid of the step points, summed in sample order, then over periods in order),
+    the same operations in the same order as that function's reading of recorded samples.  A point
+    whose state stops being finite ends at once with NaN."""
+    n = A1v.shape[0]
+    n_steps = table.shape[0]
+    whole = np.full(n, np.nan)
+    last_pp = np.full(n, np.nan)
+    mean = np.full(n, np.nan)
+    for i in range(n):
+        A1, A2, invA0, Fl, tau, Ra0w, Rp = A1v[i], A2v[i], invA0v[i], Flv[i], tauv[i], Ra0wv[i], Rpv[i]
+        h = period[i] / n_steps
+        m = n_periods[i]
+        k_in = min(int(np.floor(x[i] + 1e-9)), m)  # whole periods inside the window
+        th = 0.0
+        om = 0.0
+        wmax = wmin = th
+        lmax = lmin = th
+        full = 0.0
+        part = 0.0
+        finite = True
+        for per in range(m):
+            start = th
+            left = th  # the period's samples, from its start, summed in order (a cumsum's last entry)
+            if per == m - 1:
+                lmax = lmin = th
+            for k in range(n_steps):
+                a1, ax1, aw1 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, table[k, 0])
+                t2, o2 = th + 0.5 * h * om, om + 0.5 * h * a1
+                a2, ax2, aw2 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t2, o2, table[k, 1])
+                t3, o3 = th + 0.5 * h * o2, om + 0.5 * h * a2
+                a3, ax3, aw3 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t3, o3, table[k, 2])
+                t4, o4 = th + h * o3, om + h * a3
+                a4, ax4, aw4 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t4, o4, table[k, 3])
+                th = th + h / 6 * (om + 2 * o2 + 2 * o3 + o4)
+                om = om + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+                if k < n_steps - 1:
+                    left = left + th
+                wmax = max(wmax, th)
+                wmin = min(wmin, th)
+                if per == m - 1:
+                    lmax = max(lmax, th)
+                    lmin = min(lmin, th)
+            if not (np.isfinite(th) and np.isfinite(om)):
+                finite = False
+                break
+            p_mean = (left + 0.5 * (th - start)) / n_steps
+            if per < k_in:
+                full = full + p_mean
+            elif per == k_in:
+                part = (x[i] - k_in) * p_mean
+        if finite:
+            whole[i] = 0.5 * (wmax - wmin)
+            last_pp[i] = 0.5 * (lmax - lmin)
+            mean[i] = (full + part) / x[i]
+    return whole, last_pp, mean

@@ -149,6 +149,19 @@ def window_amplitude(model: PitchModel, duration: float, *, n_steps: int = 200):
     """
     arr = model.arrays()
     periods = np.ceil(duration * arr["frequency"] - 1e-9).astype(int)
+    kern = Eq62Kernel(arr)
+    from . import _eq62_rk4
+
+    if kern.compiled and _eq62_rk4.available():  # read on the fly, nothing recorded (the same arithmetic)
+        c = np.ascontiguousarray
+        return _eq62_rk4.window(c(kern.A1), c(kern.A2), c(kern.invA0), c(kern.Fl), c(kern.tau), c(kern.Ra0w),
+                                c(kern.Rp), c(kern.period), kern._table(n_steps), c(periods),
+                                c(duration * arr["frequency"]))
+    return _window_from_samples(arr, periods, duration, n_steps)
+
+
+def _window_from_samples(arr: dict, periods: np.ndarray, duration: float, n_steps: int):
+    """:func:`window_amplitude` from recorded θ samples (the route without numba, and its reference)."""
     whole, last, mean = (np.full(periods.shape, np.nan) for _ in range(3))
     for m in np.unique(periods):
         idx = np.flatnonzero(periods == m)
