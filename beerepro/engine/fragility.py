@@ -292,7 +292,7 @@ def run(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs", executor=
     ``claims.csv`` gains ``robustness``.  ``commit`` also writes the samples to ``experiments/data/``;
     ``draw(folder, title)`` draws the figures (the API hands in the plots layer's)."""
     from . import fragility_io as fio
-    from . import runner
+    from . import runner, store
     from .sweep import SerialExecutor
 
     executor = executor or SerialExecutor()
@@ -305,10 +305,13 @@ def run(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs", executor=
     default = runner.execute(p.resolved, results_root=results_root, executor=executor)
     if not committed:
         # the default run's dependencies, traced once, stand for every sample's (see jobs): a default run
-        # computed just now traced them already; one found up to date on disk does not carry them
-        traced = default if default.status == "ran" else runner.execute(p.resolved, executor=executor,
-                                                                    write=False)
-        frame, failed = sample(p, executor, runner.dependency_map(traced.result))
+        # computed just now traced them; one found up to date on disk keeps them in its manifest (a
+        # manifest written before it did is traced again)
+        deps = runner.dependency_map(default.result) if default.status == "ran" else \
+            (store.read_manifest(default.outdir) or {}).get("value_depends_on")
+        if deps is None:
+            deps = runner.dependency_map(runner.execute(p.resolved, executor=executor, write=False).result)
+        frame, failed = sample(p, executor, {k: tuple(v) for k, v in deps.items()})
         origin = {"kind": "sampled", "date": started.date().isoformat()}
     dframe = design_frame(p.ranges, p.design)
     units = {c.id: c.unit for c in p.resolved.spec.claims}

@@ -263,11 +263,10 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
             dependencies: dict | None = None) -> RunOutcome:
     """Run ``resolved`` and write its results to :func:`outdir_for` (or ``outdir``, for a command such as
     ``identify`` whose results have a fixed home of their own)."""
-    from . import claims as claims_mod
+    from . import claims as claims_mod, sweep
     from .result import Result
-    from .sweep import SerialExecutor
 
-    executor = executor or SerialExecutor()
+    executor = executor or sweep.SerialExecutor()
     root = Path(results_root) if results_root is not None else default_results_root()
     outdir = Path(outdir) if outdir is not None else outdir_for(root, resolved.id, resolved.user_fit, resolved.path,
                                                                 resolved.overrides)
@@ -333,6 +332,7 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
         "timings": result.timings,
         "params_read": getattr(result, "params_read", []),
         "dependency_pass": getattr(result, "dependency_pass", ""),
+        "value_depends_on": {n: list(d) for n, d in dependency_map(result).items()},
     }
     store.write_result(result, outdir, manifest, f"{resolved.id}: {resolved.spec.title}",
                        figures=resolved.analysis.figures, build_params=resolved.analysis.build_params)

@@ -231,3 +231,20 @@ def test_samples_given_the_default_dependency_map_give_the_traced_verdicts(eid):
         assert frag.evaluate_sample(fast) == frag.evaluate_sample(slow)
     r = runner.execute(runner.prepare(eid, frag.jobs(p, deps)[1][1]), write=False, dependencies=deps)
     assert r.result.dependency_pass == "given"
+
+
+def test_an_up_to_date_default_run_lends_its_stored_dependency_map(results, monkeypatch):
+    """The default run's manifest keeps each value's traced dependencies, so fragility on an up-to-date
+    run reruns nothing to trace them again, and its tables are those of a run that traced afresh."""
+    api.fragility("fig-s4", samples=4, seed=2, results=results)
+    first = (results / "fig-s4" / "fragility" / "tables" / "fragility.csv").read_bytes()
+    stored = json.loads((results / "fig-s4" / "manifest.json").read_text())["value_depends_on"]
+    traced = runner.dependency_map(runner.execute(runner.prepare("fig-s4"), write=False).result)
+    assert stored == {k: list(v) for k, v in traced.items()} and any(stored.values())
+    calls = []
+    real = runner.execute
+    monkeypatch.setattr(runner, "execute", lambda *a, **k: calls.append(k) or real(*a, **k))
+    api.fragility("fig-s4", samples=4, seed=2, results=results)
+    assert (results / "fig-s4" / "fragility" / "tables" / "fragility.csv").read_bytes() == first
+    # the default run (found up to date) and the samples: none without write=False and dependencies=None
+    assert not [k for k in calls if k.get("write") is False and k.get("dependencies") is None]
