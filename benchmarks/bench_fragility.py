@@ -4,7 +4,9 @@ For every experiment that `fragility --all` covers, the ratio printed is
 (wall time of its fragility run / samples) / (wall time of one ordinary run of it, measured here
 first, serial, in this process, after a warm-up run): below 1 the pool and the per-worker reuse of
 the loaded spec make a sample cheaper than a run; above 1, sampling costs more than running the
-experiment on its own (overhead of resolving, pickling and the pool).  The fragility run includes
+experiment on its own (overhead of resolving, pickling and the pool).  The fragility run keeps the
+in-process memo of eq. 62's solves, as the command does (fig-s12's box-corner solves repeat in every
+sample); the one run it is divided by solves everything afresh.  The fragility run includes
 its own default run and writing its tables and tornado figure, as the command does.  Experiments
 with committed samples (the simulators) are read back, not sampled, and are listed apart.
 
@@ -29,6 +31,7 @@ def main():
 
     import beerepro
     from beerepro import api
+    from beerepro.physics.stability import memo
 
     n = int(os.environ.get("BEEREPRO_BENCH_FRAGILITY_SAMPLES", "64"))
     rows = []
@@ -43,7 +46,8 @@ def main():
                              f"{out.manifest['evaluations']} committed samples read back in {out.wall_time_s:.1f} s"))
                 continue
             beerepro.run(out.id, write=False)  # warm-up (compiled kernels, imports)
-            single, _ = _timed(lambda: beerepro.run(out.id, write=False))
+            with memo.disabled():  # a rerun of the same values would be all lookups (fig-s12's eq. 62 solves)
+                single, _ = _timed(lambda: beerepro.run(out.id, write=False))
             per = out.wall_time_s / out.manifest["evaluations"]
             total_samples += out.manifest["evaluations"]
             rows.append((f"fragility {out.id}: per sample / one run", per / single,

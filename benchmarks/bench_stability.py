@@ -103,7 +103,10 @@ def loop_vs_vectorised():
 def main():
     from threadpoolctl import threadpool_limits
 
-    with threadpool_limits(limits=1):
+    from beerepro.physics.stability import memo
+
+    # every timing solves afresh: a repeat would otherwise be a lookup in the in-process memo
+    with threadpool_limits(limits=1), memo.disabled():
         return compiled_vs_numpy() + loop_vs_vectorised()
 
 

@@ -17,7 +17,7 @@ from typing import Sequence
 import numpy as np
 
 from ...params import integer, quantity
-from . import shooting
+from . import memo, shooting
 from .shooting import SteadyState
 
 
@@ -129,8 +129,13 @@ def kernel_for(model, *, compiled: bool = True):
 
 def steady_state(model, **options) -> SteadyState:
     """Periodic response of eq. 62 for every point of ``model`` (see :func:`.shooting.steady_state`
-    for the options and statuses); a kernel is solved as it is."""
-    return shooting.steady_state(kernel_for(model), **options)
+    for the options and statuses); a kernel is solved as it is.  A model solved before with the same
+    options in this process is looked up (:mod:`.memo`: the same bits)."""
+    if not isinstance(model, PitchModel):
+        return shooting.steady_state(model, **options)
+    arr = model.arrays()
+    return memo.cached(memo.key("steady_state", arr, sorted(options.items())),
+                       lambda: shooting.steady_state(Eq62Kernel(arr), **options))
 
 
 def simulate(model, duration: float, *, n_steps: int = 200, theta0=0.0, thetadot0=0.0):
@@ -145,9 +150,15 @@ def window_amplitude(model: PitchModel, duration: float, *, n_steps: int = 200):
     are integrated together).  Returns (half peak-to-peak over the whole window, over its last
     period, window mean) in rad.  The mean is that of the period-averaged pitch over exactly
     ``duration`` (a last, partial period weighted by its fraction), so it follows the slow drift
-    smoothly in f and is not stepped by where the window cuts an oscillation.
+    smoothly in f and is not stepped by where the window cuts an oscillation.  Looked up when this
+    process has read the same model before (:mod:`.memo`).
     """
     arr = model.arrays()
+    return memo.cached(memo.key("window_amplitude", arr, float(duration), int(n_steps)),
+                       lambda: _window(arr, duration, n_steps))
+
+
+def _window(arr: dict, duration: float, n_steps: int):
     periods = np.ceil(duration * arr["frequency"] - 1e-9).astype(int)
     kern = Eq62Kernel(arr)
     from . import _eq62_rk4
