@@ -175,8 +175,10 @@ claims:
     where: "Fig. S12 F; Text S7.2"
     paper_value: true
     computed: amplitude_falls_with_frequency
+    trend: true
   - id: fig-s12f-bias-falls-identified
     claim: "The size of the mean pitch bias decreases monotonically as the flapping frequency rises (full model)."
     where: "Fig. S12 F; Text S7.2"
     paper_value: true
     computed: bias_falls_with_frequency
+    trend: true

@@ -171,12 +171,14 @@ claims:
     where: "Fig. S12 F; Text S7.2"
     paper_value: true
     computed: amplitude_falls_with_frequency
+    trend: true
     note: "The paper shows this for the simplified eq. 62; here it is asked of the 10-DOF model over the completed runs."
   - id: fig-s12f-bias-falls
     claim: "The size of the mean pitch bias decreases monotonically as the flapping frequency rises (full model)."
     where: "Fig. S12 F; Text S7.2"
     paper_value: true
     computed: bias_falls_with_frequency
+    trend: true
     note: "Eq. 62 gets its bias from a constant disturbance torque τ_o; the symmetric 10-DOF robot has none, so its bias comes only from the stroke's phase coupling."
   - id: fig-s2-speed-calibrated
     claim: "The robot swims toward the surface at 2 cm/s at 9 Hz (with the actuator amplitude calibrated to it)."
@@ -209,3 +211,4 @@ claims:
     where: "Fig. S12 F"
     paper_value: true
     computed: cal_amplitude_falls_with_frequency
+    trend: true

@@ -14,9 +14,11 @@ by the engine: see engine/depends.py).
 """
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 from decimal import Decimal
+from pathlib import Path
 
 import pandas as pd
 
@@ -45,6 +47,34 @@ def _paper_run(resolved: Resolved) -> bool:
     from .spec import stated_overrides
 
     return not resolved.user_fit and not stated_overrides(resolved) and is_shipped_spec(resolved.path, resolved.id)
+
+
+def trend_spread(resolved: Resolved, c: ClaimEntry, verdict: str, committed: dict) -> tuple[str, str]:
+    """(verdict, note) of a ``trend`` claim once the spread over the assumptions is read: a direction that
+    holds at the default values but not in every committed fragility sample is not settled by the model
+    (``discrepancy``), as fig-s12 asks every corner of its box to agree.  Read on the shipped spec's own
+    run only: a sample or a run with overrides keeps its pointwise verdict (``committed`` caches the file)."""
+    from .runner import is_shipped_spec
+
+    if resolved.user_fit or resolved.overrides or not is_shipped_spec(resolved.path, resolved.id):
+        return verdict, ""
+    if "info" not in committed:
+        from .fragility_io import committed_verdicts
+
+        committed["info"] = committed_verdicts(resolved.id)
+    info = committed["info"]
+    if info is None or c.id not in info["verdicts"]:
+        return verdict, ("The spread over the assumptions is not sampled (no committed fragility samples hold "
+                         "this claim), so the direction is judged at the default values only.")
+    vs = info["verdicts"][c.id]
+    k, n = vs.count("reproduced"), len(vs)
+    changed = info["spec_sha256"] != hashlib.sha256(Path(resolved.path).read_bytes()).hexdigest()
+    when = f"committed fragility samples of {info['date']}" + (", from a spec changed since" if changed else "") + \
+        (f"; {info['failed']} more did not run" if info["failed"] else "")
+    if verdict == "reproduced" and k < n:
+        return "discrepancy", (f"Holds at the default values but not across the plausible assumptions: it holds in "
+                               f"{k} of {n} {when}, so the model does not settle the direction.")
+    return verdict, f"Across the plausible assumptions it holds in {k} of {n} {when}."
 
 
 def rounding_halfwidth(x: float) -> float:
@@ -205,7 +235,7 @@ def render_note(template: str, resolved: Resolved, result: Result, where: str, k
 
 
 def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
-    rows = []
+    rows, committed = [], {}
     for i, c in enumerate(resolved.spec.claims):
         if c.shipped_only and resolved.user_fit:
             continue  # a check of the shipped (e.g. synthetic) data only: meaningless on a user's file
@@ -267,6 +297,10 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
                                 f"({', '.join(val.depends_on) or 'stated numbers only'}), which makes it {verdict}",
                                 where=_where(resolved.path, resolved.lines, ("claims", i, "mismatch")),
                                 key=f"claims.{i}.mismatch")
+        if c.trend and verdict in ("reproduced", "discrepancy"):
+            verdict, spread_note = trend_spread(resolved, c, verdict, committed)
+            if spread_note:
+                notes.insert(0, spread_note)
         rows.append({
             "claim_id": c.id,
             "paper_value": _fmt_paper(c.paper_value),

@@ -169,6 +169,28 @@ def load_committed(ref):
     return p, samples, {int(k): v for k, v in m["failed"].items()}, origin
 
 
+def committed_verdicts(experiment_id: str) -> dict | None:
+    """The committed samples' verdicts, for claims of direction that read the spread over the assumptions
+    (``trend``): ``{"date", "spec_sha256", "failed", "verdicts": {claim_id: [verdict per sample]}}``, the
+    default point left out; None when nothing (readable) is committed for ``experiment_id``."""
+    from .fragility import DEFAULT_SAMPLE
+
+    paths = committed_paths(experiment_id)
+    if not has_committed(experiment_id):
+        return None
+    m = store.read_json(paths["manifest"])
+    try:
+        s = pd.read_csv(paths["samples"], keep_default_na=False, dtype=str)
+        rows = s[s["sample"] != str(DEFAULT_SAMPLE)]
+        verdicts = {c: list(g["verdict"]) for c, g in rows.groupby("claim_id", sort=False)}
+    except (OSError, ValueError, KeyError, UnicodeDecodeError):
+        return None
+    if not isinstance(m, dict):
+        return None
+    return {"date": m.get("date_of_sampling", "an unknown date"), "failed": len(m.get("failed") or {}),
+            "spec_sha256": m.get("spec_sha256"), "verdicts": verdicts}
+
+
 # --------------------------------------------------------------------- what the report reads
 
 

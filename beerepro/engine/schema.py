@@ -82,6 +82,10 @@ class ClaimEntry(_Strict):
     mismatch: Literal["discrepancy", "erratum"] | None = None
     verdict: Literal["not-checkable"] | None = None
     target: bool = False
+    # a yes/no of direction or monotonicity over a sweep, whose spread over the assumptions the analysis
+    # cannot afford to compute itself (a simulator): it holds only if it holds in every committed
+    # fragility sample as well (engine/claims.py)
+    trend: bool = False
     shipped_only: bool = False
     depends_on: list[str] = Field(default_factory=list)
     note: str = ""          # a template: {NAME|UNIT:FORMAT} is filled from a computed value or a parameter
