@@ -114,9 +114,10 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
                               f"{math.degrees(level):.3g}°; a change shows on the figure from {p.visible_change:.0%} of the level: "
                               f"{'visible' if seen else 'not visible, so the curve is flat'}); of {len(kinds)} "
                               f"intervals {n['falls']} fall, {n['rises']} rise and {n['flat']} are flat ({noise} "
-                              f"within the numerical error, largest {math.degrees(float(r.max())) if r.size else math.nan:.2g}°; "
-                              "the rest of one sign at some corners of the plausible R, R', α0 box and of the "
-                              "other at others; a step counts only when every corner agrees).")
+                              f"within the numerical error, largest {math.degrees(float(r.max())) if r.size else math.nan:.2g}°"
+                              + ("; the rest of one sign at some corners of the plausible R, R', α0 box and of the "
+                                 "other at others; a step counts only when every corner agrees)."
+                                 if n["flat"] > noise else ")."))
     res.note_claim("s7-amplitude-monotonic", steady)
     if len(freqs):
         _bias_finding(res, p, good, steady)
