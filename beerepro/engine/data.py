@@ -7,6 +7,7 @@ column.
 """
 from __future__ import annotations
 
+import re
 import warnings
 from pathlib import Path
 
@@ -35,8 +36,16 @@ def _sniff(path: Path) -> None:
     codecs.getincrementaldecoder("utf-8")().decode(head, final=len(head) < SNIFF_BYTES)
 
 
+#: what a column name may hold to be listed back: a first line with anything else (``KEY=value``, quotes,
+#: braces: a file that is no CSV, such as an environment or a config) is described, never echoed
+_NAME = re.compile(r"[\w .,()\[\]/%°·^*+-]*")
+
+
 def _columns_text(cols) -> str:
     """The header as a person may read it: a few columns, each clipped (never the file's content)."""
+    if not all(_NAME.fullmatch(str(c)) for c in cols):
+        return (f"a first line of {len(cols)} field(s) that do not read as column names (not shown: "
+                "is this the CSV file you meant?)")
     shown = [clip(str(c), COLUMN_CHARS).strip("'") if len(str(c)) > COLUMN_CHARS else str(c)
              for c in list(cols)[:LIST_COLUMNS]]
     more = f", … ({len(cols)} columns)" if len(cols) > LIST_COLUMNS else ""

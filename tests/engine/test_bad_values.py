@@ -254,6 +254,14 @@ def test_a_data_file_is_never_echoed(tmp_path):
         line = refused(["fit", "plate-resistance", "--data", _spec(tmp_path, text, name), "--results",
                         tmp_path / "res"], tmp_path)
         assert "x" * 45 not in line
+    # a short KEY=value first line (an environment or config file, not a CSV) is described, not echoed
+    line = refused(["fit", "plate-resistance", "--data", _spec(tmp_path, "AWS_SECRET=hunter2xyz\nHOME=/r\n", "env.csv"),
+                    "--results", tmp_path / "res"], tmp_path)
+    assert "hunter2" not in line and "AWS_SECRET" not in line and "do not read as column names" in line
+    # a header of column names is still listed, so a misspelt one can be found
+    line = refused(["fit", "plate-resistance", "--data", _spec(tmp_path, "plate,width_um,gap (µm)\n1,2,3\n", "h.csv"),
+                    "--results", tmp_path / "res"], tmp_path)
+    assert "the file has: plate, width_um, gap (µm)" in line
 
 
 def test_a_million_digit_value_gives_a_short_line(tmp_path):
