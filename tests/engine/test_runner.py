@@ -84,6 +84,28 @@ def test_byte_identical_csvs(tmp_path):
             assert f.read_bytes() == (r2 / rel).read_bytes(), rel
 
 
+def test_simulator_csvs_hold_no_clock_time(tmp_path):
+    """swim and swim-sweep once wrote wall times into sweep.csv (wall_s) and values.csv: the same inputs
+    must give the same bytes, and the clock measurements live in the manifest's timings only."""
+    small = {"sweep.frequency": {"start": "9 Hz", "stop": "11 Hz", "num": 2}}
+    roots = (tmp_path / "a", tmp_path / "b")
+    for root in roots:
+        beerepro.run("swim", results=root)
+        beerepro.run("swim-sweep", small, results=root)
+    csvs = sorted(roots[0].rglob("*.csv"))
+    assert any("swim-sweep" in str(f) and f.name == "sweep.csv" for f in csvs) and \
+        any(f.parent.name == "swim" and f.name == "values.csv" for f in csvs)
+    for f in csvs:
+        rel = f.relative_to(roots[0])
+        assert f.read_bytes() == (roots[1] / rel).read_bytes(), rel
+        head = f.read_text(encoding="utf-8").splitlines()[0].lower()
+        names = head if f.name != "values.csv" else " ".join(r.split(",")[0] for r in f.read_text().splitlines())
+        assert "wall" not in names and "cpu" not in names, rel
+    timings = [json.loads(m.read_text())["timings"] for m in roots[0].rglob("manifest.json")]
+    assert any("wall_time_per_simulated_second" in t for t in timings)
+    assert any("sweep_wall_s" in t for t in timings)
+
+
 def test_manifest_contents(results):
     out = beerepro.run("text-s1", results=results)
     m = json.loads((out.outdir / "manifest.json").read_text())
