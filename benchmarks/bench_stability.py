@@ -55,9 +55,9 @@ def _best(fn, repeat=3):
 
 def compiled_vs_numpy():
     from beerepro.physics import stability as st
-    from beerepro.physics.stability import _eq62_rk4, eq62, shooting
+    from beerepro.physics.stability import eq62, shooting
 
-    if not _eq62_rk4.available():
+    if not eq62.compiled_kernels().available():
         return [("eq. 62 RK4: numpy / compiled", float("nan"), "numba not installed: nothing to compare")]
     grid = [st.PitchModel(**dict(NOMINAL, frequency=float(f), stroke_amplitude=math.radians(float(a))))
             for f in np.linspace(2, 16, 15) for a in np.linspace(5, 120, 24)]

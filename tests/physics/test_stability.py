@@ -7,7 +7,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from beerepro.physics import stability as st
-from beerepro.physics.stability import _eq62_rk4, eq57, eq62, freefall, readings, shooting
+from beerepro.physics.stability import eq57, eq62, freefall, readings, shooting
 
 
 def _load_reference():
@@ -224,7 +224,7 @@ def test_fixed_point_bias_sign_follows_bias_torque():
 
 
 def test_compiled_rk4_is_bit_identical_to_the_numpy_route():
-    if not _eq62_rk4.available():
+    if not eq62.compiled_kernels().available():
         pytest.skip("numba not installed")
     pts = [dict(NOMINAL, frequency=f, stroke_amplitude=math.radians(a)) for f, a in
            ((3.0, 30), (10.0, 60), (12.0, 120), (6.0, 5))] + [dict(NOMINAL, bias_torque=2e-6), dict(NOMINAL, A0=1e-16)]

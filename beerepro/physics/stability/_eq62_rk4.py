@@ -5,7 +5,8 @@ module runs the same RK4 stages, the same variational equations and the same ope
 one point at a time with its state in registers, so the per-step numpy overhead (a few dozen
 array operations per step, whatever the batch size) is gone.  Every point's arithmetic is its
 own, as in the numpy route.  ``tests/physics/test_stability.py`` requires the two routes to
-agree bit for bit.  numba is optional: :func:`available` says whether it can be used.
+agree bit for bit.  numba is optional: :func:`available` says whether it can be used.  Import it through
+:func:`.eq62.compiled_kernels`, which places its cache.
 """
 from __future__ import annotations
 

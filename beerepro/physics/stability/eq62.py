@@ -106,8 +106,7 @@ class Eq62Kernel:
         """:func:`.shooting.integrate_periods` for this kernel, compiled (None when numba is missing)."""
         if not self.compiled:
             return None
-        from . import _eq62_rk4
-
+        _eq62_rk4 = compiled_kernels()
         if not _eq62_rk4.available():
             return None
         th = np.ascontiguousarray(th, dtype=float)
@@ -120,6 +119,34 @@ class Eq62Kernel:
                                                  self._table(n_steps), int(n_periods), bool(jacobian),
                                                  bool(record))
         return th1, om1, (phi if jacobian else None), (smp if record else None)
+
+
+_KERNELS: list = []
+
+
+def compiled_kernels():
+    """The numba kernels of eq. 62 (module ``_eq62_rk4``), imported once with numba's cache in a folder named
+    by a hash of their source (``_numba.cache_dir``), so an edit compiles them afresh; one line on stderr
+    when this machine has no compiled copy yet.  Import them through here, not directly."""
+    if not _KERNELS:
+        import sys
+
+        from .. import _numba
+
+        cache = _numba.cache_dir(__file__, ("_eq62_rk4.py",))
+        if _numba.available() and not (_numba.cached(cache, "_eq62_rk4.integrate-")
+                                       and _numba.cached(cache, "_eq62_rk4.window-")):
+            print("compiling eq. 62 kernels (first use on this machine; cached for later runs)…", file=sys.stderr,
+                  flush=True)
+        with _numba.caching_in(cache):
+            from . import _eq62_rk4
+        if _numba.available():  # compile (or load) both now, in this process, before any worker forks
+            one = np.ones(1)
+            table = shooting.drive_table(20)
+            _eq62_rk4.integrate(one * 0, one * 0, one, one, one, one, one, one, one, one, table, 1, True, True)
+            _eq62_rk4.window(one, one, one, one, one, one, one, one, table, np.ones(1, dtype=np.int64), one)
+        _KERNELS.append(_eq62_rk4)
+    return _KERNELS[0]
 
 
 def kernel_for(model, *, compiled: bool = True):
@@ -161,8 +188,7 @@ def window_amplitude(model: PitchModel, duration: float, *, n_steps: int = 200):
 def _window(arr: dict, duration: float, n_steps: int):
     periods = np.ceil(duration * arr["frequency"] - 1e-9).astype(int)
     kern = Eq62Kernel(arr)
-    from . import _eq62_rk4
-
+    _eq62_rk4 = compiled_kernels()
     if kern.compiled and _eq62_rk4.available():  # read on the fly, nothing recorded (the same arithmetic)
         c = np.ascontiguousarray
         return _eq62_rk4.window(c(kern.A1), c(kern.A2), c(kern.invA0), c(kern.Fl), c(kern.tau), c(kern.Ra0w),
