@@ -373,4 +373,8 @@ def _add_plugin_commands() -> None:
 _add_plugin_commands()
 
 if __name__ == "__main__":  # pragma: no cover
-    main()
+    # `python -m beerepro.cli`: this file runs as __main__, a second copy of the module; the other command
+    # modules register on the imported beerepro.cli, so run that one (every command, as the script has)
+    from beerepro.cli import main as _main
+
+    _main()

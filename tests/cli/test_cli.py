@@ -172,3 +172,16 @@ def test_generate_writes_synthetic_file(cli, tmp_path):
     assert "Seed: 7" in p.read_text()
     r = cli.invoke(main, ["generate", "nope"])
     assert r.exit_code == 2
+
+
+def test_python_dash_m_has_every_command():
+    """`python -m beerepro` and `python -m beerepro.cli` offer what the `beerepro` script offers (the audit
+    found only the five core commands under `-m beerepro.cli`: the others register on the imported module)."""
+    import subprocess
+    import sys
+
+    for mod in ("beerepro", "beerepro.cli"):
+        out = subprocess.run([sys.executable, "-m", mod, "--help"], capture_output=True, text=True, timeout=120)
+        assert out.returncode == 0, out.stderr
+        for cmd in ("run", "fit", "report", "diff", "fragility", "identify", "calibrate"):
+            assert f"\n  {cmd} " in out.stdout, (mod, cmd)
