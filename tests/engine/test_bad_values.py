@@ -176,6 +176,21 @@ def test_a_read_only_results_folder_is_one_line(tmp_path, command):
         ro.chmod(0o755)
 
 
+@pytest.mark.parametrize("command", ["run", "fit", "report"])
+def test_a_folder_this_process_may_not_write_is_one_line_for_root_too(tmp_path, command, monkeypatch):
+    """The case above where chmod cannot make one (root writes into read-only folders, and CI runs as
+    root): the permission check refuses a folder os.access denies, before any computing, in one line."""
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    real = os.access
+    monkeypatch.setattr(os, "access", lambda path, mode, *a, **k: False if Path(path) == ro.resolve() and
+                        mode & os.W_OK else real(path, mode, *a, **k))  # readable, as a read-only folder is
+    args = {"run": ["run", "fig-s4", "--force"], "report": ["report"],
+            "fit": ["fit", "table-s1", "--data", DATA / "table_s1_components.csv", "--force"]}[command]
+    line = refused(args + ["--results", ro], tmp_path)
+    assert "permission denied" in line.lower() and str(ro) in line
+
+
 def _labels_rows():
     rows = [ln for ln in (DATA / "pose_labels_synthetic.csv").read_text().splitlines() if not ln.startswith("#")]
     return rows[0], rows[1:]
