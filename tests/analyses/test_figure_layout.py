@@ -62,8 +62,11 @@ def test_stability_map_scale_ends_where_the_data_end(results):
     s = Stored.read(beerepro.run("stability-map", results=results).outdir)
     t = s.tables["stability_map"]
     top = t.loc[t["status"] == "periodic", "max_abs_pitch_deg"].max()
-    norm = stability_map(s).axes[0].collections[0].norm
+    fig = stability_map(s)
+    norm = fig.axes[0].collections[0].norm
     assert top <= norm.vmax <= max(90.0, top + 10.0)  # it once ran to 180° with the data near 120°
+    # the caption says why the map varies along α0 only
+    assert any("f²" in t.get_text() and "α0" in t.get_text() for t in fig.texts)
 
 
 def test_fig_s12_f_names_every_curve(results):
