@@ -21,7 +21,7 @@ class HoverParams(SwimParams):
     clamp_body: bool = flag("hold the body fixed (tethered) so only the wings move")
 
 
-@analysis("hover", params=HoverParams, inputs=PLANFORM_INPUT)
+@analysis("hover", params=HoverParams, inputs=PLANFORM_INPUT, check=robot)
 def hover(ctx) -> Result:
     """The same model in air at the flight frequency: wing kinematics and cycle-mean lift against the weight."""
     p: HoverParams = ctx.params

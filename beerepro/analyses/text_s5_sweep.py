@@ -126,7 +126,7 @@ def _note_value(ctx, res: Result, value: str, text: str) -> None:
             res.note_claim(c.id, text)
 
 
-@analysis("swim-sweep", params=SweepParams, inputs=PLANFORM_INPUT, sweeps=True)
+@analysis("swim-sweep", params=SweepParams, inputs=PLANFORM_INPUT, sweeps=True, check=robot)
 def swim_sweep(ctx) -> Result:
     """Frequency sweep of the swimming model: pitch amplitude, bias, ascent speed and stability."""
     p: SweepParams = ctx.params

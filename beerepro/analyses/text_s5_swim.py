@@ -77,7 +77,7 @@ PRINTED_VALUES = (  # (value name, key of printed.check_printed_equations, descr
 )
 
 
-@analysis("swim", params=SwimParams, inputs=PLANFORM_INPUT)
+@analysis("swim", params=SwimParams, inputs=PLANFORM_INPUT, check=robot)
 def swim(ctx) -> Result:
     """A swimming (or flying) run from rest: trajectory, Text S7.2 stability summary, figures."""
     p: SwimParams = ctx.params

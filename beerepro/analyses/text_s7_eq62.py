@@ -146,7 +146,7 @@ def _bias_finding(res: Result, p: Fig12Params, good: pd.DataFrame, steady: str) 
     res.note_claim("s7-bias-monotonic-from-rest", text)
 
 
-@analysis("fig-s12", params=Fig12Params, sweeps=True)
+@analysis("fig-s12", params=Fig12Params, sweeps=True, check=_check)
 def fig_s12(ctx) -> Result:
     """Eq. 62 driven by eq. 61: steady pitch amplitude and bias against frequency (Fig. S12 F),
     θ(t) at two frequencies (S12 D/E), and the readings of the factor of three."""

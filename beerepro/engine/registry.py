@@ -50,6 +50,7 @@ class AnalysisDef:
     figures: dict[str, Callable[[Any], Any]] = field(default_factory=dict)
     module: str = ""
     sweeps: bool = False  # whether the analysis runs over ctx.points(); a sweep given to one that does not is refused
+    check: Callable[[Any], Any] | None = None  # a check of the typed params, run before anything is computed
 
     def build_params(self, values: dict[str, Any]):
         """The typed parameters (a ``params_type`` instance) from SI ``values``."""
@@ -64,10 +65,13 @@ _LOADER: Callable[[str], str] | None = None
 _LISTER: Callable[[], Sequence[str]] | None = None
 
 
-def analysis(name: str, *, params: type, inputs: dict[str, Input] | None = None, sweeps: bool = False):
+def analysis(name: str, *, params: type, inputs: dict[str, Input] | None = None, sweeps: bool = False,
+             check: Callable[[Any], Any] | None = None):
     """Register ``func`` as the analysis ``name``; ``params`` is the dataclass whose fields
     (:mod:`beerepro.params` metadata) declare its parameters.  ``sweeps=True`` says the analysis runs over
-    the sweep grid (``ctx.points()``); a spec may give a sweep only to such an analysis."""
+    the sweep grid (``ctx.points()``); a spec may give a sweep only to such an analysis.  ``check(params)``,
+    if given, raises a SpecError naming the parameter for values that are each allowed but not together;
+    the engine runs it when the spec is prepared, before any run starts."""
     if not (isinstance(params, type) and dataclasses.is_dataclass(params)):
         raise TypeError("params must be a dataclass whose fields come from beerepro.params")
     decls, ptype = declarations(params), params
@@ -77,7 +81,7 @@ def analysis(name: str, *, params: type, inputs: dict[str, Input] | None = None,
             raise RuntimeError(f"analysis {name!r} registered twice")
         figs = _FIGURES.setdefault(name, {})
         _REGISTRY[name] = AnalysisDef(name, func, decls, dict(inputs or {}), (func.__doc__ or "").strip(), ptype,
-                                      figs, func.__module__, sweeps)
+                                      figs, func.__module__, sweeps, check)
         return func
 
     return deco

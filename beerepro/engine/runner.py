@@ -286,14 +286,10 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
     ctx = Context(resolved, data, executor)
     try:
         result = resolved.analysis.func(ctx)
-    except SpecError as exc:
-        if exc.where is None and exc.origin is None:  # an analysis-level check on the params
-            if exc.param and exc.param in resolved.overrides:
-                exc.origin = "override"  # the value came from the caller, not the spec
-                exc.args = (exc.one_line(),)
-            else:
-                exc.locate(str(resolved.path))
-        raise
+    except SpecError as exc:  # an analysis-level check on the params
+        from .spec import locate_param_error
+
+        raise locate_param_error(exc, resolved)
     if not isinstance(result, Result):
         raise TypeError(f"analysis {resolved.analysis.name!r} returned {type(result).__name__}, not Result")
     t1 = time.perf_counter()
@@ -411,6 +407,7 @@ def prepare(ref: str | Path, overrides: dict[str, Any] | None = None, inputs: di
     if user_fit and not spec.inputs and not inputs:
         raise SpecError(f"experiment {spec.id!r} takes no data; run it without data instead", where=str(path))
     resolved = spec_mod.resolve(spec, path, lines, overrides, inputs, user_fit)
+    spec_mod.precheck(resolved)
     resolved.quick_key = quick_key(path, overrides, inputs, user_fit)
     return resolved
 

@@ -378,3 +378,27 @@ def load(ref: str | Path) -> tuple[Spec, Path, dict[tuple, int]]:
     path = find_spec(ref)
     data, lines = load_yaml(path)
     return parse_spec(data, lines, path), path, lines
+
+
+def locate_param_error(exc: SpecError, resolved: "Resolved") -> SpecError:
+    """An analysis's check of its params, located: at the caller's override when the value came from one,
+    else at the spec file."""
+    if exc.where is None and exc.origin is None:
+        if exc.param and exc.param in resolved.overrides:
+            exc.origin = "override"  # the value came from the caller, not the spec
+            exc.args = (exc.one_line(),)
+        else:
+            exc.locate(str(resolved.path))
+    return exc
+
+
+def precheck(resolved: "Resolved") -> None:
+    """The analysis's own check of its typed params (``@analysis(check=...)``), before anything runs, so a
+    bad combination is refused in one line before the run's start line is printed."""
+    check = resolved.analysis.check
+    if check is None:
+        return
+    try:
+        check(resolved.analysis.build_params(resolved.params))
+    except SpecError as exc:
+        raise locate_param_error(exc, resolved) from None

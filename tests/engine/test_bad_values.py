@@ -298,3 +298,18 @@ def test_a_million_digit_value_gives_a_short_line(tmp_path):
 def test_set_values_are_read_with_the_specs_bounds(tmp_path, value, frag):
     line = refused(["show", "fig-s4", "--set", f"surface_tension={value}"], tmp_path)
     assert line.startswith("error: --set surface_tension") and frag in line
+
+
+@pytest.mark.parametrize("args", [["run", "fig-s12", "--set", "wing_span_min=20 mm"],
+                                  ["run", "swim", "--set", "wing_inertia_pitch=0.001 mg*mm^2"]])
+def test_a_bad_combination_is_refused_before_the_run_starts(tmp_path, args):
+    """Values each allowed but not together (R_min above R_max; a wing inertia below its mass's own share) are
+    refused by the analysis's check when the spec is prepared: one line on stderr, no "[1/1] ID …" start
+    line before it, nothing written (the audit found the start line printed first)."""
+    from click.testing import CliRunner
+
+    from beerepro.cli import main
+
+    r = CliRunner().invoke(main, args + ["--results", str(tmp_path / "res")])
+    assert r.exit_code == 2 and r.stderr.count("\n") == 1 and r.stderr.startswith("error: "), r.stderr
+    assert not (tmp_path / "res").exists()
