@@ -14,11 +14,9 @@ by the engine: see engine/depends.py).
 """
 from __future__ import annotations
 
-import hashlib
 import math
 import re
 from decimal import Decimal
-from pathlib import Path
 
 import pandas as pd
 
@@ -61,15 +59,15 @@ def trend_spread(resolved: Resolved, c: ClaimEntry, verdict: str, committed: dic
     if "info" not in committed:
         from .fragility_io import committed_verdicts
 
-        committed["info"] = committed_verdicts(resolved.id)
+        committed["info"] = committed_verdicts(resolved.id, resolved.path)
     info = committed["info"]
     if info is None or c.id not in info["verdicts"]:
         return verdict, ("The spread over the assumptions is not sampled (no committed fragility samples hold "
                          "this claim), so the direction is judged at the default values only.")
     vs = info["verdicts"][c.id]
     k, n = vs.count("reproduced"), len(vs)
-    changed = info["spec_sha256"] != hashlib.sha256(Path(resolved.path).read_bytes()).hexdigest()
-    when = f"committed fragility samples of {info['date']}" + (", from a spec changed since" if changed else "") + \
+    when = f"committed fragility samples of {info['date']}" + \
+        (", from a spec changed since" if info["spec_changed"] else "") + \
         (f"; {info['failed']} more did not run" if info["failed"] else "")
     if verdict == "reproduced" and k < n:
         return "discrepancy", (f"Holds at the default values but not across the plausible assumptions: it holds in "

@@ -169,10 +169,11 @@ def load_committed(ref):
     return p, samples, {int(k): v for k, v in m["failed"].items()}, origin
 
 
-def committed_verdicts(experiment_id: str) -> dict | None:
+def committed_verdicts(experiment_id: str, spec_path) -> dict | None:
     """The committed samples' verdicts, for claims of direction that read the spread over the assumptions
-    (``trend``): ``{"date", "spec_sha256", "failed", "verdicts": {claim_id: [verdict per sample]}}``, the
-    default point left out; None when nothing (readable) is committed for ``experiment_id``."""
+    (``trend``): ``{"date", "spec_changed", "failed", "verdicts": {claim_id: [verdict per sample]}}``, the
+    default point left out, ``spec_changed`` against ``spec_path``; None when nothing (readable) is
+    committed for ``experiment_id``."""
     from .fragility import DEFAULT_SAMPLE
 
     paths = committed_paths(experiment_id)
@@ -188,7 +189,7 @@ def committed_verdicts(experiment_id: str) -> dict | None:
     if not isinstance(m, dict):
         return None
     return {"date": m.get("date_of_sampling", "an unknown date"), "failed": len(m.get("failed") or {}),
-            "spec_sha256": m.get("spec_sha256"), "verdicts": verdicts}
+            "spec_changed": m.get("spec_sha256") != _spec_digest(spec_path), "verdicts": verdicts}
 
 
 # --------------------------------------------------------------------- what the report reads

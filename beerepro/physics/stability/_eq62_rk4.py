@@ -30,6 +30,21 @@ def _jac(A1, A2, invA0, Fl, Rp, th, ax, aw):
 
 
 @njit(cache=True)
+def _step(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, h, cs):
+    """One RK4 step from (θ, θ̇) with the drive ``cs`` at its four stages: (θ, θ̇ after it, then the
+    stage states and |chord speed|, |θ̇| of each stage, for the variational equations)."""
+    a1, ax1, aw1 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, cs[0])
+    t2, o2 = th + 0.5 * h * om, om + 0.5 * h * a1
+    a2, ax2, aw2 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t2, o2, cs[1])
+    t3, o3 = th + 0.5 * h * o2, om + 0.5 * h * a2
+    a3, ax3, aw3 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t3, o3, cs[2])
+    t4, o4 = th + h * o3, om + h * a3
+    a4, ax4, aw4 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t4, o4, cs[3])
+    return (th + h / 6 * (om + 2 * o2 + 2 * o3 + o4), om + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4),
+            t2, t3, t4, ax1, aw1, ax2, aw2, ax3, aw3, ax4, aw4)
+
+
+@njit(cache=True)
 def integrate(th_in, om_in, A1v, A2v, invA0v, Flv, tauv, Ra0wv, Rpv, period, table, n_periods, jacobian, record):
     """(θ, θ̇, Φ (n, 2, 2), samples (N+1, n)) after ``n_periods`` periods; Φ and samples of the last period."""
     n = th_in.shape[0]
@@ -52,13 +67,8 @@ def integrate(th_in, om_in, A1v, A2v, invA0v, Flv, tauv, Ra0wv, Rpv, period, tab
             if record and last:
                 samples[0, i] = th
             for k in range(n_steps):
-                a1, ax1, aw1 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, table[k, 0])
-                t2, o2 = th + 0.5 * h * om, om + 0.5 * h * a1
-                a2, ax2, aw2 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t2, o2, table[k, 1])
-                t3, o3 = th + 0.5 * h * o2, om + 0.5 * h * a2
-                a3, ax3, aw3 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t3, o3, table[k, 2])
-                t4, o4 = th + h * o3, om + h * a3
-                a4, ax4, aw4 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t4, o4, table[k, 3])
+                th1, om1, t2, t3, t4, ax1, aw1, ax2, aw2, ax3, aw3, ax4, aw4 = _step(
+                    A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, h, table[k])
                 if do_j:
                     # variational equations, columns 0 (δθ0) and 1 (δθ̇0), the same RK4 stages
                     jt, jo = _jac(A1, A2, invA0, Fl, Rp, th, ax1, aw1)
@@ -83,8 +93,7 @@ def integrate(th_in, om_in, A1v, A2v, invA0v, Flv, tauv, Ra0wv, Rpv, period, tab
                     pt1 = pt1 + h / 6 * (l1t1 + 2 * l2t1 + 2 * l3t1 + l4t1)
                     po0 = po0 + h / 6 * (l1o0 + 2 * l2o0 + 2 * l3o0 + l4o0)
                     po1 = po1 + h / 6 * (l1o1 + 2 * l2o1 + 2 * l3o1 + l4o1)
-                th = th + h / 6 * (om + 2 * o2 + 2 * o3 + o4)
-                om = om + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+                th, om = th1, om1
                 if record and last:
                     samples[k + 1, i] = th
         th_out[i] = th
@@ -127,15 +136,7 @@ def window(A1v, A2v, invA0v, Flv, tauv, Ra0wv, Rpv, period, table, n_periods, x)
             if per == m - 1:
                 lmax = lmin = th
             for k in range(n_steps):
-                a1, ax1, aw1 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, table[k, 0])
-                t2, o2 = th + 0.5 * h * om, om + 0.5 * h * a1
-                a2, ax2, aw2 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t2, o2, table[k, 1])
-                t3, o3 = th + 0.5 * h * o2, om + 0.5 * h * a2
-                a3, ax3, aw3 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t3, o3, table[k, 2])
-                t4, o4 = th + h * o3, om + h * a3
-                a4, ax4, aw4 = _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, t4, o4, table[k, 3])
-                th = th + h / 6 * (om + 2 * o2 + 2 * o3 + o4)
-                om = om + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+                th, om = _step(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, h, table[k])[:2]
                 if k < n_steps - 1:
                     left = left + th
                 wmax = max(wmax, th)
