@@ -265,11 +265,10 @@ def gravity_in(q, c, R, A, piv):
 
 
 @njit(cache=True)
-def _spd_solve(D, b, lo):
-    """Solve D[lo:, lo:] x = b[lo:] by Cholesky (D is symmetric positive definite); NaN if it is not."""
+def _cholesky(D, lo):
+    """(ok, L): the lower Cholesky factor of D[lo:, lo:]; ok is False when D is not positive definite."""
     n = D.shape[0] - lo
     L = np.zeros((n, n))
-    x = np.empty(n)
     for i in range(n):
         for j in range(i + 1):
             s = D[lo + i, lo + j]
@@ -277,11 +276,18 @@ def _spd_solve(D, b, lo):
                 s -= L[i, k] * L[j, k]
             if i == j:
                 if not s > 0.0:
-                    x[:] = np.nan
-                    return x
+                    return False, L
                 L[i, i] = np.sqrt(s)
             else:
                 L[i, j] = s / L[j, j]
+    return True, L
+
+
+@njit(cache=True)
+def _cholesky_solve(L, b, lo):
+    """x with L Lᵀ x = b[lo:] (L from ``_cholesky``)."""
+    n = L.shape[0]
+    x = np.empty(n)
     for i in range(n):
         s = b[lo + i]
         for k in range(i):
@@ -293,5 +299,3 @@ def _spd_solve(D, b, lo):
             s -= L[k, i] * x[k]
         x[i] = s / L[i, i]
     return x
-
-

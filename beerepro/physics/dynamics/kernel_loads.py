@@ -8,7 +8,7 @@ import numpy as np
 
 from .._numba import njit
 from .kernel_core import (K_AL, K_AR, K_CD, K_CD0, K_CDM, K_CL0, K_CLAMP, K_DH, K_DR, K_DTR, K_F, K_FLUID, K_GAM,
-                          K_HSTOP, K_KH, K_KSTOP, K_KT, K_KTR, K_PH, K_RHO, K_S0, _cross, _spd_solve, frames, gravity_in,
+                          K_HSTOP, K_KH, K_KSTOP, K_KT, K_KTR, K_PH, K_RHO, K_S0, _cholesky, _cholesky_solve, _cross, frames, gravity_in,
                           mass_matrix_and_bias_in)
 
 
@@ -16,11 +16,20 @@ from .kernel_core import (K_AL, K_AR, K_CD, K_CD0, K_CDM, K_CL0, K_CLAMP, K_DH, 
 
 
 @njit(cache=True)
+def drive(t, c):
+    """The actuators' drive signal and its time derivative: (cos ωt, -ω sin ωt), ω = 2π f.
+
+    It is the model's only explicit dependence on time (``rhs_and_rate`` differentiates through it)."""
+    w = 2 * np.pi * c[K_F]
+    return np.cos(w * t), -w * np.sin(w * t)
+
+
+@njit(cache=True)
 def joint_torques(t, q, qd, c, tau):
     """Add the flexure, transmission, actuator and hinge-stop torques (eqs. 43-48) to ``tau``."""
-    drive = np.cos(2 * np.pi * c[K_F] * t)
-    tau[6] += c[K_AR] * drive - c[K_KTR] * q[6] - c[K_DTR] * qd[6]
-    tau[8] += c[K_AL] * drive - c[K_KTR] * q[8] - c[K_DTR] * qd[8]
+    drive_now = drive(t, c)[0]
+    tau[6] += c[K_AR] * drive_now - c[K_KTR] * q[6] - c[K_DTR] * qd[6]
+    tau[8] += c[K_AL] * drive_now - c[K_KTR] * q[8] - c[K_DTR] * qd[8]
     stop = c[K_HSTOP]
     for j in (7, 9):
         b = q[j]
@@ -184,6 +193,15 @@ def rhs(t, y, c, rs, chords, M6):
 
     The same functions as ``generalized_forces``, ``mass_matrix_and_bias`` and ``gravity``, with the
     frames of q computed once and the strip tables (which only the reports read) not stored."""
+    return rhs_and_rate(t, y, c, rs, chords, M6, False)[0]
+
+
+@njit(cache=True)
+def rhs_and_rate(t, y, c, rs, chords, M6, rate):
+    """(``rhs``, its partial derivative in t at fixed state); with ``rate`` false the second is zeros.
+
+    Time enters only through the drive (``drive``), so ∂f/∂t = (0, D⁻¹ ∂τ/∂t) with ∂τ/∂t on the two
+    stroke joints: one more solve with the factor of D already made for q̈."""
     q = y[:10]
     qd = y[10:]
     R, A, piv = frames(q, c)
@@ -201,12 +219,22 @@ def rhs(t, y, c, rs, chords, M6):
     for i in range(10):
         r[i] = tau[i] - h[i] - g[i]
     out = np.zeros(20)
+    out_t = np.zeros(20)
     out[:10] = qd
-    if c[K_CLAMP] > 0:
-        out[16:] = _spd_solve(D, r, 6)
-    else:
-        out[10:] = _spd_solve(D, r, 0)
-    return out
+    lo = 6 if c[K_CLAMP] > 0 else 0
+    ok, L = _cholesky(D, lo)
+    if not ok:
+        out[10 + lo:] = np.nan
+        out_t[10 + lo:] = np.nan
+        return out, out_t
+    out[10 + lo:] = _cholesky_solve(L, r, lo)
+    if rate:
+        rate_t = drive(t, c)[1]
+        tau_t = np.zeros(10)
+        tau_t[6] = c[K_AR] * rate_t
+        tau_t[8] = c[K_AL] * rate_t
+        out_t[10 + lo:] = _cholesky_solve(L, tau_t, lo)
+    return out, out_t
 
 
 @njit(cache=True)

@@ -14,9 +14,17 @@ quadratic water drag through a tiny inertia, so explicit RK45 is held to steps f
 accuracy needs.  Being a W-method, the finite-difference Jacobian of ``kernel_loads.rhs`` (20 extra
 right-hand sides) is kept over many steps and refreshed only after a rejected step or every
 ``JAC_EVERY`` accepted steps; the 20x20 iteration matrix is refactorised (LU, partial pivoting) each
-step, which costs far less than one right-hand side.  The explicit time dependence (the drive) needs
-no ∂f/∂t: autonomising with t as a state whose approximate Jacobian row and column are zero is again a
-W-method of the same order, and it puts every stage at t + α_i h exactly.
+step, which costs far less than one right-hand side.
+
+The explicit time dependence (the drive) enters through ∂f/∂t: autonomising with t as a state, the
+approximate Jacobian gets a t column (``rhs_and_rate``'s exact ∂f/∂t, fresh at every step: one more
+triangular solve with the factor of D) and a zero t row, which puts every stage at t + α_i h exactly.
+A zero t column would also be a W-method of order 3, but a poor one here: the hinge's fast mode
+(eigenvalues near -7000 /s) is driven through the stroke, and with the drive's rate left out the error
+estimate of the hinge rate held the step to ~0.2 ms at rtol 1e-2; with it a run takes about a third
+of the right-hand sides, at better accuracy (tests/physics/dynamics/test_dynamics_stiff.py).  The step size follows the usual
+controller with Gustafsson's predictive limit (Hairer & Wanner II, eq. IV.8.21), which cuts the
+rejected steps.
 
 The step is in the transformed variables of Hairer & Wanner (Solving ODEs II, sec. IV.7, eq. 7.25):
 u_i = Σ_j Γ_ij k_j, so each stage is one solve with (I/(hγ) - J) and no Jacobian-vector product.
@@ -27,7 +35,7 @@ import numpy as np
 
 from .._numba import njit
 from .kernel_core import TIP_PITCH, TIP_ROLL
-from .kernel_loads import rhs
+from .kernel_loads import rhs, rhs_and_rate
 
 JAC_EVERY = 20  # accepted steps between Jacobian refreshes (a rejected step refreshes it too)
 
@@ -186,7 +194,7 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
     nout = 0
     y = y0.copy()
     t = 0.0
-    f = rhs(t, y, c, rs, chords, M6)
+    f, ft = rhs_and_rate(t, y, c, rs, chords, M6, True)
     nfev = 1
     thresh = np.empty(n)
     for i in range(n):
@@ -214,12 +222,15 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
     W = np.empty((n, n))
     piv = np.empty(n, dtype=np.int64)
     U = np.empty((ns, n))
+    ut = np.empty(ns)
     Ys = np.empty(n)
     r = np.empty(n)
     _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
     nfev += n
     jac_fresh = True          # J was evaluated at the current (t, y)
     age = 0
+    h_prev = 0.0              # the last accepted step and its error norm (for the predictive control)
+    en_prev = 1.0
     g_old = _tip(y)
     while t < t_end:
         min_step = 10 * np.abs(np.nextafter(t, np.inf) - t)
@@ -243,9 +254,15 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
             finite = ok
             if ok:
                 for s in range(ns):
+                    # the time row of the autonomised system (t' = 1, a zero Jacobian row): its stage
+                    # increment ut[s] carries ∂f/∂t into the stage solve
+                    acc_t = 1.0
+                    for j in range(s):
+                        acc_t += RC[s, j] * ut[j] / hh
+                    ut[s] = hh * rgamma * acc_t
                     if s == 0:
                         for i in range(n):
-                            r[i] = f[i]
+                            r[i] = f[i] + ft[i] * ut[s]
                     else:
                         for i in range(n):
                             acc = y[i]
@@ -255,7 +272,7 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
                         fs = rhs(t + ralpha[s] * hh, Ys, c, rs, chords, M6)
                         nfev += 1
                         for i in range(n):
-                            acc = fs[i]
+                            acc = fs[i] + ft[i] * ut[s]
                             for j in range(s):
                                 acc += RC[s, j] * U[j, i] / hh
                             r[i] = acc
@@ -287,8 +304,13 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
                     fac = 5.0
                 else:
                     fac = min(5.0, 0.9 * en ** (-1.0 / 3.0))
+                    if h_prev > 0.0:
+                        # Gustafsson's predictive control (Hairer & Wanner II, eq. IV.8.21)
+                        fac = min(fac, 0.9 * (hh / h_prev) * (en_prev / en) ** (1.0 / 3.0) * en ** (-1.0 / 3.0))
                 if rejected:
                     fac = min(1.0, fac)
+                h_prev = hh
+                en_prev = max(en, 1e-4)
                 h = hh * fac
                 break
             h = hh * max(0.2, 0.9 * en ** (-1.0 / 3.0))
@@ -298,7 +320,7 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
                 nfev += n
                 jac_fresh = True
                 age = 0
-        f_new = rhs(t_new, y_new, c, rs, chords, M6)
+        f_new, ft_new = rhs_and_rate(t_new, y_new, c, rs, chords, M6, True)
         nfev += 1
         # tip-over event on the dense output (bisection)
         t_stop = t_new
@@ -323,7 +345,7 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
             Yout[nout] = _dense(y, U, RP, (t_stop - t) / hh)
             nout += 1
             return Tout[:nout], Yout[:nout], 1, nfev
-        t, y, f, g_old = t_new, y_new, f_new, g_new
+        t, y, f, ft, g_old = t_new, y_new, f_new, ft_new, g_new
         age += 1
         jac_fresh = False
         if age >= jac_every and t < t_end:

@@ -104,6 +104,37 @@ def test_final_state_agrees_with_a_tight_reference(model):
     assert abs(loose.q[-1, 2] - ref.q[-1, 2]) > 5e-6 or np.degrees(np.abs(loose.q[-1, 3:] - ref.q[-1, 3:]).max()) > 1e-2
 
 
+@pytest.mark.parametrize("clamp", [False, True])
+def test_rate_is_the_time_derivative_of_the_right_hand_side(clamp):
+    """rhs_and_rate: its first part is rhs to the bit, its second ∂f/∂t at fixed state (central difference)."""
+    from beerepro.physics.dynamics.kernel_loads import rhs_and_rate
+
+    P = RobotParams(frequency=9.0, wing_added_mass=0.0, hinge_stop=np.radians(70))
+    c, rs, chords, M6 = kernels.pack(P, clamp_body=clamp)
+    rng = np.random.default_rng(5)
+    for _ in range(3):
+        y = np.concatenate([rng.uniform(-0.5, 0.5, 10), rng.normal(0, 2, 10)])
+        t = rng.uniform(0, 0.2)
+        f, ft = rhs_and_rate(t, y, c, rs, chords, M6, True)
+        assert np.array_equal(f, kernels.rhs(t, y, c, rs, chords, M6))
+        dt = 1e-6
+        fd = (kernels.rhs(t + dt, y, c, rs, chords, M6) - kernels.rhs(t - dt, y, c, rs, chords, M6)) / (2 * dt)
+        assert np.abs(ft).max() > 1.0                      # the drive does move the stroke accelerations
+        assert np.allclose(ft, fd, rtol=1e-5, atol=1e-6 * np.abs(fd).max())
+        assert np.array_equal(rhs_and_rate(t, y, c, rs, chords, M6, False)[1], np.zeros(20))
+
+
+def test_the_drive_rate_keeps_the_stiff_hinge_from_limiting_the_step():
+    """Without ∂f/∂t in the stages (a W-method with a zero time column, as before), the light hinge of the paper's
+    model held ROS34PW2 to steps of ~0.2 ms at rtol 1e-2 (9,570 right-hand sides for 0.3 s at 9 Hz); with it the
+    run takes about a third of those.  The run must stay well under the old count and still be accurate."""
+    P = RobotParams(frequency=9.0, wing_added_mass=0.0, hinge_stop=np.radians(70))
+    s = simulate(P, 0.3, method="ROS34PW2", rtol=1e-2)
+    ref = simulate(P, 0.3, method="RK45", rtol=1e-10, atol=1e-13)
+    assert s.nfev < 0.5 * 9570
+    assert abs(s.q[-1, 2] - ref.q[-1, 2]) < 5e-5 and np.degrees(np.abs(s.q[-1, 3:] - ref.q[-1, 3:]).max()) < 0.2
+
+
 def test_tip_over_event_at_the_time_rk45_finds():
     Q = RobotParams(actuator_amplitude=0.0, fluid_density=0.0, buoyancy_height=0.0)
     q0, qd0 = initial_state(pitch=np.radians(80))
