@@ -98,71 +98,89 @@ def frames(q, c):
 
 
 @njit(cache=True)
-def _twists(q, qd, c, R, A, piv):
-    """Body-frame twist Jacobians B (3, 6, 10) and Ḃ q̇ (3, 6) of body, right wing, left wing."""
-    B = np.zeros((3, 6, 10))
-    Bd = np.zeros((3, 6))
-    # world angular velocity of the body and the axis rates of the body rotations
-    wpsi = np.zeros(3)
-    wpsi[2] = qd[5]
-    adot_th = _cross(wpsi, A[4])
-    wpt = wpsi + qd[4] * A[4]
-    adot_ph = _cross(wpt, A[3])
-    wb = wpt + qd[3] * A[3]
-    alb = qd[4] * adot_th + qd[3] * adot_ph            # angular acceleration at zero q̈
-    Xd = qd[:3].copy()
-    world_J = np.zeros((6, 10))
-    for k in range(3):
-        Rk = R[k]
-        world_J[:, :] = 0.0
-        if k == 0:
-            for i in range(3):
-                world_J[i, i] = 1.0
-                for j in (3, 4, 5):
-                    world_J[3 + i, j] = A[j, i]
-            v = Xd
-            acc = -_cross(wb, Xd)                        # a_X - ω × v with a_X = 0 at zero q̈
-            om = wb
-            al = alb
-        else:
-            lo = 4 + 2 * k
-            d = piv[k - 1]
-            for i in range(3):
-                world_J[i, i] = 1.0
-            for j in (3, 4, 5):
-                cj = _cross(A[j], d)
-                for i in range(3):
-                    world_J[i, j] = cj[i]
-                    world_J[3 + i, j] = A[j, i]
-            for j in (lo, lo + 1):
-                for i in range(3):
-                    world_J[3 + i, j] = A[j, i]
-            adot_a = _cross(wb, A[lo])
-            adot_b = _cross(wb + qd[lo] * A[lo], A[lo + 1])
-            om = wb + qd[lo] * A[lo] + qd[lo + 1] * A[lo + 1]
-            al = alb + qd[lo] * adot_a + qd[lo + 1] * adot_b
-            v = Xd + _cross(wb, d)
-            ao = _cross(alb, d) + _cross(wb, _cross(wb, d))
-            acc = ao - _cross(om, v)
-        for i in range(3):
-            for j in range(10):
-                B[k, i, j] = Rk[0, i] * world_J[0, j] + Rk[1, i] * world_J[1, j] + Rk[2, i] * world_J[2, j]
-                B[k, 3 + i, j] = Rk[0, i] * world_J[3, j] + Rk[1, i] * world_J[4, j] + Rk[2, i] * world_J[5, j]
-            Bd[k, i] = Rk[0, i] * acc[0] + Rk[1, i] * acc[1] + Rk[2, i] * acc[2]
-            Bd[k, 3 + i] = Rk[0, i] * al[0] + Rk[1, i] * al[1] + Rk[2, i] * al[2]
-    return B, Bd
+def _cr(a0, a1, a2, b0, b1, b2):
+    """a × b of scalars (no array)."""
+    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
 
 
 @njit(cache=True)
-def _body_inertia6(c, M6, k):
-    M = np.zeros((6, 6))
-    if k == 0:
+def _twists(q, qd, c, R, A, piv):
+    """Body-frame twist Jacobians B (3, 6, 10) and Ḃ q̇ (3, 6) of body, right wing, left wing.
+
+    Only the columns a body moves with are written (the body: 0-5; a wing: 0-5 and its own two joints);
+    the others stay zero.  Vectors are scalar triples, so nothing is allocated but B and Ḃ q̇."""
+    B = np.zeros((3, 6, 10))
+    Bd = np.zeros((3, 6))
+    # world angular velocity of the body and the axis rates of the body rotations
+    wpsi2 = qd[5]
+    at0, at1, at2 = _cr(0.0, 0.0, wpsi2, A[4, 0], A[4, 1], A[4, 2])
+    wpt0 = 0.0 + qd[4] * A[4, 0]
+    wpt1 = 0.0 + qd[4] * A[4, 1]
+    wpt2 = wpsi2 + qd[4] * A[4, 2]
+    ap0, ap1, ap2 = _cr(wpt0, wpt1, wpt2, A[3, 0], A[3, 1], A[3, 2])
+    wb0 = wpt0 + qd[3] * A[3, 0]
+    wb1 = wpt1 + qd[3] * A[3, 1]
+    wb2 = wpt2 + qd[3] * A[3, 2]
+    alb0 = qd[4] * at0 + qd[3] * ap0                 # angular acceleration at zero q̈
+    alb1 = qd[4] * at1 + qd[3] * ap1
+    alb2 = qd[4] * at2 + qd[3] * ap2
+    X0, X1, X2 = qd[0], qd[1], qd[2]
+    wJ = np.zeros((6, 10))
+    for k in range(3):
+        Rk = R[k]
+        if k == 0:
+            for i in range(3):
+                wJ[i, i] = 1.0
+                for j in (3, 4, 5):
+                    wJ[3 + i, j] = A[j, i]
+            a0, a1, a2 = _cr(wb0, wb1, wb2, X0, X1, X2)
+            acc0, acc1, acc2 = -a0, -a1, -a2             # a_X - ω × v with a_X = 0 at zero q̈
+            al0, al1, al2 = alb0, alb1, alb2
+            lo = 0
+        else:
+            lo = 4 + 2 * k
+            d0, d1, d2 = piv[k - 1, 0], piv[k - 1, 1], piv[k - 1, 2]
+            wJ[:, :] = 0.0
+            for i in range(3):
+                wJ[i, i] = 1.0
+            for j in (3, 4, 5):
+                cj = _cr(A[j, 0], A[j, 1], A[j, 2], d0, d1, d2)
+                for i in range(3):
+                    wJ[i, j] = cj[i]
+                    wJ[3 + i, j] = A[j, i]
+            for j in (lo, lo + 1):
+                for i in range(3):
+                    wJ[3 + i, j] = A[j, i]
+            qa = qd[lo]
+            qb = qd[lo + 1]
+            aa0, aa1, aa2 = _cr(wb0, wb1, wb2, A[lo, 0], A[lo, 1], A[lo, 2])
+            wa0 = wb0 + qa * A[lo, 0]
+            wa1 = wb1 + qa * A[lo, 1]
+            wa2 = wb2 + qa * A[lo, 2]
+            ab0, ab1, ab2 = _cr(wa0, wa1, wa2, A[lo + 1, 0], A[lo + 1, 1], A[lo + 1, 2])
+            om0 = wa0 + qb * A[lo + 1, 0]
+            om1 = wa1 + qb * A[lo + 1, 1]
+            om2 = wa2 + qb * A[lo + 1, 2]
+            al0 = alb0 + qa * aa0 + qb * ab0
+            al1 = alb1 + qa * aa1 + qb * ab1
+            al2 = alb2 + qa * aa2 + qb * ab2
+            e0, e1, e2 = _cr(wb0, wb1, wb2, d0, d1, d2)
+            v0, v1, v2 = X0 + e0, X1 + e1, X2 + e2
+            f0, f1, f2 = _cr(alb0, alb1, alb2, d0, d1, d2)
+            g0, g1, g2 = _cr(wb0, wb1, wb2, e0, e1, e2)
+            o0, o1, o2 = _cr(om0, om1, om2, v0, v1, v2)
+            acc0 = (f0 + g0) - o0
+            acc1 = (f1 + g1) - o1
+            acc2 = (f2 + g2) - o2
+        nc = 6 if k == 0 else 8
         for i in range(3):
-            M[i, i] = c[K_MT0 + i]
-            M[3 + i, 3 + i] = c[K_IB0 + i]
-    else:
-        M[:, :] = M6
-    return M
+            for jj in range(nc):
+                j = jj if jj < 6 else lo + jj - 6
+                B[k, i, j] = Rk[0, i] * wJ[0, j] + Rk[1, i] * wJ[1, j] + Rk[2, i] * wJ[2, j]
+                B[k, 3 + i, j] = Rk[0, i] * wJ[3, j] + Rk[1, i] * wJ[4, j] + Rk[2, i] * wJ[5, j]
+            Bd[k, i] = Rk[0, i] * acc0 + Rk[1, i] * acc1 + Rk[2, i] * acc2
+            Bd[k, 3 + i] = Rk[0, i] * al0 + Rk[1, i] * al1 + Rk[2, i] * al2
+    return B, Bd
 
 
 @njit(cache=True)
@@ -174,35 +192,52 @@ def mass_matrix_and_bias(q, qd, c, M6):
 
 @njit(cache=True)
 def mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv):
-    """``mass_matrix_and_bias`` with the frames of q given (``frames(q, c)``)."""
+    """``mass_matrix_and_bias`` with the frames of q given.  Sums run over the columns each body moves
+    with (``_twists``), in the same order as over all ten, so they are the same numbers."""
     B, Bd = _twists(q, qd, c, R, A, piv)
     D = np.zeros((10, 10))
     h = np.zeros(10)
     MB = np.zeros((6, 10))
+    M = np.zeros((6, 6))
     u = np.zeros(6)
     w6 = np.zeros(6)
+    Pm = np.zeros(6)
+    cols = np.empty(8, dtype=np.int64)
     for k in range(3):
-        M = _body_inertia6(c, M6, k)
+        if k == 0:
+            M[:, :] = 0.0
+            for i in range(3):
+                M[i, i] = c[K_MT0 + i]
+                M[3 + i, 3 + i] = c[K_IB0 + i]
+            nc = 6
+        else:
+            M[:, :] = M6
+            nc = 8
+        for jj in range(8):
+            cols[jj] = jj if jj < 6 else 2 * k + jj - 2
         Bk = B[k]
         for i in range(6):
             s = 0.0
-            for j in range(10):
+            for jj in range(nc):
+                j = cols[jj]
                 s += Bk[i, j] * qd[j]
             u[i] = s
         for i in range(6):
-            for j in range(10):
+            for jj in range(nc):
+                j = cols[jj]
                 s = 0.0
                 for m in range(6):
                     s += M[i, m] * Bk[m, j]
                 MB[i, j] = s
-        for i in range(10):
-            for j in range(10):
+        for ii in range(nc):
+            i = cols[ii]
+            for jj in range(nc):
+                j = cols[jj]
                 s = 0.0
                 for m in range(6):
                     s += Bk[m, i] * MB[m, j]
                 D[i, j] += s
         # M Ḃq̇ + ad*: (Ω × P, Ω × L + V × P), (P, L) = M u
-        Pm = np.zeros(6)
         for i in range(6):
             s = 0.0
             s2 = 0.0
@@ -211,16 +246,17 @@ def mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv):
                 s2 += M[i, m] * Bd[k, m]
             Pm[i] = s
             w6[i] = s2
-        V = u[:3]
-        Om = u[3:]
-        Pl = Pm[:3]
-        L = Pm[3:]
-        t1 = _cross(Om, Pl)
-        t2 = _cross(Om, L) + _cross(V, Pl)
-        for i in range(3):
-            w6[i] += t1[i]
-            w6[3 + i] += t2[i]
-        for j in range(10):
+        t10, t11, t12 = _cr(u[3], u[4], u[5], Pm[0], Pm[1], Pm[2])
+        a0, a1, a2 = _cr(u[3], u[4], u[5], Pm[3], Pm[4], Pm[5])
+        b0, b1, b2 = _cr(u[0], u[1], u[2], Pm[0], Pm[1], Pm[2])
+        w6[0] += t10
+        w6[1] += t11
+        w6[2] += t12
+        w6[3] += a0 + b0
+        w6[4] += a1 + b1
+        w6[5] += a2 + b2
+        for jj in range(nc):
+            j = cols[jj]
             s = 0.0
             for m in range(6):
                 s += Bk[m, j] * w6[m]
