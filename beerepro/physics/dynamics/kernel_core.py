@@ -20,10 +20,11 @@ TIP_ROLL = np.radians(90.0)
 
 
 @njit(cache=True)
-def _rot(a, axis, dt):
-    R = np.zeros((3, 3), dtype=dt)
+def _rot_into(a, axis, R):
+    """The rotation by ``a`` about body axis ``axis`` (0 x, 1 y, 2 z), written into the 3x3 array R."""
     c = np.cos(a)
     s = np.sin(a)
+    R[:, :] = 0.0
     if axis == 0:
         R[0, 0] = 1.0
         R[1, 1] = c
@@ -42,15 +43,27 @@ def _rot(a, axis, dt):
         R[1, 1] = c
         R[0, 1] = -s
         R[1, 0] = s
+
+
+@njit(cache=True)
+def _rot(a, axis, dt):
+    R = np.zeros((3, 3), dtype=dt)
+    _rot_into(a, axis, R)
     return R
+
+
+@njit(cache=True)
+def _mm_into(A, B, C):
+    """C = A B for 3x3 arrays (C distinct from A and B)."""
+    for i in range(3):
+        for j in range(3):
+            C[i, j] = A[i, 0] * B[0, j] + A[i, 1] * B[1, j] + A[i, 2] * B[2, j]
 
 
 @njit(cache=True)
 def _mm(A, B):
     C = np.zeros((3, 3))
-    for i in range(3):
-        for j in range(3):
-            C[i, j] = A[i, 0] * B[0, j] + A[i, 1] * B[1, j] + A[i, 2] * B[2, j]
+    _mm_into(A, B, C)
     return C
 
 
@@ -65,20 +78,35 @@ def _cross(a, b):
 
 @njit(cache=True)
 def frames(q, c):
-    """Rotations (3, 3, 3: body, right, left), joint axes (10, 3, zero for translations), pivots (2, 3)."""
-    Rpsi = _rot(q[5], 2, np.float64)
-    Rpt = _mm(Rpsi, _rot(q[4], 1, np.float64))
-    Rb = _mm(Rpt, _rot(q[3], 0, np.float64))
-    RbF = Rb.copy()
+    """Rotations (3, 3, 3: body, right, left), joint axes (10, 3, zero for translations), pivots (2, 3).
+
+    The intermediate rotations live in one work array (no allocation per product)."""
+    W = np.empty((6, 3, 3))
+    T = W[0]
+    Rpsi = W[1]
+    Rpt = W[2]
+    RbF = W[3]
+    Rbr = W[4]
+    Rbl = W[5]
+    R = np.empty((3, 3, 3))
+    Rb = R[0]
+    _rot_into(q[5], 2, Rpsi)
+    _rot_into(q[4], 1, T)
+    _mm_into(Rpsi, T, Rpt)
+    _rot_into(q[3], 0, T)
+    _mm_into(Rpt, T, Rb)
     for i in range(3):
         RbF[i, 0] = -Rb[i, 0]
         RbF[i, 1] = -Rb[i, 1]
-    Rbr = _mm(Rb, _rot(q[6], 2, np.float64))
-    Rbl = _mm(RbF, _rot(q[8], 2, np.float64))
-    R = np.empty((3, 3, 3))
-    R[0] = Rb
-    R[1] = _mm(Rbr, _rot(q[7], 1, np.float64))
-    R[2] = _mm(Rbl, _rot(q[9], 1, np.float64))
+        RbF[i, 2] = Rb[i, 2]
+    _rot_into(q[6], 2, T)
+    _mm_into(Rb, T, Rbr)
+    _rot_into(q[8], 2, T)
+    _mm_into(RbF, T, Rbl)
+    _rot_into(q[7], 1, T)
+    _mm_into(Rbr, T, R[1])
+    _rot_into(q[9], 1, T)
+    _mm_into(Rbl, T, R[2])
     A = np.zeros((10, 3))
     piv = np.empty((2, 3))
     for i in range(3):

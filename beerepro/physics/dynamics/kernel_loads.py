@@ -105,7 +105,9 @@ def wing_loads_in(q, qd, c, rs, chords, force, cop, aoa_out, speed_out, tau, R, 
                 nv = e0 * n0 + e1 * n1 + e2 * n2
                 cv = e0 * h0 + e1 * h1 + e2 * h2
                 aoa = np.arctan2(abs(nv), abs(cv))
-                cd = cdm - cda * np.cos(2 * aoa)
+                # cos 2α from the components, the identity cos(2 atan2(a, b)) = (b² - a²) / (b² + a²):
+                # the same drag law without a cosine per strip
+                cd = cdm - cda * ((cv * cv - nv * nv) / (cv * cv + nv * nv))
                 qdyn = 0.5 * rho * U * U * ch * dr
                 lift = -2.0 * cl0 * nv
                 f0 = qdyn * (lift * (n0 - nv * e0) - cd * e0)
