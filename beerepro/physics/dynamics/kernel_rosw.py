@@ -12,8 +12,10 @@ order tests in tests/physics/dynamics/test_dynamics_stiff.py check them.
 Why a W-method here: without wing added mass, the light wing's pitch about its hinge is damped by
 quadratic water drag through a tiny inertia, so explicit RK45 is held to steps far below what
 accuracy needs.  Being a W-method, the finite-difference Jacobian of ``kernel_loads.rhs`` (20 extra
-right-hand sides) is kept over many steps and refreshed only after a rejected step or every
-``JAC_EVERY`` accepted steps; the 20x20 iteration matrix is refactorised (LU, partial pivoting) each
+right-hand sides) is kept over many steps: refreshed every ``JAC_EVERY`` accepted steps, after a step
+that gave no finite result, and after a rejected step when it is ``REJECT_REFRESH_AGE`` or more accepted
+steps old (most rejections here follow a step grown too far, not a stale Jacobian: refreshing at every
+rejection cost the paper model's screening about a fifth more CPU over 16 sampled sets); the 20x20 iteration matrix is refactorised (LU, partial pivoting) each
 step, which costs far less than one right-hand side.
 
 The explicit time dependence (the drive) enters through ∂f/∂t: autonomising with t as a state, the
@@ -37,7 +39,8 @@ from .._numba import njit
 from .kernel_core import TIP_PITCH, TIP_ROLL
 from .kernel_loads import rhs, rhs_and_rate
 
-JAC_EVERY = 20  # accepted steps between Jacobian refreshes (a rejected step refreshes it too)
+JAC_EVERY = 20  # accepted steps between Jacobian refreshes
+REJECT_REFRESH_AGE = 10  # a rejected step refreshes a Jacobian at least this many accepted steps old
 
 
 def ros34pw2():
@@ -315,7 +318,7 @@ def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, 
                 break
             h = hh * max(0.2, 0.9 * en ** (-1.0 / 3.0))
             rejected = True
-            if not jac_fresh:
+            if not jac_fresh and age >= REJECT_REFRESH_AGE:
                 _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
                 nfev += n
                 jac_fresh = True
