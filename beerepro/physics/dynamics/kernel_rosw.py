@@ -15,8 +15,9 @@ accuracy needs.  Being a W-method, the finite-difference Jacobian of ``kernel_lo
 right-hand sides) is kept over many steps: refreshed every ``JAC_EVERY`` accepted steps, after a step
 that gave no finite result, and after a rejected step when it is ``REJECT_REFRESH_AGE`` or more accepted
 steps old (most rejections here follow a step grown too far, not a stale Jacobian: refreshing at every
-rejection cost the paper model's screening about a fifth more CPU over 16 sampled sets); the 20x20 iteration matrix is refactorised (LU, partial pivoting) each
-step, which costs far less than one right-hand side.
+rejection cost the paper model's screening about a fifth more CPU over 16 sampled sets); the 20x20
+iteration matrix is refactorised (LU, partial pivoting) each step, which costs far less than one
+right-hand side.
 
 The explicit time dependence (the drive) enters through ∂f/∂t: autonomising with t as a state, the
 approximate Jacobian gets a t column (``rhs_and_rate``'s exact ∂f/∂t, fresh at every step: one more
