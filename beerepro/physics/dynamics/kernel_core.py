@@ -215,13 +215,15 @@ def _twists(q, qd, c, R, A, piv):
 def mass_matrix_and_bias(q, qd, c, M6):
     """D(q) (10, 10) and the Coriolis/centrifugal vector C(q, q̇) q̇ (10,), analytic."""
     R, A, piv = frames(q, c)
-    return mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv)
+    return mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv, 0)
 
 
 @njit(cache=True)
-def mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv):
+def mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv, first):
     """``mass_matrix_and_bias`` with the frames of q given.  Sums run over the columns each body moves
-    with (``_twists``), in the same order as over all ten, so they are the same numbers."""
+    with (``_twists``), in the same order as over all ten, so they are the same numbers.  Bodies before
+    ``first`` are left out: with ``first = 1`` (body clamped) the wing rows and columns, which the body
+    never adds to, are still exact and the body's own rows are incomplete."""
     B, Bd = _twists(q, qd, c, R, A, piv)
     D = np.zeros((10, 10))
     h = np.zeros(10)
@@ -231,7 +233,7 @@ def mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv):
     w6 = np.zeros(6)
     Pm = np.zeros(6)
     cols = np.empty(8, dtype=np.int64)
-    for k in range(3):
+    for k in range(first, 3):
         if k == 0:
             M[:, :] = 0.0
             for i in range(3):

@@ -206,8 +206,9 @@ def rhs_and_rate(t, y, c, rs, chords, M6, rate):
     stroke joints: one more solve with the factor of D already made for q̈."""
     q = y[:10]
     qd = y[10:]
+    clamped = c[K_CLAMP] > 0      # only the wing rows are solved: the body's terms are skipped
     R, A, piv = frames(q, c)
-    D, h = mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv)
+    D, h = mass_matrix_and_bias_in(q, qd, c, M6, R, A, piv, 1 if clamped else 0)
     tau = np.zeros(10)
     joint_torques(t, q, qd, c, tau)
     if c[K_FLUID] > 0:
@@ -215,7 +216,8 @@ def rhs_and_rate(t, y, c, rs, chords, M6, rate):
         none3 = np.empty((2, 0, 3))
         none2 = np.empty((2, 0))
         wing_loads_in(q, qd, c, rs, chords, none3, none3, none2, none2, tau, R, A, piv, False)
-        body_fluid_in(q, qd, c, tau, FG, R, A)
+        if not clamped:
+            body_fluid_in(q, qd, c, tau, FG, R, A)
     g = gravity_in(q, c, R, A, piv)
     r = np.empty(10)
     for i in range(10):
@@ -223,7 +225,7 @@ def rhs_and_rate(t, y, c, rs, chords, M6, rate):
     out = np.zeros(20)
     out_t = np.zeros(20)
     out[:10] = qd
-    lo = 6 if c[K_CLAMP] > 0 else 0
+    lo = 6 if clamped else 0
     ok, L = _cholesky(D, lo)
     if not ok:
         out[10 + lo:] = np.nan
