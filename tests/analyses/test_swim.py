@@ -59,7 +59,8 @@ def test_initial_attitude_is_applied():
 @pytest.mark.parametrize("key,value,frag", [
     ("fluid_density", "-1 kg/m^3", "must be >= 0"),
     ("frequency", "0 Hz", "must be > 0"),
-    ("wing_inertia_stroke", "1 mg*mm^2", "wing inertia"),
+    ("wing_inertia_stroke", "1 mg*mm^2", "wing_inertia_stroke must be >= "),
+    ("wing_inertia_pitch", "1e-6 mg*mm^2", "wing_inertia_pitch must be >= "),
 ])
 def test_bad_values_are_one_line_errors(key, value, frag):
     with pytest.raises(SpecError, match=frag):

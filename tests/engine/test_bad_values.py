@@ -313,3 +313,5 @@ def test_a_bad_combination_is_refused_before_the_run_starts(tmp_path, args):
     r = CliRunner().invoke(main, args + ["--results", str(tmp_path / "res")])
     assert r.exit_code == 2 and r.stderr.count("\n") == 1 and r.stderr.startswith("error: "), r.stderr
     assert not (tmp_path / "res").exists()
+    # the error is traced to the override that gave the value (the inertia bound used to name the spec file)
+    assert r.stderr.startswith(f"error: --set {args[3].split('=')[0]}"), r.stderr

@@ -171,10 +171,12 @@ class RobotParams(ModelConstants):
             raise ValueError("strips must be >= 1")
         self.planform.validate()
         ci = self.wing_cm_inertia()
-        if np.any(ci < -1e-30):
-            raise ValueError("wing inertia about the pivot is smaller than the wing mass's own share "
-                             f"(m r^2): wing_inertia_stroke >= {self.wing_mass * self.wing_cm_span ** 2:.3g} and "
-                             f"wing_inertia_pitch >= {self.wing_mass * self.wing_cm_chord ** 2:.3g} kg m^2 needed")
+        # named first, so that the error is traced to the parameter (and to a --set that gave it)
+        for k, name, share in ((2, "wing_inertia_stroke", self.wing_mass * self.wing_cm_span ** 2),
+                               (1, "wing_inertia_pitch", self.wing_mass * self.wing_cm_chord ** 2)):
+            if ci[k] < -1e-30:
+                raise ValueError(f"{name} must be >= {share:.3g} kg m^2: a wing's inertia about the pivot is at "
+                                 "least its mass's own share m r^2 (parallel-axis theorem)")
 
     def wing_cm_inertia(self) -> np.ndarray:
         """Principal inertia of a wing about its own COM in wing axes (x normal, y span, z chord), kg m^2.
