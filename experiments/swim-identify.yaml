@@ -49,10 +49,10 @@ params:
   backend: {value: auto, description: "numba kernels when numba is installed (10x faster), else the numpy reference route"}
   solver: {value: RK45, description: "explicit RK45 (non-stiff once wing added mass is on); Radau/BDF/LSODA for the paper's stiff model"}
   rtol: {value: 1e-4, description: "solver relative tolerance (absolute: 1 nm, 0.1 µrad, 1e-4 rad/s); 1e-6 changes the 11 Hz summary by < 0.01 %"}
-  paper_solver: {value: RK45, description: "solver of the paper's model (no wing added mass): RK45 is stability-limited there but no slower than ROS34PW2 at equal accuracy (benchmarks/bench_dynamics.py); ROS34PW2 at paper_rtol 1e-3 takes about half the CPU at ~0.1 mm / 0.003° final-state error"}
+  paper_solver: {value: RK45, description: "solver of the paper's model (no wing added mass) at the reference settings: RK45 is stability-limited there but at equal final-state accuracy costs about what ROS34PW2 does (benchmarks/bench_dynamics.py, docs/dynamics.md), and it is an integrator independent of the screening's"}
   paper_rtol: {value: 1e-4, description: "relative tolerance of paper_solver (the reference settings: the identified set and every reference rerun)"}
   screen_rtol: {value: 1e-2, description: "relative tolerance of the screening and refinement runs of both models; the reference reruns measure its error on every observation (tables/accuracy.csv)"}
-  screen_paper_solver: {value: ROS34PW2, description: "screening solver of the paper's model: at screen_rtol the stiff Rosenbrock-W method takes far fewer right-hand sides than RK45, which is stability-limited there"}
+  screen_paper_solver: {value: ROS34PW2, description: "screening solver of the paper's model: at screen_rtol the stiff Rosenbrock-W method takes about half the right-hand sides of RK45, which is stability-limited there"}
   confirm_samples: {value: 10, description: "best screened sets per model rerun at the reference settings; the identified set is the best of them"}
   accuracy_samples: {value: 8, description: "Latin-hypercube samples per model, drawn at random, also rerun at the reference settings"}
   samples_per_period: {value: 40, description: "output samples per flapping period"}
