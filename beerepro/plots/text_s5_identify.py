@@ -11,23 +11,33 @@ MODELS = ("paper", "added-mass")
 
 
 def _unknown_columns(samples, sens, model, k):
-    """The ``k`` unknowns to which the observations are most sensitive (largest S1), as sample columns."""
+    """The ``k`` unknowns to which the observations are most sensitive (largest S1): (name, sample column)."""
     s = sens[sens["model"] == model].groupby("parameter")["S1"].max().fillna(0).sort_values(ascending=False)
     cols = []
     for name in s.index:
         c = [c for c in samples.columns if c == name or c.startswith(name + "_")]
         if c:
-            cols.append(min(c, key=len))
+            cols.append((name, min(c, key=len)))
         if len(cols) == k:
             break
     return cols
 
 
-def _wrapped(column: str, width: int = 18) -> str:
-    """A sample column as an axis label on lines of at most ``width`` characters (the names are long)."""
+def _unit_text(unit: str) -> str:
+    """A declared unit as a reader writes it (``uN*m/rad`` -> ``µN·m/rad``)."""
+    u = unit.replace("*", "·").replace("^2", "²").replace("^3", "³")
+    return "µ" + u[1:] if u.startswith("u") and len(u) > 1 and u[1].isalpha() else u
+
+
+def _axis_label(name: str, params, width: int = 18) -> str:
+    """An unknown's name and its declared unit (the sample column holds values in that unit), wrapped."""
     import textwrap
 
-    return "\n".join(textwrap.wrap(column.replace("_", " "), width))
+    from ..params import declarations
+
+    decl = declarations(type(params)).get(name) if params is not None and not isinstance(params, dict) else None
+    unit = "" if decl is None or decl.unit == "1" else f" ({_unit_text(decl.unit)})"
+    return "\n".join(textwrap.wrap(name.replace("_", " ") + unit, width))
 
 
 def _residual_columns(t):
@@ -36,7 +46,8 @@ def _residual_columns(t):
 
 @figure("swim-identify")
 def identify_pairs(s):
-    """Pairwise scatter of the feasible samples over the most influential unknowns (best 10 % if none is)."""
+    """Pairwise scatter of the feasible samples over the most influential unknowns (best 10 % if none is);
+    each unknown's distribution over all runs (grey) and the shown ones on the diagonal."""
     t, sens = s.tables["samples"], s.tables["sensitivity"]
     k = 4
     fg, axes = figs.new(k, 2 * k, width=figs.DOUBLE, height=3.9)
@@ -46,7 +57,8 @@ def identify_pairs(s):
         feas = d["feasible"].astype(bool).to_numpy()
         tot = (d[_residual_columns(d)].to_numpy(float) ** 2).sum(axis=1)
         shown = feas if feas.any() else tot <= np.nanquantile(tot, 0.1)
-        what = "feasible" if feas.any() else "best 10 % (none feasible)"
+        what = "feasible" if feas.any() else "best 10 % of runs (none feasible)"
+        colour = "C2" if feas.any() else "C1"
         for i in range(k):
             for j in range(k):
                 ax = axes[i, m * k + j]
@@ -54,12 +66,19 @@ def identify_pairs(s):
                 if i >= len(cols) or j >= len(cols):
                     ax.axis("off")
                     continue
-                ax.plot(d[cols[j]], d[cols[i]], ".", color="0.85", ms=1.5)
-                ax.plot(d[cols[j]][shown], d[cols[i]][shown], ".", color="C2" if feas.any() else "C1", ms=2.5)
+                x, y = d[cols[j][1]].to_numpy(float), d[cols[i][1]].to_numpy(float)
+                if i == j:
+                    edges = np.histogram_bin_edges(x[np.isfinite(x)], bins=15)
+                    ax.hist(x, bins=edges, color="0.85")
+                    ax.hist(x[shown], bins=edges, color=colour)
+                    ax.set_yticks([])
+                else:
+                    ax.plot(x, y, ".", color="0.85", ms=1.5)
+                    ax.plot(x[shown], y[shown], ".", color=colour, ms=2.5)
                 if i == k - 1:
-                    ax.set_xlabel(_wrapped(cols[j]), fontsize=4)
+                    ax.set_xlabel(_axis_label(cols[j][0], s.params), fontsize=4)
                 if j == 0:
-                    ax.set_ylabel(_wrapped(cols[i]), fontsize=4)
+                    ax.set_ylabel(_axis_label(cols[i][0], s.params) if i else "runs", fontsize=4)
         axes[0, m * k].set_title(f"{model} model: {what}", fontsize=6, loc="left")
     return fg
 
@@ -78,12 +97,13 @@ def identify_pareto(s):
             ax = axes[m, j]
             ax.tick_params(labelsize=5)
             ax.plot(d[rcols[0]], d[c], ".", color="0.7", ms=2)
-            ax.plot(d[rcols[0]][front], d[c][front], "o", color="C3", ms=3, mfc="none", label="Pareto front")
-            ax.set_xlabel(rcols[0].removeprefix("residual_"), fontsize=5)
-            ax.set_ylabel(c.removeprefix("residual_"), fontsize=5)
+            ax.plot(d[rcols[0]][front], d[c][front], "o", color="C3", ms=3, mfc="none")
+            ax.set_xlabel("residual: " + rcols[0].removeprefix("residual_"), fontsize=5)
+            ax.set_ylabel("residual:\n" + c.removeprefix("residual_"), fontsize=5)
             if j == 0:
-                ax.set_title(f"{model} model", fontsize=6, loc="left")
-    axes[0, 0].legend(fontsize=5)
+                # the key in the title line rather than a legend, which would sit on a panel's points
+                ax.set_title(f"{model} model (open red circles: the Pareto front of all its runs)", fontsize=6,
+                             loc="left")
     return fg
 
 

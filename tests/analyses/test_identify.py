@@ -46,6 +46,33 @@ def test_identify_writes_the_committed_sets_format(searched):
         assert (d / "results" / "swim-identify" / "figures" / f"{fig}.png").is_file(), fig
 
 
+def test_figures_name_units_as_a_reader_writes_them_and_keep_keys_off_the_points(searched):
+    """The pairwise scatter labels each unknown with its declared unit (µN·m, not the column slug 'unm') and
+    shows each unknown's distribution on the diagonal (bars, not the x = x line); the Pareto figure's axes say
+    they are residuals and its key is in the title line, so no legend sits on a panel's points."""
+    from beerepro.engine.stored import Stored
+    from beerepro.params import declarations
+    from beerepro.plots.text_s5_identify import _unit_text, identify_pairs, identify_pareto
+
+    d, _, _ = searched
+    s = Stored.read(d / "results" / "swim-identify", runner.prepare("swim-identify").analysis.build_params)
+    assert _unit_text("uN*m/rad") == "µN·m/rad" and _unit_text("mg*mm^2") == "mg·mm²" and _unit_text("mm") == "mm"
+    decl = declarations(type(s.params))
+    fig = identify_pairs(s)
+    labels = [t.replace("\n", " ") for ax in fig.axes for t in (ax.get_xlabel(), ax.get_ylabel()) if t and t != "runs"]
+    assert labels
+    for flat in labels:
+        name = max((n for n in decl if flat.startswith(n.replace("_", " "))), key=len, default=None)
+        assert name is not None, flat
+        unit = decl[name].unit
+        assert flat == name.replace("_", " ") + ("" if unit == "1" else f" ({_unit_text(unit)})"), flat
+    diagonal = [ax for ax in fig.axes if ax.patches]
+    assert diagonal and all(not ax.get_lines() for ax in diagonal)
+    fig = identify_pareto(s)
+    assert not fig.legends and all(ax.get_legend() is None for ax in fig.axes)
+    assert all(ax.get_ylabel().startswith("residual") for ax in fig.axes if ax.get_ylabel())
+
+
 def test_tables_have_the_columns_the_issue_names(searched):
     _, out, _ = searched
     best, obs, smp = out.tables["best"], out.tables["observations"], out.tables["samples"]
