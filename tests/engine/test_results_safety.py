@@ -157,7 +157,8 @@ import os, sys, time
 from beerepro.engine.sweep import ProcessExecutor
 
 def nap(x):
-    print(os.getpid(), flush=True)
+    with open(os.path.join(sys.argv[1], str(os.getpid())), "w") as fh:
+        fh.write("started")
     time.sleep(60)
     return x
 
@@ -170,15 +171,18 @@ def test_pool_workers_die_when_the_parent_is_killed(tmp_path):
     """Issue 11, item 4: a SIGKILL of the parent leaves no workers behind."""
     script = tmp_path / "pool.py"
     script.write_text(POOL)
-    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    pids = []
-    while len(pids) < 2:  # each worker prints its pid as it starts its item
-        line = p.stdout.readline()
-        if not line:
+    marks = tmp_path / "started"
+    marks.mkdir()
+    p = subprocess.Popen([sys.executable, str(script), str(marks)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    # each worker leaves a file named by its pid as it starts its item (a file, not a line on a shared pipe,
+    # which once came back without both pids in CI)
+    deadline = time.monotonic() + 50
+    while len(list(marks.iterdir())) < 2:
+        if p.poll() is not None or time.monotonic() > deadline:
             p.kill()
             raise AssertionError("the pool script ended early: " + p.stderr.read().decode(errors="replace")[-2000:])
-        if line.strip().isdigit():
-            pids.append(int(line))
+        time.sleep(0.05)
+    pids = [int(f.name) for f in marks.iterdir()]
     p.kill()
     p.wait(timeout=30)
 

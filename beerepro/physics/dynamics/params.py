@@ -171,7 +171,7 @@ class RobotParams(ModelConstants):
             raise ValueError("strips must be >= 1")
         self.planform.validate()
         ci = self.wing_cm_inertia()
-        # named first, so that the error is traced to the parameter (and to a --set that gave it)
+        # named first, so that the error is traced to the parameter (and to the override that gave it)
         for k, name, share in ((2, "wing_inertia_stroke", self.wing_mass * self.wing_cm_span ** 2),
                                (1, "wing_inertia_pitch", self.wing_mass * self.wing_cm_chord ** 2)):
             if ci[k] < -1e-30:
