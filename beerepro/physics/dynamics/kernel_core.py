@@ -61,13 +61,6 @@ def _mm_into(A, B, C):
 
 
 @njit(cache=True)
-def _mm(A, B):
-    C = np.zeros((3, 3))
-    _mm_into(A, B, C)
-    return C
-
-
-@njit(cache=True)
 def _cross(a, b):
     out = np.empty(3)
     out[0] = a[1] * b[2] - a[2] * b[1]

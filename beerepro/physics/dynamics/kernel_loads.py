@@ -24,12 +24,17 @@ def drive(t, c):
     return np.cos(w * t), -w * np.sin(w * t)
 
 
+# the driven (stroke) joints and the index of their actuator amplitude: joint_torques and the rate of
+# rhs_and_rate both read them from here
+DRIVEN = ((6, K_AR), (8, K_AL))
+
+
 @njit(cache=True)
 def joint_torques(t, q, qd, c, tau):
     """Add the flexure, transmission, actuator and hinge-stop torques (eqs. 43-48) to ``tau``."""
     drive_now = drive(t, c)[0]
-    tau[6] += c[K_AR] * drive_now - c[K_KTR] * q[6] - c[K_DTR] * qd[6]
-    tau[8] += c[K_AL] * drive_now - c[K_KTR] * q[8] - c[K_DTR] * qd[8]
+    for j, k in DRIVEN:
+        tau[j] += c[k] * drive_now - c[K_KTR] * q[j] - c[K_DTR] * qd[j]
     stop = c[K_HSTOP]
     for j in (7, 9):
         b = q[j]
@@ -235,8 +240,8 @@ def rhs_and_rate(t, y, c, rs, chords, M6, rate):
     if rate:
         rate_t = drive(t, c)[1]
         tau_t = np.zeros(10)
-        tau_t[6] = c[K_AR] * rate_t
-        tau_t[8] = c[K_AL] * rate_t
+        for j, k in DRIVEN:
+            tau_t[j] = c[k] * rate_t
         out_t[10 + lo:] = _cholesky_solve(L, tau_t, lo)
     return out, out_t
 
