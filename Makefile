@@ -7,15 +7,17 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MPLBACKEND := Agg
 
-.PHONY: install test test-min all-figures report check-claims bench clean distclean
+.PHONY: install test test-min test-latest lock all-figures report check-claims bench clean distclean
 
 $(BIN)/python:
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found (set PYTHON=...)" >&2; exit 2; }
 	$(PYTHON) -m venv $(VENV)
 
-$(STAMP): $(BIN)/python pyproject.toml
+# the exact versions of requirements-lock.txt: CI builds what was tested (make test-latest for the newest)
+LOCK := requirements-lock.txt
+$(STAMP): $(BIN)/python pyproject.toml $(LOCK)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -c $(LOCK) -e '.[dev]'
 	@touch $(STAMP)
 
 install: $(STAMP)
@@ -32,6 +34,24 @@ test-min:
 	$(VENV_MIN)/bin/python -m pip install --quiet -c requirements-min.txt -e '.[dev]'
 	$(VENV_MIN)/bin/python -m pip check
 	$(VENV_MIN)/bin/python -m pytest
+
+# the suite against the newest versions pyproject.toml allows, ignoring the lock file, in its own venv
+VENV_LATEST ?= .venv-latest
+test-latest:
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found (set PYTHON=...)" >&2; exit 2; }
+	test -x $(VENV_LATEST)/bin/python || $(PYTHON) -m venv $(VENV_LATEST)
+	$(VENV_LATEST)/bin/python -m pip install --quiet --upgrade pip
+	$(VENV_LATEST)/bin/python -m pip install --quiet --upgrade --upgrade-strategy eager -e '.[dev]'
+	$(VENV_LATEST)/bin/python -m pip freeze --exclude-editable > $(VENV_LATEST)/versions.txt
+	@grep -v '^#' $(LOCK) > $(VENV_LATEST)/locked.txt; diff $(VENV_LATEST)/locked.txt $(VENV_LATEST)/versions.txt \
+	  > $(VENV_LATEST)/versions.diff && echo "the newest versions are the locked ones" || \
+	  { echo "versions that differ from $(LOCK) (< locked, > newest):"; grep '^[<>]' $(VENV_LATEST)/versions.diff; }
+	$(VENV_LATEST)/bin/python -m pytest
+
+# rewrite requirements-lock.txt with the newest versions pyproject.toml allows (run make test-latest first)
+lock:
+	test -x $(VENV_LATEST)/bin/python || $(MAKE) test-latest
+	{ sed -n '/^#/p' $(LOCK); $(VENV_LATEST)/bin/python -m pip freeze --exclude-editable; } > $(LOCK).new && mv $(LOCK).new $(LOCK)
 
 all-figures: $(STAMP)
 	$(BIN)/beerepro run --all
@@ -56,4 +76,4 @@ clean:
 	find . -name __pycache__ -type d -prune -exec rm -rf {} +
 
 distclean: clean
-	rm -rf $(VENV) $(VENV_MIN)
+	rm -rf $(VENV) $(VENV_MIN) $(VENV_LATEST)

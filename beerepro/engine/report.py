@@ -17,22 +17,37 @@ BASELINE_NAME = "claims-baseline.csv"
 BASELINE_COLUMNS = ["experiment", "claim_id", "verdict", "basis", "computed_value", "unit", "value_tolerance",
                     "evidence"]
 EVIDENCE_FLOOR = 1e-12  # SI: values of rounding size (a roll of 1e-16 rad by symmetry) are not compared
-CLOSED_FORM_REL = 1e-9  # a value with no numerical-resolution estimate must stay this close
+#: The platform floor: how far a value may move between machines and library builds with no change in
+#: the physics.  OpenBLAS picks its kernels by CPU and a least-squares fit stops at its own tolerance
+#: (scipy's ftol 1e-8), so the same fit gives values 1.5e-9 apart on two x86-64 machines (measured:
+#: OPENBLAS_CORETYPE=Haswell against SkylakeX).  1e-7 sits two decades above that and four below a
+#: 0.1 % change of a physical constant, which must still fail (tests/engine/test_guard.py).
+PLATFORM_REL = 1e-7
+
+
+def tolerance_text(value, resolution) -> str:
+    """The tolerance of one guarded number: its numerical resolution (``abs R``) where that exceeds the
+    platform floor, else the floor (``rel 1e-07``)."""
+    try:
+        res = float(resolution) if str(resolution).strip() else 0.0
+    except ValueError:
+        res = 0.0
+    try:
+        scale = abs(float(value))
+    except ValueError:
+        scale = 0.0
+    if res > 0 and res == res and not res > PLATFORM_REL * scale:
+        res = 0.0
+    return f"abs {res:.3g}" if res > 0 and res == res else f"rel {PLATFORM_REL:g}"
 
 
 def value_tolerance(row) -> str:
-    """How far ``computed_value`` may move: its numerical resolution (``abs R``) when the solver
-    estimated one, else ``rel 1e-09``; ``exact`` for yes/no values."""
+    """How far ``computed_value`` may move: :func:`tolerance_text` of its value and numerical
+    resolution; ``exact`` for yes/no values."""
     v = str(row.get("computed_value", ""))
     if v in ("true", "false"):
         return "exact"
-    res = str(row.get("resolution", "") or "")
-    try:
-        if res and float(res) > 0:
-            return f"abs {float(res):.3g}"
-    except ValueError:
-        pass
-    return f"rel {CLOSED_FORM_REL:g}"
+    return tolerance_text(v, row.get("resolution", "") or "")
 
 
 def value_moved(old: str, new: str, tol: str) -> bool:
@@ -81,12 +96,12 @@ def _evidence(text: str) -> dict[str, tuple[str, str]]:
     for part in filter(None, (text if isinstance(text, str) else "").split(";")):
         name, _, rest = part.partition("=")
         value, _, res = rest.partition("±")
-        out[name] = (value, f"abs {res}" if res else f"rel {CLOSED_FORM_REL:g}")
+        out[name] = (value, tolerance_text(value, res))
     return out
 
 
 def compare_evidence(name: str, old: str, new: str) -> list[str]:
-    """The values behind a derived verdict that moved beyond their resolution (or rel 1e-9)."""
+    """The values behind a derived verdict that moved beyond their tolerance (:func:`tolerance_text`)."""
     diffs = []
     a, b = _evidence(old), _evidence(new)
     for k in sorted(set(a) | set(b)):

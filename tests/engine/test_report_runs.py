@@ -17,20 +17,20 @@ def _now(value, verdict="reproduced"):
 
 
 def test_a_value_that_moves_beyond_its_tolerance_is_reported_with_old_and_new():
-    assert report_mod.compare(_base("3.8", "rel 1e-09"), _now("3.8")) == []
-    assert report_mod.compare(_base("3.8", "rel 1e-09"), _now("3.8000000001")) == []
-    d = report_mod.compare(_base("3.8", "rel 1e-09"), _now(str(3.8 * 1.05)))
+    assert report_mod.compare(_base("3.8", "rel 1e-07"), _now("3.8")) == []
+    assert report_mod.compare(_base("3.8", "rel 1e-07"), _now("3.8000000001")) == []
+    d = report_mod.compare(_base("3.8", "rel 1e-07"), _now(str(3.8 * 1.05)))
     assert len(d) == 1 and "e/c" in d[0] and "value 3.98999" in d[0] and "baseline 3.8" in d[0]
     # a solver output is allowed its resolution (each run within it of the truth)
     assert report_mod.compare(_base("1.0", "abs 0.001"), _now("1.0015")) == []
     assert report_mod.compare(_base("1.0", "abs 0.001"), _now("1.003")) != []
     assert report_mod.compare(_base("true", "exact"), _now("false", "discrepancy"))[0].startswith("e/c: verdict")
-    assert report_mod.compare(_base("nan", "rel 1e-09"), _now("nan")) == []
+    assert report_mod.compare(_base("nan", "rel 1e-07"), _now("nan")) == []
 
 
 def test_tolerance_kind_from_the_claim():
     assert report_mod.value_tolerance({"computed_value": "true", "resolution": ""}) == "exact"
-    assert report_mod.value_tolerance({"computed_value": "2.5", "resolution": ""}) == "rel 1e-09"
+    assert report_mod.value_tolerance({"computed_value": "2.5", "resolution": ""}) == "rel 1e-07"
     assert report_mod.value_tolerance({"computed_value": "2.5", "resolution": "0.0002"}) == "abs 0.0002"
 
 
@@ -40,7 +40,7 @@ def test_committed_baseline_holds_a_value_and_tolerance_for_every_claim():
     base = pd.read_csv(experiments_dir() / report_mod.BASELINE_NAME, keep_default_na=False, dtype=str)
     assert list(base.columns) == report_mod.BASELINE_COLUMNS
     assert (base["computed_value"] != "").all()
-    assert base["value_tolerance"].str.match(r"^(exact|rel 1e-09|abs [0-9.e+-]+)$").all()
+    assert base["value_tolerance"].str.match(r"^(exact|rel 1e-07|abs [0-9.e+-]+)$").all()
     n_claims = sum(len(s.claims) for s in (beerepro.engine.spec.load(p)[0]
                                            for p in beerepro.engine.spec.all_spec_paths()))
     assert len(base) == n_claims
