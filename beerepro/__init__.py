@@ -1,5 +1,5 @@
 """beerepro: the computational analyses of the supplement of Chen et al. 2017
 (Science Robotics 2, eaao5619), rerunnable, with every numeric claim checked."""
-__version__ = "0.1.0"
+from ._version import __version__  # noqa: F401
 
 from .api import SpecError, figures, fit, report, run, show  # noqa: E402,F401

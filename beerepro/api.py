@@ -10,62 +10,28 @@ run time carry the parameter's name (``exc.param``) and ``exc.origin``, so
 each front end can name it the way its user wrote it.
 
 Imports are lazy: ``import beerepro`` loads neither numpy nor pandas, and a
-run loads only the analysis it needs.
+run loads only the analysis it needs.  The imports inside functions here are for that start-up time
+only (tests/engine/test_lean_start.py).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterator
 
+from .api_base import ExperimentInfo, _engine, _executor, experiments  # noqa: F401  (experiments: public)
 from .errors import SpecError
 
 __all__ = ["SpecError", "run", "run_many", "fit", "fit_options", "show", "report", "experiments", "generate",
            "calibrate", "figures", "results_root", "require_units", "describe", "diff", "identify", "fragility",
            "fragility_summary", "parse_value"]
 
-def _wire() -> None:
-    """Hand the engine its loader: built-in analyses from the catalogue, plug-ins from entry points."""
-    from . import analyses
-    from .engine import registry
 
-    registry.set_loader(analyses.load, analyses.names)
-
-
-_wire()  # cheap: neither module imports numpy, pandas or any analysis
-
-
-def _engine():
-    from .engine import runner
-
-    return runner
-
-
-@dataclass(frozen=True)
-class ExperimentInfo:
-    id: str
-    title: str
-    source: str
-    analysis: str
-    takes_data: bool
-    path: Path
-
-
-def experiments() -> list[ExperimentInfo]:
-    """The shipped experiments (``experiments/*.yaml``), by id."""
-    from .engine import spec as spec_mod
-
-    out = []
-    for path in spec_mod.all_spec_paths():
-        s, _, _ = spec_mod.load(path)
-        out.append(ExperimentInfo(s.id, s.title, s.source.text(), s.analysis, bool(s.inputs), path))
-    return out
 
 
 def parse_value(text: str, where: str):
     """A value typed at run time (``KEY=VALUE``), read as YAML with a spec's bounds (depth, aliases, size);
     a mistake is a :class:`SpecError` at ``where`` that quotes at most a few dozen characters of it."""
-    from .engine.yamlio import parse_value as parse
+    from beerepro.engine.spec.yamlio import parse_value as parse  # start-up time
 
     return parse(text, where)
 
@@ -85,7 +51,7 @@ def show(ref: str | Path, params: dict[str, Any] | None = None):
 def _value_text(decl, v) -> str:
     if decl.kind != "quantity":
         return str(v)
-    from .engine.units import from_si
+    from beerepro.engine.spec.units import from_si  # start-up time
 
     x = f"{from_si(v, decl.unit):.6g}"
     return x if decl.unit.strip() in _DIMENSIONLESS else f"{x} {decl.unit}"
@@ -106,7 +72,7 @@ def describe(ref: str | Path, params: dict[str, Any] | None = None) -> dict[str,
     """What experiment ``ref`` takes, as plain data (JSON-safe): its inputs with their columns and
     its parameters with unit, value, range, meaning and source.  ``show`` and ``fit NAME --help``
     print it; ``show --json`` prints it as is."""
-    from .engine.units import from_si
+    from beerepro.engine.spec.units import from_si  # start-up time
 
     r = show(ref, params)
     s = r.spec
@@ -141,12 +107,6 @@ def describe(ref: str | Path, params: dict[str, Any] | None = None) -> dict[str,
     for k in r.sweep:
         out["sweep"][k] = r.describe_sweep(k)
     return out
-
-
-def _executor(executor: str, workers: int | None, scheduler: str | None):
-    from .engine.sweep import get_executor
-
-    return get_executor(executor, workers=workers, scheduler=scheduler)
 
 
 def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str | Path | None = None,
@@ -200,7 +160,8 @@ def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None
 
 def fit_options(name: str) -> tuple[dict, dict]:
     """The data inputs and the parameters that ``fit(name, ...)`` takes: ``({input: Input}, {param: Param})``."""
-    from .engine import registry, spec as spec_mod
+    from beerepro.engine.spec import registry  # start-up time
+    from beerepro.engine.spec import spec as spec_mod
 
     spec, path, lines = spec_mod.load(name)
     try:
@@ -246,7 +207,8 @@ def require_units(ref: str | Path, params: dict[str, Any] | None) -> None:
     """
     if not params:
         return
-    from .engine import registry, spec as spec_mod
+    from beerepro.engine.spec import registry  # start-up time
+    from beerepro.engine.spec import spec as spec_mod
 
     spec, _, _ = spec_mod.load(ref)
     try:
@@ -300,14 +262,14 @@ def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None 
 def report(results: str | Path | None = None, *, strict: bool = False, update_baseline: bool = False):
     """Gather every shipped experiment's claims into ``REPORT.md`` (see :mod:`beerepro.engine.report`)."""
     _engine()
-    from .engine import report as report_mod
+    from beerepro.engine.report import markdown as report_mod  # start-up time
 
     return report_mod.build(Path(results) if results else None, strict=strict, update_baseline=update_baseline)
 
 
 def generate(name: str, out: str | Path | None = None, seed: int | None = None) -> Path:
     """Rewrite a shipped synthetic data set with its seeded generator; return the file written."""
-    from . import synthetic
+    from . import synthetic  # start-up time
 
     return synthetic.generate(name, out=Path(out) if out is not None else None, seed=seed)
 
@@ -328,18 +290,20 @@ def calibrate(ref: str | Path, params: dict[str, Any] | None = None, *, target: 
                         param="experiment", origin="option")
     if not target > 0:
         raise SpecError("must be positive", param="target", origin="option")
-    from .analyses.text_s7_eq62 import calibration_report
-    from .engine import runner, store
+    from beerepro.engine.store import writer  # start-up time
+    from beerepro.engine.store.layout import outdir_for
+
+    from .analyses.text_s7_eq62 import calibration_report  # start-up time
 
     # beside the run it calibrates: results/ID/calibration, or results/runs/ID-HASH/calibration for an
     # overridden spec (never the shipped folder); checked before the search, written whole by rename
-    run_dir = runner.outdir_for(results_root(results), resolved.id, False, resolved.path, resolved.overrides)
+    run_dir = outdir_for(results_root(results), resolved.id, False, resolved.path, resolved.overrides)
     out = run_dir / "calibration"
     if write:
-        store.check_writable(run_dir)
+        writer.check_writable(run_dir)
         if run_dir.exists():
-            store.check_replaceable(run_dir, resolved.id)
-        with store.writing(run_dir.parent):  # some places refuse only when written to (/proc for root)
+            writer.check_replaceable(run_dir, resolved.id)
+        with writer.writing(run_dir.parent):  # some places refuse only when written to (/proc for root)
             run_dir.parent.mkdir(parents=True, exist_ok=True)
     text, summary = calibration_report(resolved.analysis.build_params(resolved.params), target=target, grid=grid)
     if write:
@@ -353,11 +317,11 @@ def _write_calibration(out: Path, text: str, summary: dict, resolved) -> None:
     import shutil
     import uuid
 
-    from .engine import provenance, store
+    from beerepro.engine.store import provenance, writer  # start-up time
 
-    made = {"id": resolved.id, "spec_file": str(resolved.path), "spec_sha256": store._sha256(resolved.path),
+    made = {"id": resolved.id, "spec_file": str(resolved.path), "spec_sha256": writer._sha256(resolved.path),
             "source_hash": provenance.source_hash(), "overrides": resolved.overrides}
-    with store.writing(out.parent):
+    with writer.writing(out.parent):
         out.parent.mkdir(parents=True, exist_ok=True)
         tmp = out.parent / f".{out.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
         try:
@@ -367,7 +331,7 @@ def _write_calibration(out: Path, text: str, summary: dict, resolved) -> None:
                                               encoding="utf-8")
             (tmp / "manifest.json").write_text(json.dumps(made, indent=2, sort_keys=True, default=str) + "\n",
                                                encoding="utf-8")
-            with store.lock(out.parent):
+            with writer.lock(out.parent):
                 if out.exists():
                     shutil.rmtree(out)
                 os.replace(tmp, out)
@@ -378,7 +342,7 @@ def _write_calibration(out: Path, text: str, summary: dict, resolved) -> None:
 
 def diff(dir_a: str | Path, dir_b: str | Path, *, rtol: float = 1e-9, atol: float = 0.0) -> list:
     """Values and claims of two results folders (or roots) side by side; see :mod:`beerepro.engine.diff`."""
-    from .engine import diff as diff_mod
+    from beerepro.engine.report import diff as diff_mod  # start-up time
 
     return diff_mod.diff(Path(dir_a), Path(dir_b), rtol=rtol, atol=atol)
 
@@ -386,7 +350,7 @@ def diff(dir_a: str | Path, dir_b: str | Path, *, rtol: float = 1e-9, atol: floa
 def figures(ref: str, *, results: str | Path | None = None) -> list[Path]:
     """Redraw the figures of experiment ``ref`` from its stored results (no recomputation)."""
     _engine()
-    from .engine import figures_io
+    from beerepro.engine.report import figures as figures_io  # start-up time
 
     return figures_io.redraw(results_root(results) / str(ref), str(ref))
 

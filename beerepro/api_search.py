@@ -7,9 +7,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from .api import _engine, _executor, experiments
+from .api_base import _engine, _executor, experiments
 from .errors import SpecError
-
 
 IDENTIFY = {"swim": "swim-identify"}  # model -> the experiment that identifies it
 
@@ -27,7 +26,7 @@ def identify(model: str, *, samples: int | None = None, seed: int | None = None,
     import json
     from importlib.metadata import PackageNotFoundError, version
 
-    from .engine.store import write_csv
+    from beerepro.engine.store.writer import write_csv  # start-up time
 
     if model not in IDENTIFY:
         raise SpecError(f"nothing to identify called {model!r}; known: {', '.join(IDENTIFY)}", param="model",
@@ -86,8 +85,11 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
     ``skipped: ...``).  Returns one :class:`~beerepro.engine.fragility.FragilityOutcome` per experiment run.
     """
     _engine()
-    from .engine import fragility as frag, fragility_io as fio
-    from .plots.fragility import draw
+    from beerepro.engine.fragility import design as frag  # start-up time
+    from beerepro.engine.fragility import run as frag_run
+    from beerepro.engine.store.committed import has_committed  # start-up time
+
+    from .plots.fragility import draw  # start-up time
 
     if ref is None:
         if commit:
@@ -98,15 +100,14 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
     ex = _executor(executor, workers, scheduler)
     out = []
     for r in refs:
-        use = committed if committed is not None else (ref is None and fio.has_committed(str(r)))
+        use = committed if committed is not None else (ref is None and has_committed(str(r)))
         if ref is None and not use and str(r) in FRAGILITY_COMMITTED:
             if on_start is not None:
-                on_start(str(r), f"skipped: too slow to sample here and no committed samples "
-                                 f"(beerepro fragility {r} --commit writes them)")
+                on_start(str(r), "skipped: too slow to sample here, and no samples of it are committed")
             continue
         if on_start is not None:
             on_start(str(r), "committed" if use else "sampling")
-        out.append(frag.run(r, samples=samples, seed=seed, method=method, executor=ex, results_root=results,
+        out.append(frag_run.run(r, samples=samples, seed=seed, method=method, executor=ex, results_root=results,
                             committed=bool(use), commit=commit, draw=draw))
     return out
 
@@ -114,6 +115,8 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
 def fragility_summary(results: str | Path | None, experiment_id: str) -> dict | None:
     """Which verdicts of ``experiment_id`` are fragile, what flips them, and how and when they were sampled
     (see :func:`beerepro.engine.fragility_io.fragility_summary`); None if no fragility run is stored."""
-    from .engine.fragility_io import fragility_summary as summary
+    from beerepro.engine.fragility.io import (
+        fragility_summary as summary,  # start-up time
+    )
 
     return summary(Path(results) if results is not None else None, experiment_id)

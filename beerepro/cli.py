@@ -6,15 +6,31 @@ value given at run time as the flag the user typed (``--set NAME`` or
 """
 from __future__ import annotations
 
-import functools
 import sys
 from pathlib import Path
 
 import click
 
-from . import api, cli_text
-from .cli_text import _claims_records
+from . import api, cli_files, cli_search, cli_text
 from .api import SpecError
+from .cli_options import (  # noqa: F401
+    _FLAGS,
+    _RUNNING,
+    _complete_ids,
+    _echo_json,
+    _outcome_record,
+    _overrides,
+    _print_outcome,
+    force_option,
+    json_option,
+    parse_assignment,
+    parse_value,
+    results_option,
+    set_option,
+    user_errors,
+    with_executor,
+)
+from .cli_text import _claims_records
 
 EPILOG_RUN = """\b
 Examples:
@@ -24,86 +40,6 @@ Examples:
   beerepro run my-spec.yaml --results /tmp/out
   beerepro run --all
 """
-
-# how this invocation's run-time values were given: parameter name -> flag as typed
-_FLAGS: dict[str, str] = {}
-# the experiment being computed, for the message on Ctrl-C
-_RUNNING: list[str] = []
-
-
-def _face(origin: str, param: str) -> str:
-    if param in _FLAGS:
-        return _FLAGS[param]
-    if origin == "override":
-        return f"--set {param}"
-    return f"--{param.replace('_', '-')}"
-
-
-def user_errors(fn):
-    """Turn a user mistake into one line on stderr and exit status 2."""
-
-    @functools.wraps(fn)
-    def wrapper(*a, **kw):
-        try:
-            return fn(*a, **kw)
-        except SpecError as exc:
-            click.echo(f"error: {exc.one_line(_face)}", err=True)
-            sys.exit(2)
-        except KeyboardInterrupt:
-            which = f" of {_RUNNING[-1]}" if _RUNNING else ""
-            click.echo(f"interrupted; previous results{which} kept", err=True)
-            sys.exit(130)
-        finally:
-            _FLAGS.clear()
-            _RUNNING.clear()
-
-    return wrapper
-
-
-def parse_assignment(text: str, flag: str = "--set") -> tuple[str, object]:
-    """``KEY=VALUE`` as typed after ``--set``; VALUE is read as YAML (numbers, lists, unit strings)."""
-    key, eq, val = text.partition("=")
-    key = key.strip()
-    if not eq or not key:
-        raise SpecError("expected KEY=VALUE", where=flag, key=text if len(text) <= 60 else f"{text[:60]}…")
-    return key, parse_value(val, f"{flag} {key}")
-
-
-def parse_value(text: str, where: str):
-    return api.parse_value(text, where)  # bounded like a spec; quotes only the start of a bad value
-
-
-def _overrides(pairs) -> dict:
-    out = {}
-    for text in pairs:
-        k, v = parse_assignment(text)
-        out[k] = v
-        _FLAGS[k] = f"--set {k}"
-    return out
-
-
-set_option = click.option("--set", "sets", multiple=True, metavar="KEY=VALUE",
-                          help="Override a parameter or assumption (VALUE is YAML; units allowed), "
-                               "or a sweep: 'sweep.NAME=[1, 2]'. Repeatable.")
-results_option = click.option("--results", "results", type=click.Path(file_okay=False, path_type=Path),
-                              default=None, help="Results root; outputs go to DIR/ID/ (default: results/ of the project you are in, "
-                                   "i.e. the nearest folder upwards holding experiments/*.yaml, else ./results).")
-force_option = click.option("--force", is_flag=True, help="Rerun even if the results are up to date.")
-executor_options = [
-    click.option("--executor", type=click.Choice(["serial", "process", "dask"]), default="serial",
-                 show_default=True,
-                 help="How sweep points are run: in this process, a local process pool, or a Dask cluster."),
-    click.option("--workers", type=click.IntRange(min=1), default=None,
-                 help="Processes for --executor process / a local Dask cluster (default: all cores)."),
-    click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
-                 help="Dask scheduler address (with --executor dask; default: start a local cluster)."),
-]
-
-
-def with_executor(fn):
-    for opt in reversed(executor_options):
-        fn = opt(fn)
-    return fn
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]},
@@ -117,15 +53,6 @@ def main():
     Each analysis is an experiment described in experiments/ID.yaml; results go
     to results/ID/ (tables, figures, values, claims, manifest).
     """
-
-
-json_option = click.option("--json", "as_json", is_flag=True, help="Print machine-readable JSON on stdout.")
-
-
-def _echo_json(obj) -> None:
-    import json
-
-    click.echo(json.dumps(obj, indent=2, default=str, allow_nan=False))
 
 
 @main.command("list")
@@ -146,12 +73,6 @@ def list_cmd(as_json):
     for e in api.experiments():
         fit = "  [fit]" if e.takes_data else ""
         click.echo(f"{e.id:<20} {e.source:<45} {e.title}{fit}")
-
-
-def _complete_ids(ctx, param, incomplete):
-    """Shell completion of experiment ids (see the README for enabling completion)."""
-    fits_only = ctx.command.name == "fit"
-    return [e.id for e in api.experiments() if e.id.startswith(incomplete) and (e.takes_data or not fits_only)]
 
 
 @main.command()
@@ -175,20 +96,6 @@ def show(experiment, sets, as_json):
         _echo_json(d)
         return
     click.echo(cli_text.show_text(d))
-
-
-def _outcome_record(out) -> dict:
-    return {"id": out.id, "status": out.status, "outdir": str(out.outdir) if out.outdir else None,
-            "wall_time_s": out.wall_time_s, "verdicts": out.verdict_counts(), "claims": _claims_records(out.claims)}
-
-
-def _print_outcome(out):
-    if out.status == "up-to-date":
-        click.echo(f"{out.id}: up to date ({out.outdir}); use --force to rerun")
-        return
-    counts = out.verdict_counts()
-    text = ", ".join(f"{n} {v}" for v, n in counts.items()) if counts else "no claims"
-    click.echo(f"{out.id}: done in {out.wall_time_s:.2f} s -> {out.outdir}  ({text})")
 
 
 @main.command(epilog=EPILOG_RUN)
@@ -358,8 +265,8 @@ def report(results, strict, update_baseline, as_json):
         sys.exit(1)
 
 
-from . import cli_tools  # noqa: E402,F401  (registers diff, figures, generate, calibrate on `main`)
-from . import cli_search  # noqa: E402,F401  (registers identify and fragility on `main`)
+for _command in (*cli_files.COMMANDS, *cli_search.COMMANDS):
+    main.add_command(_command)
 
 
 def _add_plugin_commands() -> None:
@@ -373,8 +280,4 @@ def _add_plugin_commands() -> None:
 _add_plugin_commands()
 
 if __name__ == "__main__":  # pragma: no cover
-    # `python -m beerepro.cli`: this file runs as __main__, a second copy of the module; the other command
-    # modules register on the imported beerepro.cli, so run that one (every command, as the script has)
-    from beerepro.cli import main as _main
-
-    _main()
+    main()

@@ -1,15 +1,25 @@
-"""The search commands of the `beerepro` CLI (registered on :data:`beerepro.cli.main` when it is
-imported): ``identify`` and ``fragility``.  They only parse, call :mod:`beerepro.api` and print.
+"""The search commands of the `beerepro` CLI, each a search over a model's parameters (added to
+:data:`beerepro.cli.main` by that module): ``identify``, ``fragility`` and ``calibrate``.  They only
+parse, call :mod:`beerepro.api` and print.
 """
 from __future__ import annotations
 
 import click
 
 from . import api
-from .cli import _FLAGS, _RUNNING, _print_outcome, main, results_option, user_errors, with_executor
+from .cli_options import (
+    _FLAGS,
+    _RUNNING,
+    _overrides,
+    _print_outcome,
+    results_option,
+    set_option,
+    user_errors,
+    with_executor,
+)
 
 
-@main.group()
+@click.group()
 def identify():
     """Search a model's unstated constants for sets that meet the paper's observations."""
 
@@ -36,7 +46,7 @@ def identify_swim(samples, seed, results, executor, workers, scheduler):
     click.echo("identified set -> " + ", ".join(str(p) for p in written))
 
 
-@main.command()
+@click.command()
 @click.argument("experiment", required=False)
 @click.option("--all", "run_all", is_flag=True, help="Every experiment with ranged assumptions and claims.")
 @click.option("--samples", type=int, default=64, show_default=True, help="Samples (sobol: base N, a power of 2).")
@@ -56,7 +66,8 @@ def fragility(experiment, run_all, samples, seed, method, committed, commit, res
     def started(eid, how):
         _RUNNING.append(eid)
         if run_all:
-            click.echo(f"{eid}: {how}", err=True)
+            tail = f" (`beerepro fragility {eid} --commit` writes them)" if how.startswith("skipped") else ""
+            click.echo(f"{eid}: {how}{tail}", err=True)
 
     for out in api.fragility(None if run_all else experiment, samples=samples, seed=seed, method=method,
                              results=results, executor=executor, workers=workers, scheduler=scheduler,
@@ -68,3 +79,37 @@ def fragility(experiment, run_all, samples, seed, method, committed, commit, res
         for cid, f in flips.items():
             by = f", most by {f['assumption']}" if f["assumption"] else ""
             click.echo(f"  {cid}: flips in {f['samples']}/{f['of']} samples{by}")
+
+
+@click.command()
+@click.argument("experiment")
+@set_option
+@click.option("--target", type=float, default=3.0, show_default=True,
+              help="Amplitude ratio between the low and the high frequency to search for.")
+@click.option("--grid", type=click.IntRange(2, 60), default=None,
+              help="Grid points per searched axis (default: the spec's calibration_grid).")
+@click.option("--json", "as_json", is_flag=True, help="Print the summary as JSON instead of text.")
+@results_option
+@user_errors
+def calibrate(experiment, sets, target, grid, as_json, results):
+    """Search the unstated (R, R', α0) of fig-s12 for the factor of three in pitch amplitude between
+    5 and 10 Hz, report what was found or the closest ratio, its sensitivity to each, and the
+    other readings (stroke falling with frequency, fixed-length simulation from rest).
+    The report is also written to results/fig-s12/calibration/.
+
+    \b
+    Examples:
+      beerepro calibrate fig-s12
+      beerepro calibrate fig-s12 --set A2="1e-7 kg*m^2" --grid 15
+    """
+    _FLAGS.update(experiment="EXPERIMENT", target="--target")
+    text, summary = api.calibrate(experiment, _overrides(sets), target=target, grid=grid, results=results)
+    if as_json:
+        import json
+
+        click.echo(json.dumps(summary, indent=2, default=float))
+    else:
+        click.echo(text)
+
+
+COMMANDS = (identify, fragility, calibrate)  # added to the group by beerepro.cli

@@ -23,16 +23,32 @@ class SpecError(Exception):
     """
 
     def __init__(self, message: str, *, where: str | None = None, key: str | None = None,
-                 param: str | None = None, origin: str | None = None):
+                 param: str | None = None, origin: str | None = None, hint: str | None = None):
         self.message = message
+        self.hint = hint  # what to do next, by name (a key of API_HINTS): each front end words it
         self.where = where
         self.key = key
         self.param = param
         self.origin = origin
+        self.also: list[SpecError] = []  # the other mistakes found in the same pass (:meth:`group`)
         super().__init__(self.one_line())
 
-    def one_line(self, face=None) -> str:
-        """The message in one line; ``face(origin, param)`` may name where a run-time value came from."""
+    @classmethod
+    def group(cls, errors: list["SpecError"]) -> "SpecError":
+        """One error carrying every mistake found in one pass (a spec with three mistakes gives three
+        located lines): the first, with the others in ``also``."""
+        first = errors[0]
+        first.also = list(errors[1:])
+        first.args = ("\n".join(first.lines()),)
+        return first
+
+    def lines(self, face=None, hints=None) -> list[str]:
+        """Every mistake of this error, one line each (:meth:`one_line` of each)."""
+        return [self.one_line(face, hints)] + [e.one_line(face, hints) for e in self.also]
+
+    def one_line(self, face=None, hints=None) -> str:
+        """The message in one line; ``face(origin, param)`` may name where a run-time value came from, and
+        ``hints`` (default :data:`API_HINTS`) words the next step."""
         where = self.where
         if where is None and self.origin in ("override", "option", "input") and self.param:
             where = face(self.origin, self.param) if face else _api_face(self.origin, self.param)
@@ -41,15 +57,26 @@ class SpecError(Exception):
             parts.append(str(where))
         if self.key and not (where and self.key == self.param and self.where is None):
             parts.append(str(self.key))
-        parts.append(self.message)
+        message = self.message
+        if self.hint:
+            message += f" ({(hints or API_HINTS).get(self.hint, self.hint)})"
+        parts.append(message)
         return ": ".join(parts).replace("\n", " ")
 
     def locate(self, where: str) -> "SpecError":
         """Point an unlocated error at ``where`` (a spec file) and return it."""
         if self.where is None and self.origin is None:
             self.where = where
-            self.args = (self.one_line(),)
+            self.args = ("\n".join(self.lines()),)
         return self
+
+
+#: The next steps an error may name, as the Python API says them (the CLI has its own words for each).
+API_HINTS = {
+    "run-all": "run every shipped experiment first: beerepro.run_many([e.id for e in beerepro.experiments()])",
+    "update-baseline": "create it with beerepro.report(update_baseline=True)",
+    "commit-samples": "sample it again with beerepro.fragility(ID, commit=True)",
+}
 
 
 def _api_face(origin: str, param: str) -> str:

@@ -88,8 +88,3 @@ def build(cls, values: Mapping[str, Any]):
     """An instance of ``cls`` from SI ``values`` (extra names are ignored)."""
     names = {f.name for f in dataclasses.fields(cls) if f.init}
     return cls(**{k: v for k, v in values.items() if k in names})
-
-
-def as_dict(obj) -> dict[str, Any]:
-    """The declared fields of a params instance as a plain ``{name: SI value}`` dict."""
-    return {name: getattr(obj, name) for name in declarations(type(obj))}

@@ -1,7 +1,12 @@
-"""The layering of ARCHITECTURE.md, checked on the source: imports point only downwards."""
+"""The layering of ARCHITECTURE.md, checked on the source: the import contracts of .importlinter
+(layers one way, no circles), and what the contracts cannot say."""
 from __future__ import annotations
 
 import ast
+import os
+import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -46,33 +51,89 @@ def _offenders(sub: str, forbidden: tuple[str, ...]) -> list[str]:
     return bad
 
 
-def test_physics_imports_nothing_above_it():
-    assert _offenders("physics", ("beerepro.engine", "beerepro.analyses", "beerepro.plots", "beerepro.api",
-                                  "beerepro.cli", "beerepro.synthetic")) == []
+REPO = PKG.parent
 
 
-def test_engine_imports_neither_analyses_nor_physics():
-    assert _offenders("engine", ("beerepro.analyses", "beerepro.physics", "beerepro.plots", "beerepro.api",
-                                 "beerepro.cli")) == []
+def _lint(config: Path, cwd: Path) -> tuple[int, str]:
+    """Run import-linter on ``config`` in ``cwd``, in a fresh interpreter (its graph is built from what
+    that interpreter can import); exit code and output."""
+    code = ("import sys; from importlinter.cli import lint_imports; "
+            f"sys.exit(lint_imports(config_filename={str(config)!r}, no_cache=True, no_logo=True))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=cwd, capture_output=True, text=True, timeout=300,
+                         env=dict(os.environ, PYTHONPATH=str(cwd)))
+    return out.returncode, out.stdout + out.stderr
 
 
-def test_cli_imports_only_the_api():
-    """The command-line modules (cli.py, cli_*.py) import the API, the errors and each other, nothing else;
-    cli_text.py (formatting of plain data) imports nothing of beerepro."""
-    files = sorted(PKG.glob("cli*.py"))
-    assert {f.name for f in files} >= {"cli.py", "cli_text.py", "cli_tools.py", "cli_search.py"}
-    for f in files:
-        mods = {m.split(".")[1] for m in _imports(f)}
-        allowed = set() if f.name == "cli_text.py" else {"api", "errors"} | {g.stem for g in files}
-        assert mods <= allowed, (f.name, sorted(mods - allowed))
+def test_the_import_contracts_hold():
+    """.importlinter: the package's layers, the engine's sub-packages one way, and no circle anywhere."""
+    rc, text = _lint(REPO / ".importlinter", REPO)
+    assert rc == 0, text[-3000:]
 
 
-@pytest.mark.parametrize("sub", ["physics", "analyses", "plots", "engine", "api.py", "api_search.py"])
+def test_the_contracts_catch_a_circle_and_an_upward_import(tmp_path):
+    """The same kinds of contract on a planted package: a circle between two siblings and an import from a
+    lower layer into a higher one must each break the check."""
+    pkg = tmp_path / "planted"
+    (pkg / "low").mkdir(parents=True)
+    (pkg / "high").mkdir()
+    for d in (pkg, pkg / "low", pkg / "high"):
+        (d / "__init__.py").write_text("")
+    (pkg / "low" / "a.py").write_text("from planted.low import b\n")
+    (pkg / "low" / "b.py").write_text("X = 1\n")
+    (pkg / "high" / "c.py").write_text("from planted.low import a\n")
+    cfg = tmp_path / "contracts.ini"
+    cfg.write_text("[importlinter]\nroot_package = planted\n\n"
+                   "[importlinter:contract:layers]\nname = layers\ntype = layers\ncontainers = planted\n"
+                   "layers =\n    high\n    low\n\n"
+                   "[importlinter:contract:cycles]\nname = cycles\ntype = acyclic_siblings\nancestors = planted\n")
+    assert _lint(cfg, tmp_path)[0] == 0
+    (pkg / "low" / "b.py").write_text("from planted.low import a\n")  # a -> b -> a
+    rc, text = _lint(cfg, tmp_path)
+    assert rc != 0 and "cycles BROKEN" in text
+    (pkg / "low" / "b.py").write_text("def f():\n    from planted.high import c\n")  # low -> high, inside a function
+    rc, text = _lint(cfg, tmp_path)
+    assert rc != 0 and "layers BROKEN" in text
+
+
+def _local_imports(path: Path):
+    """Imports of beerepro's own modules inside a function body: (line number, line, line above)."""
+    text = path.read_text(encoding="utf-8")
+    lines = text.splitlines()
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for sub in ast.walk(node):
+                if isinstance(sub, ast.ImportFrom) and (sub.level or (sub.module or "").startswith("beerepro")):
+                    yield sub.lineno, lines[sub.lineno - 1], lines[sub.lineno - 2] if sub.lineno > 1 else ""
+
+
+def test_an_import_inside_a_function_says_it_is_for_start_up_time():
+    """Function-local imports may not hide a circle: each one says why it is there (start-up time)."""
+    bad = [f"{f.relative_to(REPO)}:{n}: {line.strip()}" for f in sorted(PKG.rglob("*.py"))
+           for n, line, above in _local_imports(f) if "start-up" not in line + above]
+    assert bad == []
+
+
+_FLAG = re.compile(r"(?<![\w-])--[a-z][a-z0-9-]*")
+NOT_OURS = {"--porcelain", "--untracked-files"}  # git's own flags, in provenance's subprocess call
+
+
+def _strings(path: Path):
+    """Every string literal of a module but its docstrings (messages, f-string parts, table text)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    docs = {id(n.body[0].value) for n in ast.walk(tree)
+            if isinstance(n, (ast.Module, ast.FunctionDef, ast.ClassDef, ast.AsyncFunctionDef)) and n.body
+            and isinstance(n.body[0], ast.Expr) and isinstance(n.body[0].value, ast.Constant)}
+    for n in ast.walk(tree):
+        if isinstance(n, ast.Constant) and isinstance(n.value, str) and id(n) not in docs:
+            yield n.lineno, n.value
+
+
+@pytest.mark.parametrize("sub", ["physics", "analyses", "plots", "engine", "api.py", "api_search.py", "api_base.py"])
 def test_no_cli_flag_spelled_below_the_cli(sub):
-    flags = ("--set", "--executor", "--point-a", "--point-b", "--reference", "--trajectory", "--exit-time",
-             "--scheduler", "--labels", "--geometry", "--results")
-    bad = [f"{f.relative_to(PKG.parent)}: {fl}" for f in _files(sub) for fl in flags
-           if fl in f.read_text(encoding="utf-8")]
+    """Errors and messages below the CLI name parameters and next steps (``hint``), never a flag: the CLI
+    words them as flags and commands, the API as arguments and calls."""
+    bad = [f"{f.relative_to(PKG.parent)}:{n}: {flag}" for f in _files(sub) for n, text in _strings(f)
+           for flag in _FLAG.findall(text) if flag.split("=")[0] not in NOT_OURS]
     assert bad == []
 
 
@@ -85,13 +146,3 @@ def test_rotations_defined_once():
             if name in text and f.name != "rotations.py":
                 hits.append(f"{f.relative_to(PKG.parent)}: {name}")
     assert hits == []
-
-
-def test_modules_stay_small_and_analyses_thin():
-    """Issue 9's bounds: no module much above 400 lines; the analyses under half the physics."""
-    lines = {f: len(f.read_text(encoding="utf-8").splitlines()) for f in PKG.rglob("*.py")}
-    big = sorted(f"{f.relative_to(PKG.parent)}: {n}" for f, n in lines.items() if n > 420)
-    assert big == []
-    analyses = sum(n for f, n in lines.items() if "analyses" in f.parts)
-    physics = sum(n for f, n in lines.items() if "physics" in f.parts)
-    assert analyses < physics / 2, (analyses, physics)

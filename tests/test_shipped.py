@@ -3,7 +3,8 @@ import shlex
 
 import pytest
 
-from beerepro.engine import runner, spec as spec_mod
+from beerepro.engine.run import runner
+from beerepro.engine.spec import spec as spec_mod
 from beerepro.synthetic import GENERATORS, _load, generate
 
 from .conftest import EXPERIMENTS

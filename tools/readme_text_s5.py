@@ -34,7 +34,7 @@ def _settings():
 
 
 def _target_text(o) -> str:
-    from beerepro.engine.units import from_si
+    from beerepro.engine.spec.units import from_si
 
     t = from_si(o.target, o.unit) if o.unit != "1" else o.target
     unit = "" if o.unit == "1" else f" {o.unit}"
@@ -50,7 +50,7 @@ def _column(samples: pd.DataFrame, quantity: str) -> str:
 
 
 def render(data_dir: Path = REPO / "experiments" / "data") -> str:
-    from beerepro.engine.units import from_si
+    from beerepro.engine.spec.units import from_si
     from beerepro.physics.identify import search
     from beerepro.physics.identify.observations import observations
 

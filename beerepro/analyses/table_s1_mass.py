@@ -3,8 +3,11 @@ from __future__ import annotations
 
 import pandas as pd
 
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
+from beerepro.engine.spec.data import header_lines
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
+from beerepro.errors import SpecError
+
 from ..physics import mass
 from ..plots import table_s1_mass as _figures  # noqa: F401  (registers the figure)
 
@@ -16,9 +19,6 @@ def _check_rows(ctx, df) -> None:
     """Refuse a component row that is no mass budget: a quantity that is not a whole number in
     0..MAX_QUANTITY, a negative mass, or a low end above the high end (file:line: column: what)."""
     import math
-
-    from ..engine.data import header_lines
-    from ..errors import SpecError
 
     path = ctx.resolved.inputs.get("data")
     first = len(header_lines(path)) + 2 if path is not None else 2  # 1-based line of the first data row

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..engine.data import header_lines
-from ..engine.errors import SpecError
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
+from beerepro.engine.spec.data import header_lines
+from beerepro.errors import SpecError
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
 from ..physics import plates as pl
 from ..plots import text_s1_plates as _figures  # noqa: F401  (registers the figures)
 

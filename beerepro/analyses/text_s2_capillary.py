@@ -6,9 +6,9 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
-from ..engine.errors import SpecError
-from ..engine.registry import analysis
-from ..engine.result import Result
+from beerepro.errors import SpecError
+from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.result import Result
 from ..params import integer, quantity
 from ..physics import capillary as cap
 from ..plots import text_s2_capillary as _figures  # noqa: F401  (registers the figure)

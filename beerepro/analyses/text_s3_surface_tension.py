@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pandas as pd
 
-from ..engine.registry import analysis
-from ..engine.result import Result
+from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.result import Result
 from ..physics import surface as st
 from ..plots import text_s3_surface_tension as _figures  # noqa: F401  (registers the figure)
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..engine.errors import SpecError
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
+from beerepro.errors import SpecError
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
 from ..physics.takeoff import momentum as mom
 from ..physics.takeoff.signals import DataError
 from ..plots import text_s4_momentum as _figures  # noqa: F401  (registers the figure)

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
 from ..physics.takeoff import pressure as pp
 from ..physics.takeoff.signals import DataError
 from ..plots import text_s4_pressure as _figures  # noqa: F401  (registers the figure)

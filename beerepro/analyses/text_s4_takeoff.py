@@ -6,8 +6,8 @@ import re
 import numpy as np
 import pandas as pd
 
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
 from ..physics.takeoff import speed as sp
 from ..physics.takeoff.signals import DataError
 from ..plots import text_s4_takeoff as _figures  # noqa: F401  (registers the figures)

@@ -6,9 +6,9 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..engine.errors import SpecError
-from ..engine.registry import analysis
-from ..engine.result import Result
+from beerepro.errors import SpecError
+from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.result import Result
 from ..params import flag
 from ..physics.dynamics import runs
 from ..plots import text_s5_hover as _figures  # noqa: F401  (registers the figure)

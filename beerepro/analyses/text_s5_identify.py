@@ -14,11 +14,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from ..engine import sampling as smp
-from ..engine.errors import SpecError
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
-from ..engine.units import from_si, to_si
+from beerepro.engine.fragility import sampling as smp
+from beerepro.errors import SpecError
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
+from beerepro.engine.spec.units import from_si, to_si
 from ..params import choice, flag, integer, quantity
 from ..physics.dynamics import runs
 from ..physics.dynamics.kinematics import ITHETA

@@ -6,8 +6,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from ..engine.registry import analysis
-from ..engine.result import Result
+from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.result import Result
 from ..params import flag, quantity
 from ..physics.dynamics import runs
 from ..plots import text_s5_sweep as _figures  # noqa: F401  (registers the figures)

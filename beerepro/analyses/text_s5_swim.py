@@ -11,9 +11,9 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..engine.errors import SpecError
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
+from beerepro.errors import SpecError
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
 from ..params import declarations
 from ..physics.dynamics import kernels, runs
 from ..physics.dynamics.params import Planform, RobotParams, RobotSpec

@@ -9,8 +9,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..engine.data import header_lines
-from ..engine.yamlio import clip
+from beerepro.engine.spec.data import header_lines
+from beerepro.engine.spec.yamlio import clip
 from ..errors import SpecError
 from ..physics.tracking import PoseData
 from ..plots.text_s6_pose import frame_image_paths

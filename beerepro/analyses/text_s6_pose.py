@@ -19,8 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
 from ..params import text
 from ..physics import tracking
 from ..plots import text_s6_pose as _figures  # noqa: F401  (registers the figures)

@@ -12,8 +12,8 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
-from ..engine.registry import Input, analysis
-from ..engine.result import Result
+from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.result import Result
 from ..errors import SpecError
 from ..physics.tracking import scale as sc
 from ..plots import text_s6_scale as _figures  # noqa: F401  (registers the figure)

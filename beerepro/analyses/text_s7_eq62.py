@@ -9,9 +9,9 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 import pandas as pd
 
-from ..engine.errors import SpecError
-from ..engine.registry import analysis
-from ..engine.result import Result
+from beerepro.errors import SpecError
+from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.result import Result
 from ..params import quantity
 from ..physics import stability as st
 from ..physics.stability import readings as rd

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pandas as pd
 
-from ..engine.registry import analysis
-from ..engine.result import Result
+from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.result import Result
 from ..physics.stability import freefall as ff
 from . import resolution as rz
 from ..plots import text_s7_freefall as _figures  # noqa: F401  (registers the figures)

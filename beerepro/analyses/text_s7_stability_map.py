@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..engine.registry import analysis
-from ..engine.result import Result
+from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.result import Result
 from ..params import quantity
 from ..plots import text_s7_eq62 as _figures  # noqa: F401  (registers the figures)
 from .text_s7_sweep import Eq62SweepParams, run_sweep

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import optimize, stats
+from scipy import optimize
 
 
 @dataclass
@@ -154,8 +154,3 @@ def fit_iv_linear_above(voltage, current, min_voltage: float) -> FitResult:
     cov = Jt @ lin.covariance @ Jt.T
     return FitResult("I = (V - V_onset)/R, V >= V_min", ["resistance", "onset_voltage"], np.array([1 / b, -a / b]),
                      np.sqrt(np.diag(cov)), cov, lin.residuals, lin.n, lin.r2, lin.rss, units=["ohm", "V"])
-
-
-def t_interval(mean: float, stderr: float, dof: int, level: float = 0.95) -> tuple[float, float]:
-    q = stats.t.ppf(0.5 + level / 2, dof) if dof > 0 else float("nan")
-    return mean - q * stderr, mean + q * stderr

@@ -15,9 +15,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..engine import figures as figs
-from ..engine.fragility import moves
-from ..engine.store import read_manifest
+from beerepro.engine.store import figures as figs
+from beerepro.engine.fragility.design import moves
+from beerepro.engine.store.manifest import read_manifest
 
 NAME = "tornado"
 #: bars drawn per panel: the assumptions that move the value most (the rest are counted beneath)

@@ -2,8 +2,8 @@
 drawn from ``results/text-s1/``."""
 from __future__ import annotations
 
-from ..engine import figures as figs
-from ..engine.registry import figure
+from beerepro.engine.store import figures as figs
+from beerepro.engine.spec.registry import figure
 
 
 @figure("text-s1")

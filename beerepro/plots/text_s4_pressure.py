@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..engine import figures as figs
-from ..engine.registry import figure
+from beerepro.engine.store import figures as figs
+from beerepro.engine.spec.registry import figure
 
 EVENT_OFFSETS = {"ignition": (-0.04, "right"), "rise": (0.04, "left"), "peak": (0.05, "left"), "fall": (0.04, "left")}
 

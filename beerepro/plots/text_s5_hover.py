@@ -1,8 +1,8 @@
 """Text S5 figure of the tethered flight run (experiment ``hover``), drawn from ``results/hover/``."""
 from __future__ import annotations
 
-from ..engine import figures as figs
-from ..engine.registry import figure
+from beerepro.engine.store import figures as figs
+from beerepro.engine.spec.registry import figure
 
 
 @figure("hover")

@@ -3,9 +3,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..engine import figures as figs
-from ..engine.registry import figure
+from beerepro.engine.spec.registry import figure
+from beerepro.engine.store import figures as figs
+
+from ..params import declarations
 from ..physics.identify.search import pareto_mask
+from .text_s5_sweep import swim_sweep
 
 MODELS = ("paper", "added-mass")
 
@@ -33,7 +36,6 @@ def _axis_label(name: str, params, width: int = 18) -> str:
     """An unknown's name and its declared unit (the sample column holds values in that unit), wrapped."""
     import textwrap
 
-    from ..params import declarations
 
     decl = declarations(type(params)).get(name) if params is not None and not isinstance(params, dict) else None
     unit = "" if decl is None or decl.unit == "1" else f" ({_unit_text(decl.unit)})"
@@ -131,6 +133,5 @@ def identify_trajectories(s):
 @figure("swim-sweep-identified")
 def swim_sweep_identified(s):
     """The swim-sweep figure (pitch amplitude and bias beside eq. 62, ascent speed, stability) under the set."""
-    from .text_s5_sweep import swim_sweep
 
     return swim_sweep(s)

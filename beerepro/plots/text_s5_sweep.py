@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..engine import figures as figs
-from ..engine.registry import figure
+from beerepro.engine.store import figures as figs
+from beerepro.engine.spec.registry import figure
 
 ABOVE = dict(loc="lower left", bbox_to_anchor=(0.0, 1.02, 1.0, 0.1), mode="expand", borderaxespad=0.0)  # off the data
 

@@ -5,8 +5,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..engine import figures as figs
-from ..engine.registry import figure
+from beerepro.engine.store import figures as figs
+from beerepro.engine.spec.registry import figure
 from ..errors import SpecError
 
 

@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 
-from ..engine import figures as figs
-from ..engine.registry import figure
+from beerepro.engine.store import figures as figs
+from beerepro.engine.spec.registry import figure
 
 
 @figure("fig-s12")

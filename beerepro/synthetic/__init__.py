@@ -10,7 +10,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
-from ..engine.errors import SpecError
+from beerepro.engine.spec.spec import experiments_dir
+from beerepro.engine.store import writer
+from beerepro.errors import SpecError
 
 GENERATORS: dict[str, tuple[Callable[..., object], str, int]] = {}
 
@@ -38,19 +40,16 @@ def generate(name: str, out: Path | None = None, seed: int | None = None) -> Pat
     if name not in GENERATORS:
         raise SpecError(f"no generator {name!r}; known: {', '.join(sorted(GENERATORS))}", where="generate")
     fn, default_path, default_seed = GENERATORS[name]
-    from ..engine.spec import experiments_dir
 
     import os
     import uuid
-
-    from ..engine import store
 
     path = Path(out) if out is not None else experiments_dir() / default_path
     where = "--out" if out is not None else str(path)
     if path.is_dir():
         raise SpecError("is a folder; give the CSV file to write", where=str(path))
     try:
-        store.check_writable(path.parent)
+        writer.check_writable(path.parent)
     except SpecError as exc:
         exc.where = f"{where} {path}" if out is not None else exc.where
         exc.args = (exc.one_line(),)
@@ -58,7 +57,7 @@ def generate(name: str, out: Path | None = None, seed: int | None = None) -> Pat
     # written beside the target and renamed in, so a failed write leaves nothing (and the old file intact)
     tmp = path.parent / f".{path.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
     try:
-        with store.writing(path):
+        with writer.writing(path):
             path.parent.mkdir(parents=True, exist_ok=True)
             fn(tmp, default_seed if seed is None else seed)
             os.replace(tmp, path)

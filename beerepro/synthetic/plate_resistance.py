@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..engine.data import write_csv_with_header
+from beerepro.engine.spec.data import write_csv_with_header
 from ..physics.electrolysis import affine_through, iv_curve, resistance_affine
 from . import generator
 

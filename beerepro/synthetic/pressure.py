@@ -27,7 +27,7 @@ import numpy as np
 import pandas as pd
 from scipy import optimize
 
-from ..engine.data import write_csv_with_header
+from beerepro.engine.spec.data import write_csv_with_header
 from ..physics import takeoff as tk
 from . import generator
 

@@ -26,7 +26,7 @@ import numpy as np
 import pandas as pd
 from scipy import integrate, optimize
 
-from ..engine.data import write_csv_with_header
+from beerepro.engine.spec.data import write_csv_with_header
 from . import generator
 
 SEED = 9500

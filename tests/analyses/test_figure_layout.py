@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 import beerepro
-from beerepro.engine.stored import Stored
+from beerepro.engine.store.reader import Stored
 
 from ..conftest import EXPERIMENTS
 

@@ -9,7 +9,7 @@ from click.testing import CliRunner
 from beerepro import api
 from beerepro.api import SpecError
 from beerepro.cli import main
-from beerepro.engine import runner
+from beerepro.engine.run import runner
 
 from ..conftest import EXPERIMENTS
 
@@ -50,7 +50,7 @@ def test_figures_name_units_as_a_reader_writes_them_and_keep_keys_off_the_points
     """The pairwise scatter labels each unknown with its declared unit (µN·m, not the column slug 'unm') and
     shows each unknown's distribution on the diagonal (bars, not the x = x line); the Pareto figure's axes say
     they are residuals and its key is in the title line, so no legend sits on a panel's points."""
-    from beerepro.engine.stored import Stored
+    from beerepro.engine.store.reader import Stored
     from beerepro.params import declarations
     from beerepro.plots.text_s5_identify import _unit_text, identify_pairs, identify_pareto
 

@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 import beerepro
-from beerepro.engine.errors import SpecError
+from beerepro.errors import SpecError
 from beerepro.physics import tracking
 from beerepro.synthetic import pose as sp
 

@@ -10,8 +10,8 @@ import pytest
 import beerepro
 from beerepro.analyses import resolution as rz
 from beerepro.analyses.text_s5_sweep import SweepParams, _trends
-from beerepro.engine.claims import within_resolution
-from beerepro.engine.spec import ClaimEntry
+from beerepro.engine.claims.claims import within_resolution
+from beerepro.engine.spec.schema import ClaimEntry
 from beerepro.physics.stability import freefall as ff
 
 

@@ -101,7 +101,7 @@ def test_a_point_that_raises_is_marked_failed_and_the_batch_survives():
 
 def test_batches_are_sized_as_points_over_workers():
     from beerepro.analyses.text_s7_sweep import batch_size, executor_workers
-    from beerepro.engine.sweep import get_executor
+    from beerepro.engine.run.sweep import get_executor
 
     assert executor_workers(get_executor("serial")) == 1
     assert executor_workers(get_executor("process", workers=3)) == 3
@@ -110,7 +110,7 @@ def test_batches_are_sized_as_points_over_workers():
 
 
 def test_stability_map_table_is_the_same_for_serial_and_process_executors():
-    from beerepro.engine.store import CSV_KW
+    from beerepro.engine.store.writer import CSV_KW
 
     small = {"sweep.frequency": [3, 8, 14], "sweep.stroke_amplitude": ["10 deg", "60 deg", "115 deg"],
              "batch_size": 0}

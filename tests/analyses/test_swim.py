@@ -5,7 +5,7 @@ import pytest
 import beerepro
 from beerepro.analyses.text_s5_swim import SUMMARY_COLUMNS
 from beerepro.physics.dynamics.runs import run_point
-from beerepro.engine.errors import SpecError
+from beerepro.errors import SpecError
 
 FAST = {"duration": "0.1 s", "frequency": "20 Hz", "strips": 4, "steady_periods": 2, "samples_per_period": 20,
         "backend": "numpy"}
@@ -68,7 +68,7 @@ def test_bad_values_are_one_line_errors(key, value, frag):
 
 
 def test_sweep_point_is_executor_independent():
-    from beerepro.engine import runner
+    from beerepro.engine.run import runner
 
     from dataclasses import replace
 
@@ -144,7 +144,7 @@ def test_calibration_finds_the_target():
 
 
 def test_declarations_come_from_the_physics_dataclasses():
-    from beerepro.engine import registry
+    from beerepro.engine.spec import registry
     from beerepro.params import declarations
     from beerepro.physics.dynamics.params import ModelConstants, RobotSpec
     from beerepro.physics.dynamics.runs import RunSettings

@@ -4,8 +4,8 @@ import pandas as pd
 import pytest
 
 import beerepro
-from beerepro.engine.data import write_csv_with_header
-from beerepro.engine.spec import experiments_dir
+from beerepro.engine.spec.data import write_csv_with_header
+from beerepro.engine.spec.spec import experiments_dir
 from beerepro.physics import takeoff as tk
 from beerepro.synthetic import pressure as psyn
 from beerepro.synthetic import takeoff as tsyn

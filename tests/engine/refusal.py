@@ -28,8 +28,9 @@ def refused(args: list[str], watch: Path, *, env: dict | None = None) -> str:
     assert "Traceback" not in r.output
     # "[i/n] ID …" progress lines (shown when stderr is not a terminal) say a run started; they are not errors
     lines = [ln for ln in r.stderr.strip("\n").split("\n") if not PROGRESS.match(ln)]
-    assert len(lines) == 1 and lines[0].startswith("error: "), r.stderr[:500]
+    # one line per mistake (a spec with several gets them all at once), each an error line
+    assert lines and all(ln.startswith("error: ") for ln in lines), r.stderr[:500]
     assert r.stdout == "", r.stdout[:500]
-    assert len(lines[0]) <= MAX_LINE, f"{len(lines[0])}-character error line: {lines[0][:200]}"
+    assert all(len(ln) <= MAX_LINE for ln in lines), f"{max(map(len, lines))}-character error line: {lines[0][:200]}"
     assert snapshot(watch) == before, sorted(map(str, snapshot(watch) - before))[:5]
     return lines[0]

@@ -53,7 +53,7 @@ import time  # noqa: E402
 import tracemalloc  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-from beerepro.engine import spec as spec_mod, yamlio  # noqa: E402
+from beerepro.engine.spec import spec as spec_mod, yamlio  # noqa: E402
 
 from .refusal import refused  # noqa: E402
 

@@ -1,7 +1,7 @@
 import pytest
 
-from beerepro.engine.claims import check_one, rounding_halfwidth
-from beerepro.engine.spec import ClaimEntry
+from beerepro.engine.claims.claims import check_one, rounding_halfwidth
+from beerepro.engine.spec.schema import ClaimEntry
 
 
 def claim(**kw):

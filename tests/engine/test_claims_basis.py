@@ -6,10 +6,9 @@ import pandas as pd
 import pytest
 
 import beerepro
-from beerepro.engine import depends
-from beerepro.engine.errors import SpecError
-from beerepro.engine.registry import analysis
-from beerepro.engine.result import Result
+from beerepro.engine.run import depends
+from beerepro.errors import SpecError
+from beerepro.plugin import Result, analysis  # as a plug-in author writes it
 from beerepro.params import choice, quantity
 
 from ..conftest import EXPERIMENTS
@@ -106,7 +105,7 @@ def test_recording_params_log_reads_and_pickle_plain():
 
 
 def test_nudge_stays_inside_bounds():
-    decl = beerepro.engine.registry.get("test-basis").params["guess"]
+    decl = beerepro.engine.spec.registry.get("test-basis").params["guess"]
     assert 0 < depends.nudged(10.0, decl) < 10.0
     assert depends.nudged(0.0, decl) > 0
     assert depends.derive_basis("paper", {"x"}, ["synthetic"]) == "synthetic"

@@ -9,7 +9,7 @@ import shutil
 import pytest
 
 import beerepro
-from beerepro.engine.locate import EXPERIMENTS_DIR_ENV
+from beerepro.engine.store.layout import EXPERIMENTS_DIR_ENV
 
 from ..conftest import EXPERIMENTS
 

@@ -12,11 +12,12 @@ from click.testing import CliRunner
 
 import beerepro.api as api
 from beerepro.cli import main
-from beerepro.engine import fragility as frag
-from beerepro.engine import fragility_io as fio
-from beerepro.engine import runner
-from beerepro.engine.locate import EXPERIMENTS_DIR_ENV
-from beerepro.engine.sweep import ProcessExecutor, SerialExecutor
+from beerepro.engine.fragility import design as frag
+from beerepro.engine.fragility import io as fio
+from beerepro.engine.store.committed import committed_paths
+from beerepro.engine.run import runner
+from beerepro.engine.store.layout import EXPERIMENTS_DIR_ENV
+from beerepro.engine.run.sweep import ProcessExecutor, SerialExecutor
 
 from ..conftest import EXPERIMENTS
 
@@ -121,7 +122,7 @@ def experiments(tmp_path, monkeypatch):
 
 def test_committed_samples_round_trip(experiments, results, tmp_path):
     live, = api.fragility("text-s1", samples=6, seed=4, results=results, commit=True)
-    paths = fio.committed_paths("text-s1")
+    paths = committed_paths("text-s1")
     assert all(p.is_file() for p in paths.values()) and paths["manifest"].parent == experiments / "data"
     back = tmp_path / "back"
     read, = api.fragility("text-s1", results=back, committed=True)
@@ -159,7 +160,7 @@ def _synthetic(n=40):
     """A design over a in [0, 1] and b in [10, 20] and three claims worked by hand:
     c-a flips to reproduced where a > 0.7, c-all is reproduced only at the default point and its value
     rises with b, c-still never moves."""
-    from beerepro.engine.sampling import Range, latin_hypercube
+    from beerepro.engine.fragility.sampling import Range, latin_hypercube
 
     ranges = [Range("a", 0.0, 1.0, 0.2), Range("b", 10.0, 20.0, 15.0)]
     x = latin_hypercube(ranges, n, seed=0)
@@ -206,7 +207,7 @@ def test_summary_from_committed_samples_without_a_run(experiments, results, tmp_
 
 def test_stale_committed_samples_are_refused(experiments, results, tmp_path):
     api.fragility("text-s1", samples=6, seed=4, results=results, commit=True)
-    path = fio.committed_paths("text-s1")["samples"]
+    path = committed_paths("text-s1")["samples"]
     df = pd.read_csv(path, keep_default_na=False)
     i = df.index[(df["sample"] == -1)][0]
     df.loc[i, "verdict"] = "erratum" if df.loc[i, "verdict"] != "erratum" else "reproduced"

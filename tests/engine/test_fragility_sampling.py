@@ -1,11 +1,11 @@
-"""beerepro.engine.sampling: designs over ranges, and the sensitivity indices read from them."""
+"""beerepro.engine.fragility.sampling: designs over ranges, and the sensitivity indices read from them."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from beerepro.engine import sampling
-from beerepro.engine.sampling import Range
+from beerepro.engine.fragility import sampling
+from beerepro.engine.fragility.sampling import Range
 
 R3 = [Range("a", 1.0, 3.0, 2.0, "mm"), Range("b", -1.0, 1.0, 0.0), Range("c", 10.0, 20.0, 12.0)]
 

@@ -15,8 +15,8 @@ import pandas as pd
 import pytest
 
 import beerepro
-from beerepro.engine import report as report_mod
-from beerepro.engine.locate import experiments_dir
+from beerepro.engine.claims import baseline as report_mod
+from beerepro.engine.store.layout import experiments_dir
 
 # quick experiments whose values come from linear algebra, fits and quadrature (BLAS-dependent)
 QUICK = ["plate-resistance", "takeoff-speed", "pose", "pressure", "water-momentum", "text-s1", "fig-s4",

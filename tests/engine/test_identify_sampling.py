@@ -1,8 +1,8 @@
-"""beerepro.engine.sampling as the identification uses it: Latin hypercube, unit cube, coverage, RBD-FAST."""
+"""beerepro.engine.fragility.sampling as the identification uses it: Latin hypercube, unit cube, coverage, RBD-FAST."""
 import numpy as np
 import pytest
 
-from beerepro.engine import sampling as smp
+from beerepro.engine.fragility import sampling as smp
 
 RANGES = [smp.Range("a", 2.0, 4.0, 3.0), smp.Range("b", -1.0, 1.0, 0.0), smp.Range("c", 10.0, 10.5, 10.0)]
 

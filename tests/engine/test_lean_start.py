@@ -9,7 +9,7 @@ import sys
 import pytest
 
 import beerepro
-from beerepro.engine import runner
+from beerepro.engine.run import runner
 
 HEAVY = ("numpy", "pandas", "pint", "pydantic", "matplotlib", "scipy", "dask", "numba")
 

@@ -6,8 +6,9 @@ from html.parser import HTMLParser
 import pandas as pd
 
 import beerepro
-from beerepro.engine import report as report_mod
-from beerepro.engine.locate import experiments_dir
+from beerepro.engine.claims.baseline import BASELINE_NAME
+from beerepro.engine.report import markdown as report_mod
+from beerepro.engine.store.layout import experiments_dir
 
 
 class _Page(HTMLParser):
@@ -36,7 +37,7 @@ def test_html_report_is_self_contained_and_complete(results, tmp_path, monkeypat
     page = _Page()
     page.feed((results / "report.html").read_text(encoding="utf-8"))
     text = "\n".join(page.cells)
-    base = pd.read_csv(experiments_dir() / report_mod.BASELINE_NAME, keep_default_na=False, dtype=str)
+    base = pd.read_csv(experiments_dir() / BASELINE_NAME, keep_default_na=False, dtype=str)
     for r in base[base["experiment"].isin(["fig-s4", "table-s1"])].itertuples():
         assert r.claim_id in page.cells, r.claim_id
     assert "Surface tension influence on height" in text  # the paper's caption beside the figure
@@ -54,7 +55,7 @@ def test_html_report_is_self_contained_and_complete(results, tmp_path, monkeypat
 
 
 def test_robustness_is_shown_when_claims_have_it():
-    from beerepro.engine.html_report import claims_rows
+    from beerepro.engine.report.html import claims_rows
 
     df = pd.DataFrame([{"claim_id": "c", "where": "w", "paper_value": "3", "computed_value": "2.5", "unit": "1",
                         "verdict": "discrepancy", "basis": "assumed", "depends_on": "a;b", "resolution": "0.01",
@@ -68,7 +69,7 @@ def test_claims_rows_take_missing_robustness_and_fragility_as_empty():
     """Frames with and without fragility columns concatenate to NaN cells; the rows must still render."""
     import pandas as pd
 
-    from beerepro.engine.html_report import claims_rows
+    from beerepro.engine.report.html import claims_rows
 
     df = pd.concat([pd.DataFrame([{"claim_id": "a", "paper_value": "1", "computed_value": "1", "unit": "1",
                                    "verdict": "reproduced", "basis": "paper"}]),

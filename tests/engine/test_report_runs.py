@@ -3,7 +3,7 @@ import pandas as pd
 import pytest
 
 import beerepro
-from beerepro.engine import report as report_mod
+from beerepro.engine.claims import baseline as report_mod
 
 
 def _base(value, tol, verdict="reproduced"):
@@ -35,14 +35,14 @@ def test_tolerance_kind_from_the_claim():
 
 
 def test_committed_baseline_holds_a_value_and_tolerance_for_every_claim():
-    from beerepro.engine.locate import experiments_dir
+    from beerepro.engine.store.layout import experiments_dir
 
     base = pd.read_csv(experiments_dir() / report_mod.BASELINE_NAME, keep_default_na=False, dtype=str)
     assert list(base.columns) == report_mod.BASELINE_COLUMNS
     assert (base["computed_value"] != "").all()
     assert base["value_tolerance"].str.match(r"^(exact|rel 1e-07|abs [0-9.e+-]+)$").all()
-    n_claims = sum(len(s.claims) for s in (beerepro.engine.spec.load(p)[0]
-                                           for p in beerepro.engine.spec.all_spec_paths()))
+    n_claims = sum(len(s.claims) for s in (beerepro.engine.spec.spec.load(p)[0]
+                                           for p in beerepro.engine.spec.spec.all_spec_paths()))
     assert len(base) == n_claims
 
 
@@ -52,7 +52,7 @@ def test_overridden_and_user_spec_runs_stay_out_of_the_paper_report(tmp_path, re
     assert not (results / "fig-s4").exists() and not (results / "REPORT.md").exists()
     again = beerepro.run("fig-s4", {"contact_angle": "89 deg"}, results=results)
     assert again.status == "up-to-date" and again.outdir == out.outdir
-    from beerepro.engine.locate import experiments_dir
+    from beerepro.engine.store.layout import experiments_dir
 
     mine = tmp_path / "mine.yaml"
     mine.write_text((experiments_dir() / "fig-s4.yaml").read_text())  # same id, not the shipped file

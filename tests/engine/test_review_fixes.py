@@ -9,7 +9,7 @@ from click.testing import CliRunner
 
 import beerepro
 from beerepro.cli import main
-from beerepro.engine import locate, store
+from beerepro.engine.store import layout as locate, manifest, writer
 
 from ..conftest import EXPERIMENTS
 from .refusal import refused
@@ -75,10 +75,10 @@ def test_a_foreign_manifest_json_does_not_make_a_folder_replaceable(tmp_path, ma
 def test_beerepros_own_folder_is_still_replaced(tmp_path):
     res = tmp_path / "R"
     _ok(["run", "fig-s4", "--results", res])
-    m = store.read_manifest(res / "fig-s4")
-    assert store.is_beerepro_manifest(m, "fig-s4") and not store.is_beerepro_manifest(m, "table-s1")
+    m = manifest.read_manifest(res / "fig-s4")
+    assert manifest.is_beerepro_manifest(m, "fig-s4") and not manifest.is_beerepro_manifest(m, "table-s1")
     _ok(["run", "fig-s4", "--force", "--results", res])
-    assert store.read_manifest(res / "fig-s4")["cache_key"] == m["cache_key"]
+    assert manifest.read_manifest(res / "fig-s4")["cache_key"] == m["cache_key"]
 
 
 # --- F17: read_manifest never raises; the run then gives its one-line refusal ---------------------------
@@ -107,7 +107,7 @@ def test_an_odd_results_entry_is_one_line_not_a_traceback(tmp_path, make):
     res = tmp_path / "R"
     res.mkdir()
     make(res)
-    assert store.read_manifest(res / "table-s1") is None
+    assert manifest.read_manifest(res / "table-s1") is None
     line = refused(["run", "table-s1", "--results", res], res)
     assert "table-s1" in line
 
@@ -115,7 +115,7 @@ def test_an_odd_results_entry_is_one_line_not_a_traceback(tmp_path, make):
 # --- F7: fragility --samples is bounded, and so is the Saltelli design's row count ----------------------
 
 def test_fragility_samples_are_bounded(tmp_path):
-    from beerepro.engine.fragility import MAX_EVALUATIONS
+    from beerepro.engine.fragility.design import MAX_EVALUATIONS
 
     res = tmp_path / "R"
     res.mkdir()
@@ -124,7 +124,7 @@ def test_fragility_samples_are_bounded(tmp_path):
 
 
 def test_the_saltelli_row_count_is_bounded(tmp_path):
-    from beerepro.engine.fragility import MAX_EVALUATIONS
+    from beerepro.engine.fragility.design import MAX_EVALUATIONS
 
     n = 1 << (MAX_EVALUATIONS.bit_length() - 1)  # a power of 2 <= the bound, whose N (d + 2) rows exceed it
     assert n <= MAX_EVALUATIONS < 3 * n
@@ -159,7 +159,7 @@ def test_strict_with_update_baseline_is_refused(tmp_path):
     baseline = EXPERIMENTS / "claims-baseline.csv"
     before = baseline.read_bytes()
     line = refused(["report", "--strict", "--update-baseline", "--results", res], res)
-    assert "--strict" in line and "--update-baseline" in line
+    assert "--strict" in line and "updating the baseline" in line
     assert baseline.read_bytes() == before
 
 
@@ -178,8 +178,8 @@ def test_a_row_longer_than_the_header_is_refused_not_shifted(tmp_path):
 
 
 def test_a_well_formed_file_still_reads(tmp_path):
-    from beerepro.engine.data import read_table
-    from beerepro.engine.registry import Input
+    from beerepro.engine.spec.data import read_table
+    from beerepro.engine.spec.registry import Input
 
     f = tmp_path / "u.csv"
     f.write_text("# a comment\n" + HEADER + "a,1,5,6\n\"b, c\",2,5,6\n")
@@ -256,15 +256,15 @@ def test_bounded_formats_and_int_parameters_are_shown(tmp_path):
 
 
 def test_a_note_naming_a_non_numeric_parameter_says_so(tmp_path, monkeypatch):
-    from beerepro.engine import claims
+    from beerepro.engine.spec import templates
     from beerepro.params import Param
 
     class Adef:  # the check reads only the declared parameters' kinds
         params = {"flag": Param(kind="bool"), "n": Param(kind="int")}
 
-    claims.check_note_template("{n} and {value_known_only_after_the_run:.2g}", Adef, "t.yaml:3", "claims.0.note")
+    templates.check_note_template("{n} and {value_known_only_after_the_run:.2g}", Adef, "t.yaml:3", "claims.0.note")
     with pytest.raises(beerepro.SpecError, match="note names parameter 'flag', a bool, which is not a number"):
-        claims.check_note_template("{flag}", Adef, "t.yaml:3", "claims.0.note")
+        templates.check_note_template("{flag}", Adef, "t.yaml:3", "claims.0.note")
 
 
 # --- F21: diff on a damaged values.csv / claims.csv is one line naming the file -------------------------
@@ -319,8 +319,8 @@ def test_generate_writes_the_same_file_as_the_shipped_one(tmp_path):
 def test_unreadable_manifests_are_one_line_errors_or_absent(tmp_path):
     """stored.Stored.read, the report's fragility summary and the tornado figure read manifest.json through
     one guarded reader: a manifest that is not JSON is a located SpecError, or 'not run here'."""
-    from beerepro.engine import fragility_io
-    from beerepro.engine.stored import Stored
+    from beerepro.engine.fragility import io as fragility_io
+    from beerepro.engine.store.reader import Stored
     from beerepro.errors import SpecError as _SpecError
 
     d = tmp_path / "x"
@@ -336,7 +336,7 @@ def test_unreadable_manifests_are_one_line_errors_or_absent(tmp_path):
 
 def test_manifest_shipped_default_follows_the_report_rule(tmp_path):
     """F20: shipped_default is true only for the shipped spec in its own folder with no override."""
-    from beerepro.engine.report import is_default_run
+    from beerepro.engine.report.collect import is_default_run
 
     a = beerepro.run("fig-s4", results=tmp_path)
     b = beerepro.run("fig-s4", {"contact_angle": "80 deg"}, results=tmp_path)

@@ -6,14 +6,13 @@ import pandas as pd
 import pytest
 
 import beerepro
-from beerepro.engine import runner
-from beerepro.engine.errors import SpecError
+from beerepro.engine.run import runner
+from beerepro.errors import SpecError
 from dataclasses import dataclass
 
-from beerepro.engine.registry import analysis, figure
-from beerepro.engine.result import Result
+from beerepro.plugin import Result, analysis, figure  # as a plug-in author writes it
 from beerepro.params import quantity, text
-from beerepro.engine.sweep import ProcessExecutor, SerialExecutor, get_executor
+from beerepro.engine.run.sweep import ProcessExecutor, SerialExecutor, get_executor
 
 from ..conftest import EXPERIMENTS
 
@@ -169,7 +168,7 @@ def test_user_fit_goes_to_user_folder_with_user_basis(tmp_path, monkeypatch):
 
 
 def test_leftovers_of_a_killed_run_are_tidied(results):
-    import beerepro.engine.store as store
+    from beerepro.engine.store import writer
 
     beerepro.run("table-s1", results=results)
     dead = results / ".table-s1.tmp-999999999-dead"
@@ -177,7 +176,7 @@ def test_leftovers_of_a_killed_run_are_tidied(results):
     (dead / "half.csv").write_text("x")
     # an interrupted swap: the old folder moved aside, the new one never arrived
     (results / "table-s1").rename(results / ".table-s1.old-1234")
-    store.recover(results / "table-s1")
+    writer.recover(results / "table-s1")
     assert (results / "table-s1" / "claims.csv").is_file()
     assert not dead.exists()
     assert sorted(p.name for p in results.iterdir() if not p.name.endswith(".lock")) == ["table-s1"]

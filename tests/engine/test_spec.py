@@ -3,8 +3,9 @@ import textwrap
 
 import pytest
 
-from beerepro.engine import runner, spec as spec_mod
-from beerepro.engine.errors import SpecError
+from beerepro.engine.run import runner
+from beerepro.engine.spec import spec as spec_mod
+from beerepro.errors import SpecError
 
 GOOD = textwrap.dedent("""\
     id: cap-test
@@ -52,6 +53,25 @@ def test_good_spec_resolves_to_si(tmp_path):
 def test_unknown_top_level_key_names_file_line_key(tmp_path):
     msg = _error(tmp_path, GOOD + "colour: blue\n")
     assert "s.yaml:18" in msg and "colour" in msg and "unknown key" in msg
+
+
+def test_every_schema_mistake_is_reported_at_once_in_line_order(tmp_path):
+    """Three mistakes in three places: three located lines, in the order they stand in the file."""
+    text = GOOD.replace("title: test\n", "title: test\ncolour: blue\n") \
+        .replace("surface_tension: 24.3 mN/m", "surface_tension: {value: 24.3 mN/m, sauce: x}") \
+        + "claims:\n  - id: c\n    claim: x\n    paper_value: 1\n    unit: '1'\n    computed: max_radius\n"
+    with pytest.raises(SpecError) as e:
+        runner.prepare(_spec(tmp_path, text))
+    lines = e.value.lines()
+    assert len(lines) == 3, lines
+    assert "s.yaml:3: colour: unknown key" in lines[0]
+    assert "s.yaml:7: params.surface_tension.sauce: unknown key" in lines[1]
+    assert "claims.0.where: required key is missing" in lines[2]
+    assert str(e.value).count("\n") == 2  # the Python API shows them all too
+    # a single mistake is still one line
+    with pytest.raises(SpecError) as one:
+        runner.prepare(_spec(tmp_path, GOOD + "colour: blue\n"))
+    assert one.value.lines() == [str(one.value)]
 
 
 def test_wrong_dimension_names_line_and_key(tmp_path):

@@ -5,13 +5,13 @@ import math
 import pytest
 
 import beerepro
-from beerepro.engine.sweep import Progress, get_executor
+from beerepro.engine.run.sweep import Progress, get_executor
 
 SMALL = {"sweep.frequency": [4, 9], "sweep.stroke_amplitude": ["20 deg", "40 deg"], "batch_size": 1}
 
 
 def _table(out) -> str:
-    from beerepro.engine.store import CSV_KW
+    from beerepro.engine.store.writer import CSV_KW
 
     return out.tables["stability_map"].to_csv(**CSV_KW)   # the bytes the store writes
 
@@ -65,7 +65,7 @@ def test_progress_bar_only_after_delay_and_when_enabled(monkeypatch):
 
 
 def test_progress_in_a_log_is_one_line_per_quarter_with_the_experiment_and_stage(monkeypatch):
-    from beerepro.engine.progress import labelled
+    from beerepro.engine.run.progress import labelled
 
     monkeypatch.delenv("BEEREPRO_PROGRESS", raising=False)
     log = io.StringIO()              # not a terminal: plain lines, no carriage returns
@@ -80,7 +80,7 @@ def test_progress_in_a_log_is_one_line_per_quarter_with_the_experiment_and_stage
 
 
 def test_progress_bar_is_labelled_with_the_stage(monkeypatch):
-    from beerepro.engine.progress import labelled
+    from beerepro.engine.run.progress import labelled
 
     monkeypatch.setenv("BEEREPRO_PROGRESS", "1")
     buf = io.StringIO()

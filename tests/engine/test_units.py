@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from beerepro.engine.units import UnitError, convert, from_si, si_unit, to_si
+from beerepro.engine.spec.units import UnitError, convert, from_si, si_unit, to_si
 
 
 @pytest.mark.parametrize("text,unit,expected", [

@@ -1,0 +1,133 @@
+"""What the commands of the `beerepro` CLI share: the options, the one-line rendering of errors
+(:func:`user_errors`), the ``--set`` parser and the outcome line.  Imports neither the group nor a command.
+"""
+from __future__ import annotations
+
+import functools
+import sys
+from pathlib import Path
+
+import click
+
+from . import api
+from .api import SpecError
+from .cli_text import _claims_records
+
+# how this invocation's run-time values were given: parameter name -> flag as typed
+_FLAGS: dict[str, str] = {}
+# the experiment being computed, for the message on Ctrl-C
+_RUNNING: list[str] = []
+
+
+def _face(origin: str, param: str) -> str:
+    if param in _FLAGS:
+        return _FLAGS[param]
+    if origin == "override":
+        return f"--set {param}"
+    return f"--{param.replace('_', '-')}"
+
+
+#: The next steps an error may name (:data:`beerepro.errors.API_HINTS`), as commands to type.
+CLI_HINTS = {
+    "run-all": "run `beerepro run --all` first",
+    "update-baseline": "create it with `beerepro report --update-baseline`",
+    "commit-samples": "sample it again with `beerepro fragility ID --commit`",
+}
+
+
+def user_errors(fn):
+    """Turn a user mistake into one line on stderr (one per mistake, when several were found at once) and
+    exit status 2."""
+
+    @functools.wraps(fn)
+    def wrapper(*a, **kw):
+        try:
+            return fn(*a, **kw)
+        except SpecError as exc:
+            for line in exc.lines(_face, CLI_HINTS):
+                click.echo(f"error: {line}", err=True)
+            sys.exit(2)
+        except KeyboardInterrupt:
+            which = f" of {_RUNNING[-1]}" if _RUNNING else ""
+            click.echo(f"interrupted; previous results{which} kept", err=True)
+            sys.exit(130)
+        finally:
+            _FLAGS.clear()
+            _RUNNING.clear()
+
+    return wrapper
+
+
+def parse_assignment(text: str, flag: str = "--set") -> tuple[str, object]:
+    """``KEY=VALUE`` as typed after ``--set``; VALUE is read as YAML (numbers, lists, unit strings)."""
+    key, eq, val = text.partition("=")
+    key = key.strip()
+    if not eq or not key:
+        raise SpecError("expected KEY=VALUE", where=flag, key=text if len(text) <= 60 else f"{text[:60]}…")
+    return key, parse_value(val, f"{flag} {key}")
+
+
+def parse_value(text: str, where: str):
+    return api.parse_value(text, where)  # bounded like a spec; quotes only the start of a bad value
+
+
+def _overrides(pairs) -> dict:
+    out = {}
+    for text in pairs:
+        k, v = parse_assignment(text)
+        out[k] = v
+        _FLAGS[k] = f"--set {k}"
+    return out
+
+
+set_option = click.option("--set", "sets", multiple=True, metavar="KEY=VALUE",
+                          help="Override a parameter or assumption (VALUE is YAML; units allowed), "
+                               "or a sweep: 'sweep.NAME=[1, 2]'. Repeatable.")
+results_option = click.option("--results", "results", type=click.Path(file_okay=False, path_type=Path),
+                              default=None, help="Results root; outputs go to DIR/ID/ (default: results/ of the project you are in, "
+                                   "i.e. the nearest folder upwards holding experiments/*.yaml, else ./results).")
+force_option = click.option("--force", is_flag=True, help="Rerun even if the results are up to date.")
+executor_options = [
+    click.option("--executor", type=click.Choice(["serial", "process", "dask"]), default="serial",
+                 show_default=True,
+                 help="How sweep points are run: in this process, a local process pool, or a Dask cluster."),
+    click.option("--workers", type=click.IntRange(min=1), default=None,
+                 help="Processes for --executor process / a local Dask cluster (default: all cores)."),
+    click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
+                 help="Dask scheduler address (with --executor dask; default: start a local cluster)."),
+]
+
+
+def with_executor(fn):
+    for opt in reversed(executor_options):
+        fn = opt(fn)
+    return fn
+
+
+json_option = click.option("--json", "as_json", is_flag=True, help="Print machine-readable JSON on stdout.")
+
+
+def _echo_json(obj) -> None:
+    import json
+
+    click.echo(json.dumps(obj, indent=2, default=str, allow_nan=False))
+
+
+def _complete_ids(ctx, param, incomplete):
+    """Shell completion of experiment ids (see the README for enabling completion)."""
+    fits_only = ctx.command.name == "fit"
+    return [e.id for e in api.experiments() if e.id.startswith(incomplete) and (e.takes_data or not fits_only)]
+
+
+def _outcome_record(out) -> dict:
+    return {"id": out.id, "status": out.status, "outdir": str(out.outdir) if out.outdir else None,
+            "wall_time_s": out.wall_time_s, "verdicts": out.verdict_counts(), "claims": _claims_records(out.claims)}
+
+
+def _print_outcome(out):
+    if out.status == "up-to-date":
+        click.echo(f"{out.id}: up to date ({out.outdir}); use --force to rerun")
+        return
+    counts = out.verdict_counts()
+    text = ", ".join(f"{n} {v}" for v, n in counts.items()) if counts else "no claims"
+    click.echo(f"{out.id}: done in {out.wall_time_s:.2f} s -> {out.outdir}  ({text})")

@@ -1,0 +1,110 @@
+"""The claims guard: experiments/claims-baseline.csv holds every shipped claim's verdict and computed value
+with the tolerance it may move by; :func:`compare` lists what moved (``report --strict``)."""
+from __future__ import annotations
+
+import pandas as pd
+
+BASELINE_NAME = "claims-baseline.csv"
+BASELINE_COLUMNS = ["experiment", "claim_id", "verdict", "basis", "computed_value", "unit", "value_tolerance",
+                    "evidence"]
+EVIDENCE_FLOOR = 1e-12  # SI: values of rounding size (a roll of 1e-16 rad by symmetry) are not compared
+#: The platform floor: how far a value may move between machines and library builds with no change in
+#: the physics.  OpenBLAS picks its kernels by CPU and a least-squares fit stops at its own tolerance
+#: (scipy's ftol 1e-8), so the same fit gives values 1.5e-9 apart on two x86-64 machines (measured:
+#: OPENBLAS_CORETYPE=Haswell against SkylakeX).  1e-7 sits two decades above that and four below a
+#: 0.1 % change of a physical constant, which must still fail (tests/engine/test_guard.py).
+PLATFORM_REL = 1e-7
+
+
+def tolerance_text(value, resolution) -> str:
+    """The tolerance of one guarded number: its numerical resolution (``abs R``) where that exceeds the
+    platform floor, else the floor (``rel 1e-07``)."""
+    try:
+        res = float(resolution) if str(resolution).strip() else 0.0
+    except ValueError:
+        res = 0.0
+    try:
+        scale = abs(float(value))
+    except ValueError:
+        scale = 0.0
+    if res > 0 and res == res and not res > PLATFORM_REL * scale:
+        res = 0.0
+    return f"abs {res:.3g}" if res > 0 and res == res else f"rel {PLATFORM_REL:g}"
+
+
+def value_tolerance(row) -> str:
+    """How far ``computed_value`` may move: :func:`tolerance_text` of its value and numerical
+    resolution; ``exact`` for yes/no values."""
+    v = str(row.get("computed_value", ""))
+    if v in ("true", "false"):
+        return "exact"
+    return tolerance_text(v, row.get("resolution", "") or "")
+
+
+def value_moved(old: str, new: str, tol: str) -> bool:
+    """Whether ``new`` differs from the baseline's ``old`` beyond ``tol`` (see :func:`value_tolerance`)."""
+    if old == new:
+        return False
+    try:
+        a, b = float(old), float(new)
+    except ValueError:
+        return True
+    if a != a and b != b:
+        return False
+    kind, _, amount = tol.partition(" ")
+    if kind == "abs":
+        return not abs(a - b) <= 2 * float(amount)  # each run is within its resolution of the truth
+    if kind == "rel":
+        return not abs(a - b) <= float(amount) * max(abs(a), abs(b))
+    return True
+
+
+def compare(base: pd.DataFrame, claims: pd.DataFrame) -> list[str]:
+    """Every claim whose verdict changed or whose value moved beyond its tolerance: claim, old, new."""
+    diffs = []
+    b = {(r["experiment"], r["claim_id"]): r for r in base.to_dict("records")}
+    c = {(r["experiment"], r["claim_id"]): r for r in claims.to_dict("records")}
+    for k in sorted(set(b) | set(c)):
+        name = f"{k[0]}/{k[1]}"
+        if k not in c:
+            diffs.append(f"{name}: in the baseline ({b[k]['verdict']}) but not computed")
+        elif k not in b:
+            diffs.append(f"{name}: new claim ({c[k]['verdict']}), not in the baseline")
+        else:
+            if b[k]["verdict"] != c[k]["verdict"]:
+                diffs.append(f"{name}: verdict {c[k]['verdict']}, baseline {b[k]['verdict']}")
+            old, new = str(b[k].get("computed_value", "")), str(c[k].get("computed_value", ""))
+            if "computed_value" in b[k] and value_moved(old, new, str(b[k].get("value_tolerance", "exact"))):
+                diffs.append(f"{name}: value {new}, baseline {old} {b[k].get('unit', '')} "
+                             f"(tolerance {b[k].get('value_tolerance')})".replace("  ", " "))
+            if "evidence" in b[k]:
+                diffs += compare_evidence(name, b[k]["evidence"], c[k].get("evidence", ""))
+    return diffs
+
+
+def _evidence(text: str) -> dict[str, tuple[str, str]]:
+    out = {}
+    for part in filter(None, (text if isinstance(text, str) else "").split(";")):
+        name, _, rest = part.partition("=")
+        value, _, res = rest.partition("±")
+        out[name] = (value, tolerance_text(value, res))
+    return out
+
+
+def compare_evidence(name: str, old: str, new: str) -> list[str]:
+    """The values behind a derived verdict that moved beyond their tolerance (:func:`tolerance_text`)."""
+    diffs = []
+    a, b = _evidence(old), _evidence(new)
+    for k in sorted(set(a) | set(b)):
+        if k not in a or k not in b:
+            diffs.append(f"{name}: evidence {k} {'new' if k not in a else 'gone'}")
+            continue
+        try:
+            tiny = max(abs(float(a[k][0])), abs(float(b[k][0]))) < EVIDENCE_FLOOR
+        except ValueError:
+            tiny = False
+        if not tiny and value_moved(a[k][0], b[k][0], a[k][1]):
+            diffs.append(f"{name}: evidence {k} = {b[k][0]}, baseline {a[k][0]} (SI; tolerance {a[k][1]})")
+    return diffs
+
+

@@ -1,0 +1,152 @@
+"""results/report.html: the claims report as one self-contained page (figures as data URIs, no network).
+
+Per supplementary text: the claims table (where, paper value, computed ± resolution, verdict,
+robustness, basis, depends_on), the assumptions ledger (value, range, source, the claims that rest on
+each), the findings, and the figures beside the paper's captions.
+"""
+from __future__ import annotations
+
+import base64
+import html
+import os
+import re
+from pathlib import Path
+
+import pandas as pd
+
+from beerepro.engine.report.collect import accepted_run
+from beerepro.engine.store.layout import experiments_dir
+
+STYLE = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;width:100%;margin:.5em 0 1.5em;font-size:.86em}
+th,td{border:1px solid #ccc;padding:3px 6px;vertical-align:top;text-align:left}th{background:#f0f0f0}
+.reproduced{background:#e3f4e3}.discrepancy{background:#fde9d9}.erratum{background:#fbd3d3}
+.not-checkable{background:#eee}figure{display:flex;gap:1em;align-items:flex-start;margin:1em 0}
+figure img{max-width:55%;border:1px solid #ddd}figcaption{font-size:.85em}h2{border-bottom:2px solid #444}"""
+
+
+#: the environment variable naming the supplement's text, whose figure captions report.html shows
+SUPPLEMENT_ENV = "BEEREPRO_SUPPLEMENT"
+
+
+def _e(x) -> str:
+    return html.escape(str(x))
+
+
+def paper_captions() -> dict[str, str]:
+    """``{"S4": caption}`` from the supplement's text, which beerepro does not ship (it is the paper's):
+    read from the file that ``$BEEREPRO_SUPPLEMENT`` names, and only from there (no captions without it)."""
+    env = os.environ.get(SUPPLEMENT_ENV)
+    path = Path(env) if env else None
+    if path is None or not path.is_file():
+        return {}
+    out = {}
+    for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
+        m = re.match(r"^Fig\. S(\d+)\. (.+)$", line.strip())
+        if m and len(m.group(2)) > len(out.get(m.group(1), "")):
+            out[m.group(1)] = m.group(2).replace("**", "")
+    return out
+
+
+def computed_cell(r: dict) -> str:
+    v, res = str(r.get("computed_value", "")), str(r.get("resolution", "") or "")
+    try:
+        v = f"{float(v):.6g}"
+    except ValueError:
+        pass
+    return f"{v} ± {res}" if res else v
+
+
+def _text(x) -> str:
+    """A cell as text: missing (None, NaN after a concat of frames with and without the column) is ''."""
+    return "" if x is None or (isinstance(x, float) and x != x) else str(x)
+
+
+def claims_rows(df: pd.DataFrame) -> list[dict]:
+    rows = []
+    for r in df.to_dict("records"):
+        u = "" if r.get("unit") in ("1", "", None) else f" {r['unit']}"
+        rows.append({"claim": r["claim_id"], "where": r.get("where", ""), "paper value": f"{r['paper_value']}{u}",
+                     "computed ± resolution": computed_cell(r) + u, "verdict": r["verdict"],
+                     "robustness": (_text(r.get("robustness")) or "—") + (" FRAGILE" if _text(r.get("fragility")) else ""),
+                     "basis": r["basis"],
+                     "depends_on": (r.get("depends_on") or "—").replace(";", ", "), "note": r.get("note", "")})
+    return rows
+
+
+def ledger_rows(spec, df: pd.DataFrame) -> list[dict]:
+    rows = []
+    for name, a in spec.assumptions.items():
+        deps = [r["claim_id"] for r in df.to_dict("records") if name in str(r.get("depends_on", "")).split(";")]
+        rows.append({"assumption": name, "value": a.value, "range": f"{a.range[0]} – {a.range[1]}" if a.range else "",
+                     "source": a.source, "claims that depend on it": ", ".join(deps) or "—"})
+    return rows
+
+
+def _table(rows: list[dict], verdict_col: str | None = None) -> str:
+    if not rows:
+        return "<p>None.</p>"
+    cols = list(rows[0])
+    out = ["<table><tr>" + "".join(f"<th>{_e(c)}</th>" for c in cols) + "</tr>"]
+    for r in rows:
+        cls = f' class="{_e(r[verdict_col])}"' if verdict_col else ""
+        out.append(f"<tr{cls}>" + "".join(f"<td>{_e(r[c])}</td>" for c in cols) + "</tr>")
+    return "\n".join(out) + "</table>"
+
+
+def _figures(root: Path, spec, captions: dict[str, str]) -> str:
+    out = []
+    m = re.search(r"S(\d+)", spec.source.figure or "")
+    cap = captions.get(m.group(1), "") if m else ""
+    for png in sorted((root / spec.id / "figures").glob("*.png")):
+        data = base64.b64encode(png.read_bytes()).decode("ascii")
+        text = f"<b>{_e(png.stem)}</b> (recomputed). " + (f"Paper, Fig. S{m.group(1)}: {_e(cap)}" if cap else "")
+        out.append(f'<figure><img alt="{_e(png.stem)}" src="data:image/png;base64,{data}">'
+                   f"<figcaption>{text}</figcaption></figure>")
+    return "\n".join(out)
+
+
+def render(root: Path, claims: pd.DataFrame, specs, intro: str) -> str:
+
+    captions = paper_captions()
+    # figures only of the runs the claims come from (shipped default runs, up to date)
+    shown = {s.id for s in specs if accepted_run(root, s.id, experiments_dir() / f"{s.id}.yaml") == "ok"}
+    by_id = {s.id: s for s in specs}
+    body = [f"<h1>beerepro claims report</h1><p>{_e(intro)}</p>"]
+    groups: dict[str, list] = {}
+    for s in specs:
+        groups.setdefault(s.source.section, []).append(s)
+    for section, members in groups.items():
+        body.append(f"<h2>{_e(section)}</h2>")
+        for s in members:
+            df = claims[claims["experiment"] == s.id] if len(claims) else claims
+            body.append(f"<h3 id=\"{_e(s.id)}\">{_e(s.id)} — {_e(s.title)}</h3><p>Source: {_e(s.source.text())}.</p>")
+            if not len(df):
+                body.append("<p>No claims computed (not run, or no claims).</p>")
+            else:
+                body.append("<h4>Claims</h4>" + _table(claims_rows(df), "verdict"))
+                if "sampled" in df.columns and _text(df["sampled"].iloc[0]):
+                    frag = [f"<li><b>{_e(r['claim_id'])}</b>: {_e(r['fragility'])}</li>"
+                            for r in df.to_dict("records") if _text(r.get("fragility"))]
+                    body.append(f"<p>Fragility over the assumptions' ranges: {_e(df['sampled'].iloc[0])}.</p>"
+                                + (f"<ul>{''.join(frag)}</ul>" if frag else ""))
+                bad = [r for r in claims_rows(df) if r["verdict"] in ("discrepancy", "erratum")]
+                body.append("<h4>Findings</h4>" + ("<ul>" + "".join(
+                    f"<li><b>{_e(r['claim'])}</b> ({_e(r['verdict'])}, basis {_e(r['basis'])}): paper "
+                    f"{_e(r['paper value'])}, computed {_e(r['computed ± resolution'])}. {_e(r['note'])}</li>"
+                    for r in bad) + "</ul>" if bad else "<p>None.</p>"))
+            if s.assumptions:
+                body.append("<h4>Assumptions (not stated in the paper)</h4>" + _table(ledger_rows(by_id[s.id], df)))
+            figs = _figures(root, s, captions) if s.id in shown else ""
+            if figs:
+                body.append("<h4>Figures</h4>" + figs)
+    return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>beerepro claims report</title>"
+            f"<style>{STYLE}</style></head><body>" + "\n".join(body) + "</body></html>\n")
+
+
+def write(root: Path, claims: pd.DataFrame, specs, intro: str) -> Path:
+    out = root / "report.html"
+    tmp = out.with_suffix(".html.tmp")
+    tmp.write_text(render(root, claims, specs, intro), encoding="utf-8")
+    tmp.replace(out)
+    return out

@@ -1,0 +1,141 @@
+"""Sweep execution behind one small interface.
+
+An executor has ``map(fn, items) -> list`` that returns results in the order
+of ``items``.  ``fn`` must be a module-level function (picklable) and must
+compute each item on its own, so every executor gives the same table.
+"""
+from __future__ import annotations
+
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any, Callable, Iterable, Protocol
+
+from beerepro.engine.run.progress import Progress  # noqa: F401  (re-exported: sweeps report through it)
+from beerepro.errors import SpecError
+
+
+class Executor(Protocol):
+    name: str
+    workers: int | None  # how many items run at once (None: not known, e.g. a remote Dask cluster)
+
+    def map(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> list[Any]: ...
+
+
+class SerialExecutor:
+    name = "serial"
+    workers = 1
+
+    def map(self, fn, items):
+        items = list(items)
+        bar = Progress(len(items))
+        out = []
+        for x in items:
+            out.append(fn(x))
+            bar.update()
+        bar.close()
+        return out
+
+
+def _die_with_parent(parent: int, interval: float = 0.5) -> None:
+    """Pool-worker initializer: exit as soon as the process that started the pool is gone.
+
+    A SIGKILL of ``beerepro run`` gives the pool no chance to stop its workers; each worker watches
+    its parent's pid from a daemon thread and leaves with it.
+    """
+    import threading
+
+    def watch():
+        while True:
+            if os.getppid() != parent:
+                os._exit(1)
+            time.sleep(interval)
+
+    threading.Thread(target=watch, name="beerepro-parent-watch", daemon=True).start()
+
+
+class ProcessExecutor:
+    """A local process pool (default: all cores); its workers die with the process that started them."""
+
+    name = "process"
+
+    def __init__(self, workers: int | None = None):
+        self.workers = workers or os.cpu_count() or 1
+
+    def map(self, fn, items):
+        items = list(items)
+        if len(items) <= 1 or self.workers == 1:
+            return SerialExecutor().map(fn, items)
+        chunk = max(1, len(items) // (4 * self.workers))
+        bar = Progress(len(items))
+        out = []
+        with ProcessPoolExecutor(max_workers=min(self.workers, len(items)), initializer=_die_with_parent,
+                                 initargs=(os.getpid(),)) as pool:
+            for r in pool.map(fn, items, chunksize=chunk):
+                out.append(r)
+                bar.update()
+        bar.close()
+        return out
+
+
+class DaskExecutor:
+    """A Dask cluster: ``scheduler="tcp://HOST:PORT"``, or a local cluster when none is given.
+
+    Dask is imported only when this executor is used (``pip install
+    'beerepro[dask]'``).  Results come back in the order of the items.
+    """
+
+    name = "dask"
+
+    def __init__(self, scheduler: str | None = None, workers: int | None = None):
+        self.scheduler = scheduler
+        self.workers = workers
+
+    def map(self, fn, items):
+        items = list(items)
+        try:
+            from dask.distributed import Client, LocalCluster
+        except ImportError:  # pragma: no cover - depends on the installation
+
+            raise SpecError("the dask executor needs dask[distributed]: pip install 'beerepro[dask]'",
+                            param="executor", origin="option") from None
+        if self.scheduler:
+            with Client(self.scheduler) as client:
+                return self._run(client, fn, items)
+        n = self.workers or os.cpu_count() or 1
+        with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+                Client(cluster) as client:
+            return self._run(client, fn, items)
+
+    @staticmethod
+    def _run(client, fn, items):
+        from dask.distributed import as_completed
+
+        futures = client.map(fn, items, pure=False)
+        bar = Progress(len(items))
+        for _ in as_completed(futures):
+            bar.update()
+        bar.close()
+        return client.gather(futures)
+
+
+EXECUTORS: dict[str, Callable[..., Executor]] = {
+    "serial": SerialExecutor,
+    "process": ProcessExecutor,
+    "dask": DaskExecutor,
+}
+
+
+def get_executor(name: str = "serial", *, workers: int | None = None, scheduler: str | None = None) -> Executor:
+    """Build an executor by name; ``workers`` and ``scheduler`` go to those that take them."""
+
+    if name not in EXECUTORS:
+        raise SpecError(f"unknown executor {name!r}; choose one of {', '.join(EXECUTORS)}", param="executor",
+                        origin="option")
+    if scheduler and name != "dask":
+        raise SpecError("a scheduler address goes with the dask executor", param="scheduler", origin="option")
+    if name == "serial":
+        return SerialExecutor()
+    if name == "process":
+        return ProcessExecutor(workers)
+    return DaskExecutor(scheduler, workers)

@@ -1,0 +1,178 @@
+"""Reading and checking the CSV inputs of an experiment.
+
+Shipped synthetic files begin with ``#`` comment lines saying they are
+synthetic, how they were generated and with which seed; those lines are
+skipped.  Every problem is reported with the file, the CSV line and the
+column.
+"""
+from __future__ import annotations
+
+import re
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from beerepro.engine.spec.registry import Input
+from beerepro.engine.spec.yamlio import clip, cut
+from beerepro.errors import SpecError
+
+#: bytes looked at for NUL characters (a binary file, or /proc/self/environ, is not a CSV)
+SNIFF_BYTES = 1 << 16
+#: columns named in an error about a header, and characters quoted of each
+LIST_COLUMNS, COLUMN_CHARS = 12, 40
+
+
+def _sniff(path: Path) -> None:
+    """Raise UnicodeDecodeError unless the start of ``path`` is UTF-8 text without NUL bytes."""
+    import codecs
+
+    with open(path, "rb") as fh:
+        head = fh.read(SNIFF_BYTES)
+    if b"\x00" in head:
+        i = head.index(b"\x00")
+        raise UnicodeDecodeError("utf-8", head, i, i + 1, "NUL byte")
+    codecs.getincrementaldecoder("utf-8")().decode(head, final=len(head) < SNIFF_BYTES)
+
+
+#: what a column name may hold to be listed back: a first line with anything else (``KEY=value``, quotes,
+#: braces: a file that is no CSV, such as an environment or a config) is described, never echoed
+_NAME = re.compile(r"[\w .,()\[\]/%°·^*+-]*")
+
+
+def _columns_text(cols) -> str:
+    """The header as a person may read it: a few columns, each clipped (never the file's content)."""
+    if not all(_NAME.fullmatch(str(c)) for c in cols):
+        return (f"a first line of {len(cols)} field(s) that do not read as column names (not shown: "
+                "is this the CSV file you meant?)")
+    shown = [clip(str(c), COLUMN_CHARS).strip("'") if len(str(c)) > COLUMN_CHARS else str(c)
+             for c in list(cols)[:LIST_COLUMNS]]
+    more = f", … ({len(cols)} columns)" if len(cols) > LIST_COLUMNS else ""
+    return ", ".join(shown) + more
+
+
+def _duplicate_column(path: Path, n_comments: int) -> tuple[str, int, int] | None:
+    """(name, first, second) 1-based positions of a column named twice in the header, or None."""
+    import csv
+
+    with open(path, encoding="utf-8", newline="") as fh:
+        for _ in range(n_comments):
+            fh.readline()
+        try:
+            header = next(csv.reader([fh.readline()], skipinitialspace=True), [])
+        except csv.Error as exc:  # a field longer than the csv module reads
+            raise SpecError(f"cannot parse the CSV header ({cut(str(exc), 80)})",
+                            where=f"{path}:{n_comments + 1}") from None
+    seen: dict[str, int] = {}
+    for i, name in enumerate(c.strip() for c in header):
+        if name in seen:
+            return name, seen[name] + 1, i + 1
+        seen[name] = i
+    return None
+
+
+def _longer_row(path: Path, n_comments: int) -> tuple[int, int, int] | None:
+    """(line, fields, header fields) of the first row with more fields than the header, or None.
+
+    pandas would take such a row's first field as an index and shift every column left (a wrong
+    success), so it is refused instead."""
+    import csv
+
+    with open(path, encoding="utf-8", newline="") as fh:
+        for _ in range(n_comments):
+            fh.readline()
+        reader = csv.reader(fh, skipinitialspace=True)
+        try:
+            width = len(next(reader, []))
+            for row in reader:
+                if len(row) > width:
+                    return n_comments + reader.line_num, len(row), width
+        except csv.Error:  # a field longer than the csv module reads: pandas reads it and words what is wrong
+            return None
+    return None
+
+
+def header_lines(path: Path) -> list[str]:
+    out = []
+    with open(path, encoding="utf-8") as fh:
+        for line in fh:
+            if line.startswith("#"):
+                out.append(line[1:].strip())
+            else:
+                break
+    return out
+
+
+def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataFrame:
+    """Read a CSV input and check it against its declaration."""
+    where = label or str(path)
+    try:
+        _sniff(path)
+        n_comments = len(header_lines(path))
+        dup = _duplicate_column(path, n_comments)
+        if dup:
+            raise SpecError(f"column named twice (columns {dup[1]} and {dup[2]}); each column needs its own name",
+                            where=f"{where}:{n_comments + 1}", key=clip(dup[0], COLUMN_CHARS).strip("'"))
+        longer = _longer_row(path, n_comments)
+        if longer:
+            raise SpecError(f"row has {longer[1]} fields but the header names {longer[2]} columns",
+                            where=f"{where}:{longer[0]}")
+        # text columns are labels: read as written ("02" stays "02", "2" is not "2.0"); never an index column
+        with warnings.catch_warnings():  # index_col=False drops the extra fields of a longer row, with a warning
+            warnings.simplefilter("error", pd.errors.ParserWarning)
+            df = pd.read_csv(path, skiprows=n_comments, skipinitialspace=True, dtype={c: str for c in decl.text},
+                             index_col=False)
+    except pd.errors.ParserWarning:
+        raise SpecError("a row has more fields than the header names columns", where=where) from None
+    except FileNotFoundError:
+        raise SpecError("data file not found", where=where) from None
+    except IsADirectoryError:
+        raise SpecError("is a folder, not a CSV file", where=where) from None
+    except UnicodeDecodeError:
+        raise SpecError("not a text CSV file (it holds NUL bytes or is not UTF-8)", where=where) from None
+    except OSError as exc:
+        raise SpecError(f"cannot read the data file ({exc.strerror or type(exc).__name__})", where=where) from None
+    except pd.errors.EmptyDataError:
+        raise SpecError("data file is empty", where=where) from None
+    except pd.errors.ParserError as exc:
+        raise SpecError(f"cannot parse CSV ({clip(str(exc).splitlines()[0], 120).strip(chr(39))})",
+                        where=where) from None
+    df.columns = [str(c).strip() for c in df.columns]
+    missing = [c for c in decl.columns if c not in df.columns]
+    if missing:
+        raise SpecError(f"missing column(s) {', '.join(missing)}; the file has: {_columns_text(df.columns)}",
+                        where=f"{where}:{n_comments + 1}", key=missing[0])
+    if df.empty:
+        raise SpecError("data file has a header but no rows", where=where)
+    numeric = decl.numeric if decl.numeric is not None else tuple(c for c in decl.columns if c not in decl.text)
+    first_data_line = n_comments + 2  # 1-based line of first data row
+    for col in decl.columns:
+        s = df[col]
+        if col in numeric:
+            conv = pd.to_numeric(s, errors="coerce")
+            bad = conv.isna() & s.notna()
+            if bad.any():
+                i = int(np.flatnonzero(bad.to_numpy())[0])
+                raise SpecError(f"not a number: {clip(s.iloc[i])}", where=f"{where}:{first_data_line + i}", key=col)
+            df[col] = conv.astype(float)
+        nan = df[col].isna().to_numpy()
+        if nan.any():
+            i = int(np.flatnonzero(nan)[0])
+            raise SpecError("missing value (empty or NaN)", where=f"{where}:{first_data_line + i}", key=col)
+        if col in numeric and not np.isfinite(df[col].to_numpy()).all():
+            i = int(np.flatnonzero(~np.isfinite(df[col].to_numpy()))[0])
+            raise SpecError("infinite value", where=f"{where}:{first_data_line + i}", key=col)
+    return df
+
+
+from beerepro.engine.store.provenance import file_digest  # noqa: E402,F401  (kept here for its users)
+
+
+def write_csv_with_header(df: pd.DataFrame, path: Path, header: list[str]) -> None:
+    """Write ``df`` as CSV preceded by ``# `` comment lines (for synthetic data)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", encoding="utf-8", newline="") as fh:
+        for line in header:
+            fh.write(f"# {line}\n")
+        df.to_csv(fh, index=False, float_format="%.10g", lineterminator="\n")
