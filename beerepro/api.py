@@ -260,7 +260,7 @@ def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None 
 
 
 def report(results: str | Path | None = None, *, strict: bool = False, update_baseline: bool = False):
-    """Gather every shipped experiment's claims into ``REPORT.md`` (see :mod:`beerepro.engine.report`)."""
+    """Gather every shipped experiment's claims into ``REPORT.md`` (see :mod:`beerepro.engine.report.markdown`)."""
     _engine()
     from beerepro.engine.report import markdown as report_mod  # start-up time
 
@@ -341,7 +341,7 @@ def _write_calibration(out: Path, text: str, summary: dict, resolved) -> None:
 
 
 def diff(dir_a: str | Path, dir_b: str | Path, *, rtol: float = 1e-9, atol: float = 0.0) -> list:
-    """Values and claims of two results folders (or roots) side by side; see :mod:`beerepro.engine.diff`."""
+    """Values and claims of two results folders (or roots) side by side; see :mod:`beerepro.engine.report.diff`."""
     from beerepro.engine.report import diff as diff_mod  # start-up time
 
     return diff_mod.diff(Path(dir_a), Path(dir_b), rtol=rtol, atol=atol)

@@ -112,8 +112,8 @@ SLEEPER = """
 import sys, time
 from dataclasses import dataclass
 from beerepro.cli import main
-from beerepro.engine.registry import analysis
-from beerepro.engine.result import Result
+from beerepro.plugin import analysis
+from beerepro.plugin import Result
 from beerepro.params import quantity
 
 @dataclass(frozen=True)
@@ -154,7 +154,7 @@ def test_ctrl_c_keeps_previous_results_and_exits_130(tmp_path):
 
 POOL = """
 import os, sys, time
-from beerepro.engine.sweep import ProcessExecutor
+from beerepro.engine.run.sweep import ProcessExecutor
 
 def nap(x):
     with open(os.path.join(sys.argv[1], str(os.getpid())), "w") as fh:
