@@ -8,6 +8,7 @@ import pandas as pd
 from beerepro.engine.spec.data import header_lines
 from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.quantities import fmt_q, si_of
 from beerepro.engine.store.result import Result
 from ..physics import plates as pl
 from ..plots import text_s1_plates as _figures  # noqa: F401  (registers the figures)
@@ -18,8 +19,8 @@ IV_POINTS = 200  # points on each example's fitted I–V curve
 
 def _sweeps(df: pd.DataFrame) -> pl.Sweeps:
     # plate ids are labels, kept as written ("A", "02", "7")
-    return pl.Sweeps(df["plate"].astype(str).str.strip().to_numpy(), df["width_mm"].to_numpy() * 1e-3, df["gap_mm"].to_numpy() * 1e-3,
-                     df["voltage_v"].to_numpy(), df["current_a"].to_numpy())
+    return pl.Sweeps(df["plate"].astype(str).str.strip().to_numpy(), si_of(df["width_mm"].to_numpy(), "mm"),
+                     si_of(df["gap_mm"].to_numpy(), "mm"), df["voltage_v"].to_numpy(), df["current_a"].to_numpy())
 
 
 def _model_rows(name: str, f, fw) -> list[dict]:
@@ -27,10 +28,9 @@ def _model_rows(name: str, f, fw) -> list[dict]:
     line) and the fit weighted by each plate's standard error (``value_weighted``, ``stderr_weighted``)."""
     rows = []
     for pn, v, se, vw, sew, u in zip(f.names, f.values, f.stderr, fw.values, fw.stderr, f.units):
-        scale = 1e-3 if u == "ohm/m" else 1.0  # report C in ohm/mm
-        rows.append({"model": name, "parameter": pn, "value": v * scale, "stderr": se * scale,
-                     "unit": "ohm/mm" if u == "ohm/m" else u, "value_weighted": vw * scale,
-                     "stderr_weighted": sew * scale})
+        rows.append({"model": name, "parameter": pn, "value": v, "stderr": se,
+                     "unit": "ohm/mm" if u == "ohm/m" else u, "value_weighted": vw,  # C written in ohm/mm
+                     "stderr_weighted": sew})
     rows.append({"model": name, "parameter": "R2", "value": f.r2, "stderr": float("nan"), "unit": "1",
                  "value_weighted": fw.r2, "stderr_weighted": float("nan")})
     rows.append({"model": name, "parameter": "chi2_reduced", "value": float("nan"), "stderr": float("nan"),
@@ -40,15 +40,18 @@ def _model_rows(name: str, f, fw) -> list[dict]:
 
 def _tables(res: Result, sol: pl.PlateResult) -> None:
     res.add_table("plate_resistance", pd.DataFrame([{
-        "plate": f.plate, "width_mm": f.width * 1e3, "gap_mm": f.gap * 1e3, "resistance_ohm": f.resistance,
+        "plate": f.plate, "width_mm": f.width, "gap_mm": f.gap, "resistance_ohm": f.resistance,
         "resistance_stderr_ohm": f.resistance_stderr, "onset_voltage_v": f.onset_voltage,
-        "onset_stderr_v": f.onset_stderr, "n_points": f.fit.n, "r2": f.fit.r2} for f in sol.plates]))
+        "onset_stderr_v": f.onset_stderr, "n_points": f.fit.n, "r2": f.fit.r2} for f in sol.plates]),
+        units={"width_mm": "mm", "gap_mm": "mm"})
     res.add_table("model_fit", pd.DataFrame(_model_rows("proportional", sol.proportional, sol.proportional_weighted)
-                                            + _model_rows("affine", sol.affine, sol.affine_weighted)))
+                                            + _model_rows("affine", sol.affine, sol.affine_weighted)),
+                  row_units={c: "unit" for c in ("value", "stderr", "value_weighted", "stderr_weighted")})
     res.add_table("model_residuals", pd.DataFrame({
         "plate": [f.plate for f in sol.plates],
-        "pitch_sum_mm": [(f.width + f.gap) * 1e3 for f in sol.plates],
-        "residual_proportional_ohm": sol.proportional.residuals, "residual_affine_ohm": sol.affine.residuals}))
+        "pitch_sum_mm": [f.width + f.gap for f in sol.plates],
+        "residual_proportional_ohm": sol.proportional.residuals, "residual_affine_ohm": sol.affine.residuals}),
+        units={"pitch_sum_mm": "mm"})
     points, curves = [], []
     for f in sol.examples():
         points.append(pd.DataFrame({"plate": f.plate, "voltage_v": f.voltage, "current_a": f.current}))
@@ -118,14 +121,14 @@ def plate_resistance(ctx) -> Result:
         f"Under r = C(w+g) doubling w and g doubles r, so 59 Ω at 0.1 mm would give {2 * r1:.0f} Ω at 0.2 mm; "
         f"the paper states {r2:g} Ω. The best single C misses one of them by "
         f"{100 * st.proportional_worst_error:.1f} %. "
-        f"r0 + C(w+g) through both gives r0 = {st.affine_r0:.1f} Ω, C = {st.affine_C * 1e-3:.0f} Ω/mm.")
-    res.notes.append(f"Per-plate fits ({p.onset_method}): R at w=g={p.small_pitch * 1e3:g} mm = "
-                     f"{small.resistance:.1f} ± {small.stderr:.1f} Ω ({small.how}); at {p.design_pitch * 1e3:g} mm = "
+        f"r0 + C(w+g) through both gives r0 = {st.affine_r0:.1f} Ω, C = {fmt_q(st.affine_C, 'ohm/mm', '.0f')}.")
+    res.notes.append(f"Per-plate fits ({p.onset_method}): R at w=g={fmt_q(p.small_pitch, 'mm')} = "
+                     f"{small.resistance:.1f} ± {small.stderr:.1f} Ω ({small.how}); at {fmt_q(p.design_pitch, 'mm')} = "
                      f"{design.resistance:.1f} ± {design.stderr:.1f} Ω ({design.how}). Proportional R² = "
                      f"{prop.r2:.3f}, affine R² = {aff.r2:.3f}, r0 = {aff.values[0]:.1f} ± {aff.stderr[0]:.1f} Ω "
                      f"(unweighted: errors from the scatter about the line). Weighted by each plate's standard "
-                     f"error: r0 = {aw.values[0]:.1f} ± {aw.stderr[0]:.1f} Ω, C = {aw.values[1] * 1e-3:.0f} ± "
-                     f"{aw.stderr[1] * 1e-3:.0f} Ω/mm, χ²/dof = {pl.chi2_reduced(aw):.2f} (affine) and "
+                     f"error: r0 = {aw.values[0]:.1f} ± {aw.stderr[0]:.1f} Ω, C = {fmt_q(aw.values[1], 'ohm/mm', '.0f', bare=True)} ± "
+                     f"{fmt_q(aw.stderr[1], 'ohm/mm', '.0f')}, χ²/dof = {pl.chi2_reduced(aw):.2f} (affine) and "
                      f"{pl.chi2_reduced(pw):.1f} (proportional).")
     res.note_claim("s1-r59", f"fitted {small.resistance:.1f} ± {small.stderr:.1f} Ω ({small.how}).")
     res.note_claim("s1-r98", f"fitted {design.resistance:.1f} ± {design.stderr:.1f} Ω ({design.how}).")

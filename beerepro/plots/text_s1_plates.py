@@ -6,6 +6,9 @@ import numpy as np
 
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.store.quantities import fmt_q, in_unit, si_of, symbol
+
+CURRENT = "mA"  # the unit the I–V examples show the current in
 
 
 def _grid(t):
@@ -37,7 +40,8 @@ def fig_s1gh_resistance_maps(s):
     xe = _edges(np.sort(t["width_mm"].unique()))
     ye = _edges(np.sort(t["gap_mm"].unique()))
     W, G = np.meshgrid(np.linspace(xe[0], xe[-1], 120), np.linspace(ye[0], ye[-1], 120))
-    R = c * (W + G) * 1e-3
+    unit = s.unit("plate_resistance", "width_mm")  # the axes' unit (gap_mm is written in it too)
+    R = c * si_of(W + G, unit)
     # one colour scale for both panels, wide enough for the measured plates and the model alike
     lo = min(float(t["resistance_ohm"].min()), float(R.min()))
     hi = max(float(t["resistance_ohm"].max()), float(R.max()))
@@ -61,11 +65,11 @@ def fig_s1gh_resistance_maps(s):
     ax2.contourf(W, G, R, levels=np.linspace(lo, hi, 21), cmap="viridis", norm=norm)
     cs = ax2.contour(W, G, R, levels=6, colors="w", linewidths=0.5)
     ax2.clabel(cs, fontsize=5, fmt="%.0f")
-    ax2.set_title(f"model r = C(w+g)\nC = {c * 1e-3:.0f} Ω/mm (least squares)", loc="left", fontsize=7, pad=14)
+    ax2.set_title(f"model r = C(w+g)\nC = {fmt_q(c, 'ohm/mm', '.0f', si=s.units['proportional_C'])} (least squares)", loc="left", fontsize=7, pad=14)
     figs.panel_label(ax2, "H")
     for a in axes:
-        a.set_xlabel("finger width w (mm)")
-        a.set_ylabel("gap g (mm)")
+        a.set_xlabel(f"finger width w ({s.symbol('plate_resistance', 'width_mm')})")
+        a.set_ylabel(f"gap g ({s.symbol('plate_resistance', 'gap_mm')})")
         a.set_aspect("equal")
     cb = fig.colorbar(mcm.ScalarMappable(norm=norm, cmap="viridis"), ax=axes, shrink=0.9)
     cb.set_label("resistance (Ω)")
@@ -76,18 +80,19 @@ def fig_s1gh_resistance_maps(s):
 def plate_resistance_fit_residuals(s):
     t, res, p = s.tables["plate_resistance"], s.tables["model_residuals"], s.params
     c, r0, c_aff = s.value("proportional_C"), s.value("affine_r0"), s.value("affine_C")
+    unit = s.unit("plate_resistance", "width_mm")  # the x axis' unit
     sums = (t["width_mm"] + t["gap_mm"]).to_numpy()
     fig, axes = figs.new(1, 2, width=figs.DOUBLE * 0.8, height=2.4)
     ax = axes[0]
     ax.errorbar(sums, t["resistance_ohm"], yerr=t["resistance_stderr_ohm"], fmt="o", color="k", ms=3,
                 label="plates")
     xs = np.linspace(0, sums.max() * 1.05, 50)
-    ax.plot(xs, c * xs * 1e-3, color="C0", label=f"C(w+g), R²={s.value('proportional_R2'):.3f}")
-    ax.plot(xs, r0 + c_aff * xs * 1e-3, color="C1", ls="--", label=f"r0+C(w+g), R²={s.value('affine_R2'):.3f}")
-    ax.plot([2 * p.small_pitch * 1e3, 2 * p.design_pitch * 1e3],
+    ax.plot(xs, c * si_of(xs, unit), color="C0", label=f"C(w+g), R²={s.value('proportional_R2'):.3f}")
+    ax.plot(xs, r0 + c_aff * si_of(xs, unit), color="C1", ls="--", label=f"r0+C(w+g), R²={s.value('affine_R2'):.3f}")
+    ax.plot([in_unit(2 * p.small_pitch, unit), in_unit(2 * p.design_pitch, unit)],
             [p.stated_resistance_small, p.stated_resistance_design], "s", mfc="none", color="C3", ms=6,
             label="paper: 59, 98 Ω")
-    ax.set_xlabel("w + g (mm)")
+    ax.set_xlabel(f"w + g ({symbol(unit)})")
     ax.set_ylabel("resistance (Ω)")
     ax.set_xlim(0, None)
     ax.set_ylim(0, None)
@@ -96,7 +101,7 @@ def plate_resistance_fit_residuals(s):
     ax.axhline(0, color="0.6", lw=0.7)
     ax.plot(res["pitch_sum_mm"], res["residual_proportional_ohm"], "o", color="C0", ms=3, label="proportional")
     ax.plot(res["pitch_sum_mm"] + 0.004, res["residual_affine_ohm"], "^", color="C1", ms=3, label="affine")
-    ax.set_xlabel("w + g (mm)")
+    ax.set_xlabel(f"w + g ({s.symbol('model_residuals', 'pitch_sum_mm')})")
     ax.set_ylabel("residual (Ω)")
     ax.legend(fontsize=6)
     return fig
@@ -109,10 +114,10 @@ def plate_iv_examples(s):
     fig, ax = figs.new(width=figs.SINGLE, height=2.5)
     for k, plate in enumerate(pts["plate"].unique()):
         d, f, row = pts[pts["plate"] == plate], fits[fits["plate"] == plate], plates.loc[plate]
-        ax.plot(d["voltage_v"], d["current_a"] * 1e3, "o", ms=2.5, color=f"C{k}")
-        ax.plot(f["voltage_v"], f["current_a"] * 1e3, color=f"C{k}", lw=0.9,
+        ax.plot(d["voltage_v"], in_unit(d["current_a"], CURRENT, si="A"), "o", ms=2.5, color=f"C{k}")
+        ax.plot(f["voltage_v"], in_unit(f["current_a"], CURRENT, si="A"), color=f"C{k}", lw=0.9,
                 label=f"plate {plate}: {row['resistance_ohm']:.0f} Ω, onset {row['onset_voltage_v']:.2f} V")
     ax.set_xlabel("voltage (V)")
-    ax.set_ylabel("current (mA)")
+    ax.set_ylabel(f"current ({symbol(CURRENT)})")
     ax.legend(fontsize=6)
     return fig

@@ -132,7 +132,9 @@ class RunOutcome:
     # conveniences for notebooks
     @property
     def tables(self):
-        return self.result.tables
+        """The tables as written (each declared column in its unit), fresh or read back alike."""
+        r = self.result
+        return {n: writer.written_table(df, r.table_units.get(n)) for n, df in r.tables.items()}
 
     @property
     def values(self):

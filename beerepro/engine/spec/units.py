@@ -1,4 +1,4 @@
-"""The one pint registry, and conversion of spec values to SI floats.
+"""Conversion of spec values to SI floats (the registry is store.quantities's).
 
 Everything below the spec boundary is plain SI (floats / numpy arrays).  A
 value in a spec may be a bare number (taken as already SI) or a string such
@@ -11,34 +11,15 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import Any
 
+from beerepro.engine.store.quantities import Q_, UnitError, _reg, _unit, convert, from_si
 
-@lru_cache(maxsize=1)
-def _reg():
-    """The pint registry, built on first use (importing pint and building it costs ~0.3 s)."""
-    import pint
-
-    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
-    ureg.formatter.default_format = "~"
-    return ureg
-
-
-def Q_(*args):  # noqa: N802 - pint's usual name
-    return _reg().Quantity(*args)
+__all__ = ["Q_", "UnitError", "convert", "from_si", "parse_quantity", "si_unit", "to_si"]
 
 
 def __getattr__(name: str):
     if name == "ureg":
         return _reg()
     raise AttributeError(name)
-
-
-class UnitError(ValueError):
-    """A value whose unit is unparseable or of the wrong dimension."""
-
-
-@lru_cache(maxsize=None)
-def _unit(text: str):
-    return _reg().parse_units(text)
 
 
 def si_unit(unit: str) -> str:
@@ -126,14 +107,3 @@ def to_si(value: Any, unit: str) -> float:
             f"(SI {want}) is needed"
         )
     return float(q.to(target).magnitude)
-
-
-def from_si(value: float, unit: str) -> float:
-    """Express an SI float in ``unit`` (the inverse of :func:`to_si`)."""
-    declared = _unit(unit)
-    base = Q_(1.0, declared).to_base_units().units
-    return float(Q_(value, base).to(declared).magnitude)
-
-
-def convert(value: float, from_unit: str, to_unit: str) -> float:
-    return float(Q_(value, _unit(from_unit)).to(_unit(to_unit)).magnitude)

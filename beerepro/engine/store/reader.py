@@ -14,6 +14,7 @@ from typing import Any, Callable
 import pandas as pd
 
 from beerepro.engine.store.manifest import read_manifest
+from beerepro.engine.store.quantities import factor_from_si, in_unit, same_dimension, symbol
 from beerepro.errors import SpecError
 
 
@@ -27,6 +28,48 @@ class Stored:
 
     def value(self, name: str) -> float:
         return self.values[name]
+
+    def value_in(self, name: str, unit: str) -> float:
+        """Value ``name`` (stored in SI) expressed in ``unit``; another dimension than its own is refused."""
+        return in_unit(self.values[name], unit, si=self.units[name])
+
+    def _declared(self, table: str, col: str) -> tuple[str, str | None]:
+        """(kind, unit): ``("column", unit)`` for a column declared with one unit, ``("rows", unit column)``
+        for one whose unit differs by row; a column declared neither way is refused in one line."""
+        decl = (self.manifest.get("table_units") or {}).get(table) or {}
+        if col in decl.get("columns", {}):
+            return "column", decl["columns"][col]
+        if col in decl.get("rows", {}):
+            return "rows", decl["rows"][col]
+        raise SpecError("has no declared unit (Result.add_table(units=...))", where=f"table {table}", key=col)
+
+    def unit(self, table: str, col: str) -> str:
+        """The unit column ``col`` of ``table`` is written in, as the analysis declared it (``"mm"``)."""
+        kind, unit = self._declared(table, col)
+        if kind == "rows":
+            raise SpecError(f"has a unit per row (column {unit!r}), not one unit", where=f"table {table}", key=col)
+        return unit
+
+    def symbol(self, table: str, col: str) -> str:
+        """The written unit of ``col`` as a reader expects it on an axis (``µm``, ``°``, ``µN·m``)."""
+        return symbol(self.unit(table, col))
+
+    def si(self, table: str, col: str):
+        """Column ``col`` of ``table`` in SI (a numpy array), whatever unit it was written in."""
+        kind, unit = self._declared(table, col)
+        t = self.tables[table]
+        if kind == "rows":
+            return (t[col] / t[unit].map(lambda u: factor_from_si(str(u))).astype(float)).to_numpy()
+        return (t[col] / factor_from_si(unit)).to_numpy()
+
+    def column(self, table: str, col: str, unit: str):
+        """Column ``col`` of ``table`` in ``unit``; a unit of another dimension than the declared one is
+        refused in one line."""
+        declared = self.unit(table, col)
+        if not same_dimension(declared, unit):
+            raise SpecError(f"is written in {declared!r}: it cannot be read in {unit!r} (another dimension)",
+                            where=f"table {table}", key=col)
+        return self.si(table, col) * factor_from_si(unit)
 
     @property
     def sweep(self) -> dict[str, list]:

@@ -6,6 +6,8 @@ from dataclasses import dataclass, field
 
 import pandas as pd
 
+from beerepro.errors import SpecError
+
 BASES = ("paper", "assumed", "synthetic", "calibrated", "user-data")
 
 
@@ -35,6 +37,8 @@ class Result:
     timings: dict[str, float] = field(default_factory=dict)  # clock times: manifest only, never a CSV
     params_read: list[str] = field(default_factory=list)  # recorded by the engine (engine/run/depends.py)
     dependency_pass: str = ""
+    # {table: {"columns": {col: unit}, "rows": {col: unit column}}}: what add_table declared
+    table_units: dict[str, dict[str, dict[str, str]]] = field(default_factory=dict)
 
     def add_value(self, name: str, value: float, unit: str = "1", *, basis: str = "paper",
                   description: str = "", derived_from: tuple[str, ...] | None = None, resolution: float | None = None) -> None:
@@ -53,10 +57,19 @@ class Result:
         """A clock-time measurement: it goes to the manifest, not to values.csv (same inputs, same bytes)."""
         self.timings[name] = round(float(seconds), 6)
 
-    def add_table(self, name: str, df: pd.DataFrame) -> None:
+    def add_table(self, name: str, df: pd.DataFrame, units: dict[str, str] | None = None,
+                  row_units: dict[str, str] | None = None) -> None:
+        """``df`` holds SI numbers.  ``units``: the unit each named column is written in (``{"width_mm":
+        "mm"}``); the writer converts it from SI and keeps the column's name.  ``row_units``: a long table's
+        value columns whose unit differs by row, each naming the column that holds that row's unit
+        (``{"value": "unit"}``; the unit column is written as given).  A column not named is written as it is."""
         if name in self.tables:
             raise ValueError(f"table {name!r} added twice")
-        self.tables[name] = df.reset_index(drop=True)
+        df = df.reset_index(drop=True)
+        declared = check_table_units(name, df, dict(units or {}), dict(row_units or {}))
+        self.tables[name] = df
+        if declared["columns"] or declared["rows"]:
+            self.table_units[name] = declared
 
     def add_text(self, name: str, text: str) -> None:
         """A text artefact (e.g. a fit report), written as ``NAME.txt``."""
@@ -78,6 +91,40 @@ class Result:
         t = ", ".join(self.tables)
         return (f"Result(tables=[{t}], values={len(self.values)}, "
                 f"claims={0 if self.claims is None else len(self.claims)})")
+
+
+def check_table_units(table: str, df: pd.DataFrame, units: dict[str, str], rows: dict[str, str]) -> dict:
+    """The declaration of :meth:`Result.add_table`, checked: every column named exists and is numeric,
+    every unit is one pint knows and has a factor from SI; a mistake is one line naming table and column."""
+    from beerepro.engine.store.quantities import (  # start-up time: pint only when a table declares units
+        UnitError,
+        factor_from_si,
+    )
+
+    def refuse(col: str, why: str):
+        return SpecError(why, where=f"table {table}", key=col)
+
+    for col, unit in list(units.items()) + list(rows.items()):
+        if col not in df.columns:
+            raise refuse(col, f"declares a unit for a column the table does not have (it has {', '.join(map(str, df.columns))})")
+        if not pd.api.types.is_numeric_dtype(df[col]) or pd.api.types.is_bool_dtype(df[col]):
+            raise refuse(col, f"declares a unit for a column of {df[col].dtype} values, not numbers")
+    for col, unit in units.items():
+        try:
+            factor_from_si(unit)
+        except UnitError as exc:
+            raise refuse(col, str(exc)) from None
+    for col, ucol in rows.items():
+        if col in units:
+            raise refuse(col, "declared both with one unit and with a unit per row")
+        if ucol not in df.columns:
+            raise refuse(col, f"takes each row's unit from column {ucol!r}, which the table does not have")
+        for i, unit in enumerate(df[ucol]):
+            try:
+                factor_from_si(str(unit))
+            except UnitError as exc:
+                raise SpecError(f"row {i}: {exc}", where=f"table {table}", key=ucol) from None
+    return {"columns": {str(k): str(v) for k, v in units.items()}, "rows": {str(k): str(v) for k, v in rows.items()}}
 
 
 def isfinite(x: float) -> bool:

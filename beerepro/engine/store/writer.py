@@ -3,7 +3,8 @@
 Layout of one experiment's results::
 
     results/ID/
-      tables/NAME.csv        column names carry units (radius_um, max_height_mm)
+      tables/NAME.csv        column names carry units (radius_um, max_height_mm); a column's unit is
+                             declared once (Result.add_table) and recorded in the manifest's table_units
       figures/NAME.png|pdf
       values.csv             name, value, unit (SI)
       claims.csv             claim check (see claims.py)
@@ -41,6 +42,27 @@ CSV_KW = dict(index=False, float_format="%.10g", lineterminator="\n")
 def write_csv(df: "pd.DataFrame", path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     df.to_csv(path, **CSV_KW)
+
+
+def written_table(df: "pd.DataFrame", declared: dict | None, *, to_si: bool = False) -> "pd.DataFrame":
+    """``df`` (SI) with each declared column converted to its written unit by one factor (a long table's
+    value columns by each row's unit); the column names and every other column as they are.  ``to_si``:
+    the way back, from a table as written."""
+    if not declared:
+        return df
+    from beerepro.engine.store.quantities import (
+        factor_from_si,  # start-up time: pint only when a table declares units
+    )
+
+    def scaled(values, factor):
+        return values / factor if to_si else values * factor
+
+    out = df.copy()
+    for col, unit in declared.get("columns", {}).items():
+        out[col] = scaled(df[col], factor_from_si(unit))
+    for col, ucol in declared.get("rows", {}).items():
+        out[col] = scaled(df[col], df[ucol].map(lambda u: factor_from_si(str(u))).astype(float))
+    return out
 
 
 def _render_notes(result: "Result", title: str) -> str:
@@ -247,7 +269,7 @@ def _write_result(result, outdir, manifest, title, *, figures, build_params) -> 
     try:
         written: list[str] = []
         for name, df in result.tables.items():
-            write_csv(df, tmp / "tables" / f"{name}.csv")
+            write_csv(written_table(df, result.table_units.get(name)), tmp / "tables" / f"{name}.csv")
             written.append(f"tables/{name}.csv")
         write_csv(result.values_frame(), tmp / "values.csv")
         written.append("values.csv")
@@ -256,6 +278,8 @@ def _write_result(result, outdir, manifest, title, *, figures, build_params) -> 
             written.append("claims.csv")
         (tmp / "notes.md").write_text(_render_notes(result, title), encoding="utf-8")
         written.append("notes.md")
+        if result.table_units:  # what figures read the written columns' units from (Stored.unit)
+            manifest = dict(manifest, table_units=result.table_units)
         if figures:
             from beerepro.engine.store.reader import (
                 Stored,  # start-up time: pandas only when figures are drawn
@@ -307,7 +331,7 @@ def _swap(tmp: Path, outdir: Path, attempts: int = 5) -> None:
 
 
 def load_result(outdir: Path) -> "Result":
-    """Read a stored result back (tables, values, claims; figures stay on disk)."""
+    """Read a stored result back (tables in SI, their declared units, values, claims; figures stay on disk)."""
     import pandas as pd
 
     outdir = Path(outdir)
@@ -317,8 +341,9 @@ def load_result(outdir: Path) -> "Result":
     )
 
     res = Result()
-    for p in sorted((outdir / "tables").glob("*.csv")):
-        res.tables[p.stem] = pd.read_csv(p)
+    res.table_units = dict((read_manifest(outdir) or {}).get("table_units") or {})
+    for p in sorted((outdir / "tables").glob("*.csv")):  # back to SI, as the analysis returned them
+        res.tables[p.stem] = written_table(pd.read_csv(p), res.table_units.get(p.stem), to_si=True)
     vals = outdir / "values.csv"
     if vals.is_file():
         for row in pd.read_csv(vals, keep_default_na=False).itertuples(index=False):
