@@ -5,6 +5,7 @@ import pandas as pd
 
 from beerepro.engine.spec.data import header_lines
 from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.quantities import fmt_q, si_of
 from beerepro.engine.store.result import Result
 from beerepro.errors import SpecError
 
@@ -43,19 +44,19 @@ def mass_budget(ctx) -> Result:
     """Sum quantity × mass over the components (low and high ends of stated ranges)."""
     p: mass.MassParams = ctx.params
     _check_rows(ctx, ctx.data["data"])
-    comps = [mass.Component(r.component, int(r.quantity), r.mass_mg_low * 1e-6, r.mass_mg_high * 1e-6)
+    comps = [mass.Component(r.component, int(r.quantity), si_of(r.mass_mg_low, "mg"), si_of(r.mass_mg_high, "mg"))
              for r in ctx.data["data"].itertuples()]
     sol = mass.solve(p, comps)
     lo, hi = sol.total_low, sol.total_high
     table = pd.DataFrame({
         "component": [c.name for c in comps],
         "quantity": [c.quantity for c in comps],
-        "total_mg_low": [c.total_low * 1e6 for c in comps],
-        "total_mg_high": [c.total_high * 1e6 for c in comps],
+        "total_mg_low": [c.total_low for c in comps],
+        "total_mg_high": [c.total_high for c in comps],
     })
-    table.loc[len(table)] = ["TOTAL", sol.total_quantity, lo * 1e6, hi * 1e6]
+    table.loc[len(table)] = ["TOTAL", sol.total_quantity, lo, hi]
     res = Result()
-    res.add_table("mass_budget", table)
+    res.add_table("mass_budget", table, units={"total_mg_low": "mg", "total_mg_high": "mg"})
     b = ctx.basis("data")
     res.add_value("total_mass_low", lo, "kg", basis=b)
     res.add_value("total_mass_high", hi, "kg", basis=b)
@@ -63,7 +64,7 @@ def mass_budget(ctx) -> Result:
     for label, short in (("hover", sol.shortfall_hover), ("model", sol.shortfall_model)):
         res.add_value(f"shortfall_{label}", short, "kg", basis=b,
                       description=f"{label} mass minus the largest component sum")
-    res.notes.append(f"Components sum to {lo * 1e6:.1f}–{hi * 1e6:.1f} mg; the hovering robot is "
-                     f"{p.hover_robot_mass * 1e6:g} mg ({sol.shortfall_hover * 1e6:+.1f} mg "
-                     f"beyond the largest sum); Table S2 uses {p.model_robot_mass * 1e6:g} mg.")
+    res.notes.append(f"Components sum to {fmt_q(lo, 'mg', '.1f', bare=True)}–{fmt_q(hi, 'mg', '.1f')}; the hovering "
+                     f"robot is {fmt_q(p.hover_robot_mass, 'mg')} ({fmt_q(sol.shortfall_hover, 'mg', '+.1f')} "
+                     f"beyond the largest sum); Table S2 uses {fmt_q(p.model_robot_mass, 'mg')}.")
     return res

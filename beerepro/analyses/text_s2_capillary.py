@@ -8,6 +8,7 @@ import pandas as pd
 
 from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..params import integer, quantity
 from ..physics import capillary as cap
@@ -21,13 +22,13 @@ class Fig4Params(cap.CapillaryParams):
     n_points: int = integer("points on the h(r) curve", min=2, max=100000)
 
 
-FLUID_COLUMNS = {  # FluidLimit field -> (column, factor from SI)
-    "surface_tension": ("surface_tension_mn_per_m", 1e3),
-    "max_radius": ("max_radius_at_contact_angle_um", 1e6),
-    "max_radius_wetting": ("max_radius_wetting_um", 1e6),
-    "backsolved_contact_angle": ("backsolved_contact_angle_deg", 180 / np.pi),
-    "max_height_at_opening": ("max_height_at_opening_mm", 1e3),
-    "largest_contact_angle_for_opening": ("largest_contact_angle_for_opening_deg", 180 / np.pi),
+FLUID_COLUMNS = {  # FluidLimit field -> (column, unit written)
+    "surface_tension": ("surface_tension_mn_per_m", "mN/m"),
+    "max_radius": ("max_radius_at_contact_angle_um", "um"),
+    "max_radius_wetting": ("max_radius_wetting_um", "um"),
+    "backsolved_contact_angle": ("backsolved_contact_angle_deg", "deg"),
+    "max_height_at_opening": ("max_height_at_opening_mm", "mm"),
+    "largest_contact_angle_for_opening": ("largest_contact_angle_for_opening_deg", "deg"),
 }
 
 
@@ -43,17 +44,18 @@ def fig_s4(ctx) -> Result:
     rho, g = p.water_density, p.gravity
     res = Result()
     res.add_table("capillary_limit", pd.DataFrame({
-        "radius_um": r * 1e6,
-        "max_height_mm": cap.max_chamber_height(r, soapy.surface_tension, p.contact_angle, rho, g) * 1e3,
-        "max_height_clean_mm": cap.max_chamber_height(r, clean.surface_tension, p.contact_angle, rho, g) * 1e3,
+        "radius_um": r,
+        "max_height_mm": cap.max_chamber_height(r, soapy.surface_tension, p.contact_angle, rho, g),
+        "max_height_clean_mm": cap.max_chamber_height(r, clean.surface_tension, p.contact_angle, rho, g),
         "max_height_backsolved_mm": cap.max_chamber_height(r, soapy.surface_tension, soapy.backsolved_contact_angle,
-                                                           rho, g) * 1e3,
-    }))
+                                                           rho, g),
+    }), units={"radius_um": "um", "max_height_mm": "mm", "max_height_clean_mm": "mm",
+               "max_height_backsolved_mm": "mm"})
     rows = []
     for fl in sol.fluids:
         d = asdict(fl)
-        rows.append({"fluid": fl.fluid, **{col: d[k] * f for k, (col, f) in FLUID_COLUMNS.items()}})
-    res.add_table("fluids", pd.DataFrame(rows))
+        rows.append({"fluid": fl.fluid, **{col: d[k] for k, (col, _) in FLUID_COLUMNS.items()}})
+    res.add_table("fluids", pd.DataFrame(rows), units=dict(FLUID_COLUMNS.values()))
     res.add_value("backsolved_contact_angle_soapy", soapy.backsolved_contact_angle, "rad")
     res.add_value("backsolved_contact_angle_clean", clean.backsolved_contact_angle, "rad")
     res.add_value("max_radius_backsolved", cap.max_opening_radius(p.chamber_height, soapy.surface_tension,
@@ -66,13 +68,13 @@ def fig_s4(ctx) -> Result:
     res.add_value("max_height_at_opening", soapy.max_height_at_opening, "m")
     res.add_value("opening_satisfies_constraint", float(sol.opening_holds), "1", derived_from=("max_height_at_opening",))
     res.add_value("largest_contact_angle_for_opening", soapy.largest_contact_angle_for_opening, "rad")
-    deg = np.degrees
     res.notes.append(
-        f"With θc = {deg(p.contact_angle):g}° the soapy-water bound for h = {p.chamber_height * 1e3:g} mm is "
-        f"r < {soapy.max_radius * 1e6:.0f} µm; the paper's {p.stated_max_radius * 1e6:g} µm "
-        f"needs θc = {deg(soapy.backsolved_contact_angle):.1f}° (soapy) or "
-        f"{deg(clean.backsolved_contact_angle):.1f}° (clean).")
+        f"With θc = {fmt_q(p.contact_angle, 'deg')} the soapy-water bound for h = {fmt_q(p.chamber_height, 'mm')} is "
+        f"r < {fmt_q(soapy.max_radius, 'um', '.0f')}; the paper's {fmt_q(p.stated_max_radius, 'um')} "
+        f"needs θc = {fmt_q(soapy.backsolved_contact_angle, 'deg', '.1f')} (soapy) or "
+        f"{fmt_q(clean.backsolved_contact_angle, 'deg', '.1f')} (clean).")
     res.notes.append(
-        f"The chosen {p.opening_radius * 1e6:g} µm opening holds up to {soapy.max_height_at_opening * 1e3:.0f} mm, "
-        f"and stays safe for any θc below {deg(soapy.largest_contact_angle_for_opening):.1f}° in soapy water.")
+        f"The chosen {fmt_q(p.opening_radius, 'um')} opening holds up to "
+        f"{fmt_q(soapy.max_height_at_opening, 'mm', '.0f')}, "
+        f"and stays safe for any θc below {fmt_q(soapy.largest_contact_angle_for_opening, 'deg', '.1f')} in soapy water.")
     return res

@@ -5,16 +5,20 @@ from __future__ import annotations
 import pandas as pd
 
 from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..physics import surface as st
 from ..plots import text_s3_surface_tension as _figures  # noqa: F401  (registers the figure)
 
 
 def _row(r: st.SurfaceReading) -> dict:
-    return {"surface_tension_mn_per_m": r.surface_tension * 1e3, "beam_count": r.beam_count,
-            "contact_lines_per_beam": r.contact_lines_per_beam, "surface_force_mn": r.surface_force * 1e3,
-            "implied_max_lift_mn": r.implied_max_lift * 1e3, "weight_mn": r.weight * 1e3,
+    return {"surface_tension_mn_per_m": r.surface_tension, "beam_count": r.beam_count,
+            "contact_lines_per_beam": r.contact_lines_per_beam, "surface_force_mn": r.surface_force,
+            "implied_max_lift_mn": r.implied_max_lift, "weight_mn": r.weight,
             "lift_to_weight": r.lift_to_weight, "can_hover": r.can_hover}
+
+
+UNITS = {"surface_tension_mn_per_m": "mN/m", "surface_force_mn": "mN", "implied_max_lift_mn": "mN", "weight_mn": "mN"}
 
 
 @analysis("surface-tension", params=st.SurfaceParams, sweeps=True)
@@ -24,7 +28,7 @@ def surface_budget(ctx) -> Result:
     eq6, four = sol.eq6, sol.four_beams
     readings = ctx.map(st.reading, ctx.points())
     res = Result()
-    res.add_table("surface_budget", pd.DataFrame([_row(r) for r in readings]))
+    res.add_table("surface_budget", pd.DataFrame([_row(r) for r in readings]), units=UNITS)
     res.add_value("eq6_surface_force", eq6.surface_force, "N", description="2γL, one beam")
     res.add_value("eq6_implied_max_lift", eq6.implied_max_lift, "N")
     res.add_value("eq6_lift_to_weight", eq6.lift_to_weight, "1")
@@ -39,11 +43,11 @@ def surface_budget(ctx) -> Result:
                   description="beam-lengths of contact line needed for the implied lift to equal the weight")
     ok = [r for r in readings if r.can_hover]
     res.notes.append(
-        f"Eq. 6 as printed (2γL, one beam) gives {eq6.surface_force * 1e3:.3f} mN and a maximum lift of "
-        f"{eq6.implied_max_lift * 1e3:.3f} mN = {eq6.lift_to_weight:.2f}× the weight: the robot could not fly.")
+        f"Eq. 6 as printed (2γL, one beam) gives {fmt_q(eq6.surface_force, 'mN', '.3f')} and a maximum lift of "
+        f"{fmt_q(eq6.implied_max_lift, 'mN', '.3f')} = {eq6.lift_to_weight:.2f}× the weight: the robot could not fly.")
     res.notes.append(
         f"For the implied lift to reach the weight, the contact line must total {sol.contact_lengths_needed:.1f} "
         f"beam lengths; {len(ok)} of {len(readings)} swept readings manage it: " + "; ".join(
-            f"γ={r.surface_tension * 1e3:g} mN/m, {r.beam_count} beams × {r.contact_lines_per_beam} lines "
+            f"γ={fmt_q(r.surface_tension, 'mN/m')}, {r.beam_count} beams × {r.contact_lines_per_beam} lines "
             f"({r.lift_to_weight:.2f}×)" for r in ok) + ".")
     return res

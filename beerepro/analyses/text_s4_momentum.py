@@ -6,6 +6,7 @@ import pandas as pd
 
 from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..physics.takeoff import momentum as mom
 from ..physics.takeoff.signals import DataError
@@ -70,21 +71,21 @@ def water_momentum(ctx) -> Result:
         b, cs = c.budget, c.case
         for term in mom.TERMS:
             budget_rows.append({"case": label, "term": term, "impulse_n_s": b.terms[term],
-                                "impulse_mn_s": b.terms[term] * 1e3,
+                                "impulse_mn_s": b.terms[term],
                                 "fraction_of_explosion": b.terms[term] / b.terms["explosion"]})
         for kind, bb in c.budgets.items():
             prof_rows.append({"case": label, "profile": kind, "used": kind == c.used,
-                              "viscous_mn_s": bb.terms["viscous"] * 1e3, "drag_mn_s": bb.terms["drag"] * 1e3,
-                              "net_impulse_mn_s": bb.net_impulse * 1e3, "water_momentum_mn_s": bb.water_momentum * 1e3,
+                              "viscous_mn_s": bb.terms["viscous"], "drag_mn_s": bb.terms["drag"],
+                              "net_impulse_mn_s": bb.net_impulse, "water_momentum_mn_s": bb.water_momentum,
                               "robot_fraction_pct": 100 * bb.robot_momentum / bb.net_impulse})
             s = np.linspace(0, cs.exit_time, CURVE_POINTS)
             curve_rows.append(pd.DataFrame({"case": label, "profile": kind, "t_s": s,
                                             "u_mps": np.asarray(c.profiles[kind](s), dtype=float)}))
         for mr in c.masses:
             bm = mr.budget
-            mass_rows.append({"case": label, "mass": mr.name, "mass_mg": mr.mass * 1e6,
-                              "robot_momentum_mn_s": bm.robot_momentum * 1e3,
-                              "water_momentum_mn_s": bm.water_momentum * 1e3,
+            mass_rows.append({"case": label, "mass": mr.name, "mass_mg": mr.mass,
+                              "robot_momentum_mn_s": bm.robot_momentum,
+                              "water_momentum_mn_s": bm.water_momentum,
                               "robot_fraction_pct": 100 * bm.robot_momentum / bm.net_impulse,
                               "stated_robot_fraction_pct": 100 * mr.stated_robot_fraction})
         lo, hi = c.profile_spread
@@ -117,15 +118,18 @@ def water_momentum(ctx) -> Result:
         res.notes.append("No reference pressure trace: the reference case is not computed (its values are NaN).")
         for cid in ("s4-pw-sealed-7", "s4-fexpl-several-n-sealed", "s4-eq8-sealed"):
             res.note_claim(cid, "Not computed: no reference pressure trace was given.")
-    res.add_table("impulse_budget", pd.DataFrame(budget_rows))
-    res.add_table("profile_sensitivity", pd.DataFrame(prof_rows))
+    res.add_table("impulse_budget", pd.DataFrame(budget_rows), units={"impulse_mn_s": "mN*s"})
+    res.add_table("profile_sensitivity", pd.DataFrame(prof_rows),
+                  units={c: "mN*s" for c in ("viscous_mn_s", "drag_mn_s", "net_impulse_mn_s", "water_momentum_mn_s")})
     ms = pd.DataFrame(mass_rows)
-    res.add_table("mass_sensitivity", ms)
+    res.add_table("mass_sensitivity", ms, units={"mass_mg": "mg", "robot_momentum_mn_s": "mN*s",
+                                                 "water_momentum_mn_s": "mN*s"})
     res.add_table("velocity_profiles", pd.concat(curve_rows, ignore_index=True))
     for label in out:
         d = ms[ms["case"] == label]
-        res.notes.append(f"{label}: across masses {d['mass_mg'].min():g}–{d['mass_mg'].max():g} mg, p_w moves by "
-                         f"{(d['water_momentum_mn_s'].max() - d['water_momentum_mn_s'].min()) * 1e3:.0f} µN·s and the "
+        spread = d['water_momentum_mn_s'].max() - d['water_momentum_mn_s'].min()
+        res.notes.append(f"{label}: across masses {fmt_q(d['mass_mg'].min(), 'mg', bare=True)}–"
+                         f"{fmt_q(d['mass_mg'].max(), 'mg')}, p_w moves by {fmt_q(spread, 'uN*s', '.0f')} and the "
                          f"stated robot share stays {d['stated_robot_fraction_pct'].min():.1f}–"
                          f"{d['stated_robot_fraction_pct'].max():.1f} %: no claim depends on which mass is used.")
     if any(ctx.basis(n) == "synthetic" for _, n, _, _ in cases):
@@ -143,19 +147,23 @@ def _case_notes(res: Result, label: str, file: str, c: mom.CaseResult) -> None:
     if "trajectory" in c.profiles:
         traj = (f" Note: the trajectory gives u(t_exit) = {float(c.profiles['trajectory'](te)):.3g} m/s against "
                 f"v_exit = {ve:.3g} m/s.")
+    def mns(v, fmt, bare=True):  # an impulse in mN·s
+        return fmt_q(v, "mN*s", fmt, bare=bare)
+
     res.notes.append(
-        f"{label} ({file}; t_exit {te * 1e3:g} ms, v_exit {ve:g} m/s, m {m * 1e6:g} mg, "
-        f"u(t): {c.used}): explosion {b.terms['explosion'] * 1e3:.3f}, viscous {b.terms['viscous'] * 1e3:.4f}, "
-        f"drag {b.terms['drag'] * 1e3:.3f}, surface tension {b.terms['surface_tension'] * 1e3:.4f}, gravity "
-        f"{b.terms['gravity'] * 1e3:.4f} mN·s → net {b.net_impulse * 1e3:.3f} mN·s, robot {b.robot_momentum * 1e3:.3f} "
-        f"mN·s ({100 * b.robot_momentum / b.net_impulse:.1f} % of net), p_w = {b.water_momentum * 1e3:.3f} mN·s "
-        f"(eq. 8: {b.eq8_water_momentum * 1e3:.3f}). Across u(t) profiles p_w spans {lo * 1e3:.3f}–"
-        f"{hi * 1e3:.3f} mN·s. The pressure first falls below zero {c.events.t_fall * 1e3:.3f} ms after "
+        f"{label} ({file}; t_exit {fmt_q(te, 'ms')}, v_exit {ve:g} m/s, m {fmt_q(m, 'mg')}, "
+        f"u(t): {c.used}): explosion {mns(b.terms['explosion'], '.3f')}, viscous {mns(b.terms['viscous'], '.4f')}, "
+        f"drag {mns(b.terms['drag'], '.3f')}, surface tension {mns(b.terms['surface_tension'], '.4f')}, gravity "
+        f"{mns(b.terms['gravity'], '.4f', False)} → net {mns(b.net_impulse, '.3f', False)}, robot "
+        f"{mns(b.robot_momentum, '.3f', False)} ({100 * b.robot_momentum / b.net_impulse:.1f} % of net), p_w = "
+        f"{mns(b.water_momentum, '.3f', False)} "
+        f"(eq. 8: {mns(b.eq8_water_momentum, '.3f')}). Across u(t) profiles p_w spans {mns(lo, '.3f')}–"
+        f"{mns(hi, '.3f', False)}. The pressure first falls below zero {fmt_q(c.events.t_fall, 'ms', '.3f')} after "
         f"ignition, {'before' if c.events.t_fall < te else 'after'} exit." + traj)
     res.notes.append(
-        f"{label}: with the paper's p_w = {cs.stated_water_momentum * 1e3:g} mN·s and m = {m * 1e6:g} mg the robot "
+        f"{label}: with the paper's p_w = {fmt_q(cs.stated_water_momentum, 'mN*s')} and m = {fmt_q(m, 'mg')} the robot "
         f"carries {100 * st.momentum_fraction:.1f} % of the net impulse; it would be 10 % only below "
-        f"{st.mass_for_10pct * 1e6:.0f} mg. Eq. 8 (explosion only) would give v_exit = "
+        f"{fmt_q(st.mass_for_10pct, 'mg', '.0f')}. Eq. 8 (explosion only) would give v_exit = "
         f"{c.eq8_exit_speed:.2f} m/s instead of {ve:g} m/s: the robot's "
         f"momentum is of the size of the neglected drag impulse, so 'explosion dominates' does not make eq. 8 a "
         f"good approximation of v_exit.")

@@ -5,6 +5,7 @@ import numpy as np
 import pandas as pd
 
 from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.quantities import fmt_q, in_unit
 from beerepro.engine.store.result import Result
 from ..physics.takeoff import pressure as pp
 from ..physics.takeoff.signals import DataError
@@ -67,8 +68,7 @@ def pressure(ctx) -> Result:
                            "impulse_before_exit_pa_s": before, "negative_before_exit": neg,
                            "peak_pressure_stderr_pa": se.peak, "positive_pulse_width_stderr_s": se.width,
                            "positive_impulse_stderr_pa_s": se.impulse})
-        ms = (tr.t - ev.t_ignition) * 1e3
-        keep = np.flatnonzero(ms <= PLOTTED_MS)
+        keep = np.flatnonzero(in_unit(tr.t - ev.t_ignition, "ms") <= PLOTTED_MS)
         keep = np.arange(min(tr.t.size, (keep[-1] + 2) if keep.size else 1))
         trace_rows.append(pd.DataFrame({"trace": name, "t_s": tr.t[keep], "pressure_pa": tr.pressure[keep]}))
         pre = "" if name == "data" else "reference_"
@@ -86,11 +86,12 @@ def pressure(ctx) -> Result:
             res.notes.append(f"{name}: {n}.")
         res.notes.append(
             f"{name} ({ctx.input_path(name).name}): baseline {ev.baseline:.4g} Pa (σ {ev.noise:.3g} Pa, {ev.n_baseline} "
-            f"samples); rise {1e3 * (ev.t_rise - ev.t_ignition):.3f} ms, peak {ev.peak / 1e3:.4g} kPa at "
-            f"{1e3 * (ev.t_peak - ev.t_ignition):.3f} ms, below zero at {1e3 * (ev.t_fall - ev.t_ignition):.3f} ms; "
-            f"positive pulse {ev.width * 1e3:.4g} ± {se.width * 1e3:.2g} ms, impulse {ev.impulse:.4g} ± "
-            f"{se.impulse:.2g} Pa·s, peak ± {se.peak / 1e3:.2g} kPa (standard errors from the noise and the sampling)"
-            + (f"; impulse from ignition to exit ({t_exit * 1e3:g} ms) {before:.4g} Pa·s, pressure "
+            f"samples); rise {fmt_q(ev.t_rise - ev.t_ignition, 'ms', '.3f')}, peak {fmt_q(ev.peak, 'kPa', '.4g')} at "
+            f"{fmt_q(ev.t_peak - ev.t_ignition, 'ms', '.3f')}, below zero at "
+            f"{fmt_q(ev.t_fall - ev.t_ignition, 'ms', '.3f')}; positive pulse {fmt_q(ev.width, 'ms', '.4g', bare=True)} ± "
+            f"{fmt_q(se.width, 'ms', '.2g')}, impulse {ev.impulse:.4g} ± "
+            f"{se.impulse:.2g} Pa·s, peak ± {fmt_q(se.peak, 'kPa', '.2g')} (standard errors from the noise and the sampling)"
+            + (f"; impulse from ignition to exit ({fmt_q(t_exit, 'ms')}) {before:.4g} Pa·s, pressure "
                f"{'falls below zero before' if neg else 'stays positive until'} exit" if t_exit > 0 else "") + ".")
     res.add_table("pressure_events", pd.DataFrame(ev_rows))
     res.add_table("pressure_pulse", pd.DataFrame(pulse_rows))

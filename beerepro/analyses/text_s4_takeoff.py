@@ -7,6 +7,7 @@ import numpy as np
 import pandas as pd
 
 from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..physics.takeoff import speed as sp
 from ..physics.takeoff.signals import DataError
@@ -17,6 +18,7 @@ SIGNAL_COLUMN = {"time": "t_s", "position": "z_m"}
 CLAIM_REDUCTIONS = (("s4-chamber-vz-57pct", "vz_reduction_chamber"), ("s4-robot-vx-83pct", "vx_reduction_robot"),
                     ("s4-robot-vz-37pct", "vz_reduction_robot"))
 EXAMPLES = ("chamber-sealed", "chamber-openings")
+TRIAL_UNITS = {"window_start_ms": "ms", "window_end_ms": "ms", "rms_residual_x_um": "um", "rms_residual_z_um": "um"}
 
 
 def snake(name: str) -> str:
@@ -55,16 +57,16 @@ def takeoff_speed(ctx) -> Result:
     res = Result()
     per = pd.DataFrame([{"trial": tf.trial, "group": tf.group, "vx_mps": f.vx, "vz_mps": f.vz,
                          "vx_stderr_mps": f.vx_stderr, "vz_stderr_mps": f.vz_stderr, "speed_mps": tf.speed,
-                         "window_start_ms": f.t_start * 1e3, "window_end_ms": f.t_end * 1e3, "n_points": f.n_points,
-                         "rms_residual_x_um": f.rms_x * 1e6, "rms_residual_z_um": f.rms_z * 1e6,
+                         "window_start_ms": f.t_start, "window_end_ms": f.t_end, "n_points": f.n_points,
+                         "rms_residual_x_um": f.rms_x, "rms_residual_z_um": f.rms_z,
                          "drag_correction_vz_mps": f.drag_correction_z} for tf in sol.fits for f in [tf.fit]])
-    res.add_table("takeoff_speed", per)
+    res.add_table("takeoff_speed", per, units=TRIAL_UNITS)
     lines = ["[[Model]] x = x0 + vx s + a_x s²/2, z = z0 + vz s + a_z s²/2 (a: gravity + air drag, known)",
-             f"    window: {p.fit_window * 1e3:g} ms after a {p.clearance_height * 1e3:g} mm rise",
+             f"    window: {fmt_q(p.fit_window, 'ms')} after a {fmt_q(p.clearance_height, 'mm')} rise",
              "[[Trials]]   trial      group                n   vx (m/s)            vz (m/s)            rms z (um)"]
     for r in per.itertuples():
         lines.append(f"    {r.trial:<10} {r.group:<20} {r.n_points:>3}  {r.vx_mps:+.4f} +/- {r.vx_stderr_mps:.4f}  "
-                     f"{r.vz_mps:+.4f} +/- {r.vz_stderr_mps:.4f}  {r.rms_residual_z_um:.1f}")
+                     f"{r.vz_mps:+.4f} +/- {r.vz_stderr_mps:.4f}  {fmt_q(r.rms_residual_z_um, 'um', '.1f', bare=True)}")
     res.add_text("fit report: take-off speeds", "\n".join(lines))
     for g in sol.groups:
         res.add_value(f"vx_mean_{snake(g.group)}", g.vx_abs_mean, "m/s", basis=basis, description=f"mean |vx|, {g.group}")
@@ -93,11 +95,11 @@ def takeoff_speed(ctx) -> Result:
          for tr in trials if tr.name in {g.first_trial for g in sol.groups[:4]} for t, z in zip(tr.t, tr.z)],
         columns=["trial", "t_s", "rise_m"]))
     res.notes.append(
-        f"Speeds are the ballistic fit over {p.fit_window * 1e3:g} ms after the tracked point has risen "
-        f"{p.clearance_height * 1e3:g} mm; gravity is in the model, air drag (k = ½ρC_DA/m = {sol.drag_per_mass:.3g} "
-        f"1/m) is added as a known deceleration. It moves vz by at most {sol.max_drag_correction_vz * 1e3:.2g} mm/s "
+        f"Speeds are the ballistic fit over {fmt_q(p.fit_window, 'ms')} after the tracked point has risen "
+        f"{fmt_q(p.clearance_height, 'mm')}; gravity is in the model, air drag (k = ½ρC_DA/m = {sol.drag_per_mass:.3g} "
+        f"1/m) is added as a known deceleration. It moves vz by at most {fmt_q(sol.max_drag_correction_vz, 'mm/s', '.2g')} "
         f"({sol.max_drag_correction_over_stderr:.2g} standard errors); median vz standard error "
-        f"{sol.median_vz_stderr * 1e3:.2g} mm/s.")
+        f"{fmt_q(sol.median_vz_stderr, 'mm/s', '.2g')}.")
     for r in reductions.itertuples():
         res.notes.append(f"{r.axis.capitalize()} speed {r.from_group} → {r.to_group}: {r.reduction_pct:.1f} % lower "
                          f"({100 * r.confidence:g} % bootstrap interval {r.ci_low_pct:.1f} to {r.ci_high_pct:.1f} %)"

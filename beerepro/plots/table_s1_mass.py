@@ -5,6 +5,7 @@ import numpy as np
 
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.store.quantities import in_unit, symbol
 
 
 @figure("table-s1")
@@ -20,12 +21,13 @@ def mass_budget(s):
     ax.barh(y, lo, color="C0", height=0.6, label="low end")
     ax.barh(y, hi - lo, left=lo, color="C0", alpha=0.35, height=0.6, label="range stated in Table S1")
     ax.set_yticks(y, [f"{c} × {q}" for c, q in zip(parts["component"], parts["quantity"])], fontsize=6)
-    ax.set_xlabel("mass, quantity × each (mg)")
+    ax.set_xlabel(f"mass, quantity × each ({symbol(s.unit('mass_budget', 'total_mg_low'))})")
     ax.legend(fontsize=6, loc="lower right")
     figs.panel_label(ax, "A")
     ax = axes[1]
+    unit = s.unit("mass_budget", "total_mg_high")  # both panels' unit (total_mg_low is written in it too)
     bars = [("components, low", total["total_mg_low"]), ("components, high", total["total_mg_high"]),
-            ("hovering robot", p.hover_robot_mass * 1e6), ("Table S2 model", p.model_robot_mass * 1e6)]
+            ("hovering robot", in_unit(p.hover_robot_mass, unit)), ("Table S2 model", in_unit(p.model_robot_mass, unit))]
     colours = ["C0", "C0", "C3", "0.5"]
     yy = np.arange(len(bars))
     ax.barh(yy, [b[1] for b in bars], color=colours, height=0.6)
@@ -34,7 +36,7 @@ def mass_budget(s):
     ax.set_yticks(yy, [b[0] for b in bars], fontsize=6)
     ax.invert_yaxis()
     ax.set_xlim(0, max(b[1] for b in bars) * 1.25)
-    ax.set_xlabel("total mass (mg)")
+    ax.set_xlabel(f"total mass ({symbol(unit)})")
     figs.panel_label(ax, "B")
     if (s.manifest.get("inputs") or {}).get("data", {}).get("basis") == "synthetic":
         fig.suptitle("SYNTHETIC component list", fontsize=7)

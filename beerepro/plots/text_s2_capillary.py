@@ -1,33 +1,35 @@
 """Fig. S4 B (Text S2): the capillary limit h(r), drawn from ``results/fig-s4/``."""
 from __future__ import annotations
 
-import numpy as np
-
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.store.quantities import fmt_q, in_unit, symbol
 
 
 @figure("fig-s4")
 def fig_s4b_capillary_limit(s):
     t, p = s.tables["capillary_limit"], s.params
-    h_mm, theta = p.chamber_height * 1e3, np.degrees(p.contact_angle)
-    theta_back = np.degrees(s.value("backsolved_contact_angle_soapy"))
+    y_unit, x_unit = s.unit("capillary_limit", "max_height_mm"), s.unit("capillary_limit", "radius_um")
+    h_mm = in_unit(p.chamber_height, y_unit)
+    theta = fmt_q(p.contact_angle, "deg")
+    theta_back = fmt_q(s.values["backsolved_contact_angle_soapy"], "deg", ".1f",
+                       si=s.units["backsolved_contact_angle_soapy"])
     fig, ax = figs.new(width=figs.SINGLE, height=2.7)
-    ax.loglog(t["radius_um"], t["max_height_mm"], color="C0", label=f"soapy, θc = {theta:g}°")
+    ax.loglog(t["radius_um"], t["max_height_mm"], color="C0", label=f"soapy, θc = {theta}")
     ax.loglog(t["radius_um"], t["max_height_backsolved_mm"], color="C0", ls="--",
-              label=f"soapy, θc = {theta_back:.1f}° (back-solved)")
-    ax.loglog(t["radius_um"], t["max_height_clean_mm"], color="C2", ls=":", label=f"clean, θc = {theta:g}°")
+              label=f"soapy, θc = {theta_back} (back-solved)")
+    ax.loglog(t["radius_um"], t["max_height_clean_mm"], color="C2", ls=":", label=f"clean, θc = {theta}")
     ax.axhline(h_mm, color="0.4", lw=0.8)
-    ax.text(t["radius_um"].iloc[0] * 1.05, h_mm * 1.15, f"chamber h = {h_mm:g} mm", fontsize=6,
+    ax.text(t["radius_um"].iloc[0] * 1.05, h_mm * 1.15, f"chamber h = {fmt_q(p.chamber_height, y_unit)}", fontsize=6,
             color="0.3", ha="left", va="bottom")
-    r_open = p.opening_radius * 1e6
+    r_open = in_unit(p.opening_radius, x_unit)
     ax.axvline(r_open, color="C3", lw=0.8)
-    ax.text(r_open * 1.1, h_mm * 0.85, f"chosen r = {r_open:g} µm", color="C3", fontsize=6, rotation=90,
+    ax.text(r_open * 1.1, h_mm * 0.85, f"chosen r = {fmt_q(p.opening_radius, x_unit)}", color="C3", fontsize=6, rotation=90,
             ha="left", va="top")
-    ax.plot([p.stated_max_radius * 1e6], [h_mm], "o", mfc="none", color="k", ms=5,
-            label=f"paper: r < {p.stated_max_radius * 1e6:g} µm")
-    ax.set_xlabel("micro-opening radius r (µm)")
-    ax.set_ylabel("maximum chamber height h (mm)")
+    ax.plot([in_unit(p.stated_max_radius, x_unit)], [h_mm], "o", mfc="none", color="k", ms=5,
+            label=f"paper: r < {fmt_q(p.stated_max_radius, x_unit)}")
+    ax.set_xlabel(f"micro-opening radius r ({symbol(x_unit)})")
+    ax.set_ylabel(f"maximum chamber height h ({symbol(y_unit)})")
     ax.legend(loc="upper right")
     figs.panel_label(ax, "B")
     return fig

@@ -6,6 +6,9 @@ import numpy as np
 
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.store.quantities import fmt_q
+
+SOAPY_BELOW = 0.050  # N/m: a surface tension below it is drawn as soapy water
 
 
 @figure("surface-tension")
@@ -15,13 +18,14 @@ def surface_tension_budget(s):
     labels, colors = [], []
     for r in t.itertuples():
         labels.append(f"{r.beam_count}×{r.contact_lines_per_beam}\n{r.surface_tension_mn_per_m:g}")
-        colors.append("C0" if r.surface_tension_mn_per_m < 50 else "C2")
+    for gamma in s.si("surface_budget", "surface_tension_mn_per_m"):
+        colors.append("C0" if gamma < SOAPY_BELOW else "C2")
     x = np.arange(len(t))
     ax.bar(x, t["lift_to_weight"], color=colors)
     ax.axhline(1.0, color="k", lw=0.8, ls="--")
     ax.text(-0.5, 1.03, "lift = weight", ha="left", va="bottom", fontsize=6)
     ax.set_xticks(x, labels, fontsize=5.5)
-    ax.set_xlabel("beams × contact lines per beam / γ (mN/m)")
+    ax.set_xlabel(f"beams × contact lines per beam / γ ({s.symbol('surface_budget', 'surface_tension_mn_per_m')})")
     ax.set_ylabel("implied max lift / weight")
-    ax.set_title(f"surface force / {p.lift_ratio:g} vs weight of {p.robot_mass * 1e6:g} mg")
+    ax.set_title(f"surface force / {p.lift_ratio:g} vs weight of {fmt_q(p.robot_mass, 'mg')}")
     return fig

@@ -5,6 +5,9 @@ import numpy as np
 
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.store.quantities import in_unit, si_of, symbol
+
+TIME, RISE = "ms", "mm"  # the units the example fits show time and rise in
 
 
 def _synthetic(s) -> bool:
@@ -53,16 +56,17 @@ def takeoff_fit_examples(s):
     for ax, row in zip(axes[0], picks):
         d = tracks[tracks["trial"].astype(str) == str(row["trial"])]
         tt, zz = d["t_s"].to_numpy(), d["rise_m"].to_numpy()
-        ax.plot(tt * 1e3, zz * 1e3, ".", color="0.5", ms=2, label="tracked")
-        t0, t1 = row["window_start_ms"] * 1e-3, row["window_end_ms"] * 1e-3
+        ax.plot(in_unit(tt, TIME, si="s"), in_unit(zz, RISE, si="m"), ".", color="0.5", ms=2, label="tracked")
+        t0 = si_of(row["window_start_ms"], s.unit("takeoff_speed", "window_start_ms"))
+        t1 = si_of(row["window_end_ms"], s.unit("takeoff_speed", "window_end_ms"))
         sv = np.linspace(0, t1 - t0, 50)
         z0 = np.interp(t0, tt, zz)
-        ax.plot((t0 + sv) * 1e3, (z0 + row["vz_mps"] * sv - 0.5 * p.gravity * sv ** 2) * 1e3, color="C3", lw=1.2,
-                label="fit window")
-        ax.axhline(p.clearance_height * 1e3, color="C0", lw=0.6, ls=":")  # the last line: the legend takes it
+        ax.plot(in_unit(t0 + sv, TIME), in_unit(z0 + row["vz_mps"] * sv - 0.5 * p.gravity * sv ** 2, RISE), color="C3",
+                lw=1.2, label="fit window")
+        ax.axhline(in_unit(p.clearance_height, RISE), color="C0", lw=0.6, ls=":")  # the last line: the legend takes it
         ax.set_title(f"{row['trial']}: vz = {row['vz_mps']:.2f} ± {row['vz_stderr_mps']:.3f} m/s", fontsize=7)
-        ax.set_xlabel("time after ignition (ms)")
-    axes[0][0].set_ylabel("rise of tracked point (mm)")
+        ax.set_xlabel(f"time after ignition ({symbol(TIME)})")
+    axes[0][0].set_ylabel(f"rise of tracked point ({symbol(RISE)})")
     handles, labels = axes[0][0].get_legend_handles_labels()
     handles.append(axes[0][0].get_lines()[-1])
     labels.append("clearance height")
