@@ -20,6 +20,7 @@ import numpy as np
 import pandas as pd
 
 from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..params import text
 from ..physics import tracking
@@ -38,6 +39,8 @@ class PoseExperimentParams(tracking.PoseParams):
 #: running them everywhere), or "all" frames (the tables of before issue 9, byte for byte)
 SPREAD = "flagged"
 
+POSE_ANGLES = ("roll_deg", "pitch_deg", "yaw_deg", "roll_stderr_deg", "pitch_stderr_deg", "yaw_stderr_deg",
+               "alt_roll_deg", "alt_pitch_deg", "alt_yaw_deg")
 AMPLITUDE_COLUMNS = ["method", "amplitude_deg", "stderr_deg", "frame_a", "frame_b", "pitch_a_deg", "pitch_b_deg",
                      "n_frames", "frequency_hz", "mean_pitch_deg", "fit_rms_residual_deg"]
 
@@ -53,19 +56,19 @@ def pose(ctx) -> Result:
     check_image_pattern(p.frame_image)  # before the fit: a bad pattern costs nothing
     data, geo = read_pose_data(ctx)
     sol = tracking.solve(p, data, spread=SPREAD)
-    fit, frames, cen, scale, deg = sol.fit, data.frames, data.centroid_px, p.scale, np.degrees
+    fit, frames, cen, scale = sol.fit, data.frames, data.centroid_px, p.scale
     res = Result()
     res.add_table("pose", pd.DataFrame({
         "frame": frames, "time_s": sol.time, "centroid_u_px": cen[:, 0], "centroid_v_px": cen[:, 1],
         "centroid_fit_u_px": sol.centroid_fit_px[:, 0], "centroid_fit_v_px": sol.centroid_fit_px[:, 1],
-        "roll_deg": deg(fit.angles[:, 0]), "pitch_deg": deg(fit.angles[:, 1]), "yaw_deg": deg(fit.angles[:, 2]),
+        "roll_deg": fit.angles[:, 0], "pitch_deg": fit.angles[:, 1], "yaw_deg": fit.angles[:, 2],
         "rms_residual_m": fit.rms_residual, "rms_residual_px": fit.rms_residual / scale,
-        "roll_stderr_deg": deg(fit.stderr[:, 0]), "pitch_stderr_deg": deg(fit.stderr[:, 1]),
-        "yaw_stderr_deg": deg(fit.stderr[:, 2]), "status": fit.status, "n_points": fit.n_points,
-        "alt_roll_deg": deg(fit.alt_angles[:, 0]), "alt_pitch_deg": deg(fit.alt_angles[:, 1]),
-        "alt_yaw_deg": deg(fit.alt_angles[:, 2]), "alt_rms_residual_m": fit.alt_rms_residual,
+        "roll_stderr_deg": fit.stderr[:, 0], "pitch_stderr_deg": fit.stderr[:, 1],
+        "yaw_stderr_deg": fit.stderr[:, 2], "status": fit.status, "n_points": fit.n_points,
+        "alt_roll_deg": fit.alt_angles[:, 0], "alt_pitch_deg": fit.alt_angles[:, 1],
+        "alt_yaw_deg": fit.alt_angles[:, 2], "alt_rms_residual_m": fit.alt_rms_residual,
         "delta_chi2": fit.delta_chi2,
-    }))
+    }), units={c: "deg" for c in POSE_ANGLES})
     pr = pd.DataFrame({"point": list(data.names), "n_frames": sol.point_frames, "rms_residual_px": sol.point_rms_px})
     res.add_table("point_residuals", pr[pr["n_frames"] > 0])
     for s, n in sol.counts.items():
@@ -76,20 +79,21 @@ def pose(ctx) -> Result:
 
     ext, per, rows, fo = sol.extremes, sol.periodic, [], frames[sol.ok]
     if ext:
-        rows.append({"method": "extreme frames (Text S6)", "amplitude_deg": deg(ext["amplitude"]),
-                     "stderr_deg": deg(ext["stderr"]), "frame_a": int(fo[ext["i_max"]]),
-                     "frame_b": int(fo[ext["i_min"]]), "pitch_a_deg": deg(ext["pitch_max"]),
-                     "pitch_b_deg": deg(ext["pitch_min"]), "n_frames": int(sol.ok.sum()), "frequency_hz": np.nan,
+        rows.append({"method": "extreme frames (Text S6)", "amplitude_deg": ext["amplitude"],
+                     "stderr_deg": ext["stderr"], "frame_a": int(fo[ext["i_max"]]),
+                     "frame_b": int(fo[ext["i_min"]]), "pitch_a_deg": ext["pitch_max"],
+                     "pitch_b_deg": ext["pitch_min"], "n_frames": int(sol.ok.sum()), "frequency_hz": np.nan,
                      "mean_pitch_deg": np.nan, "fit_rms_residual_deg": np.nan})
     if per:
-        rows.append({"method": "periodic fit (half peak-to-peak)", "amplitude_deg": deg(per["amplitude"]),
-                     "stderr_deg": deg(per["stderr"]), "frame_a": -1, "frame_b": -1, "pitch_a_deg": np.nan,
+        rows.append({"method": "periodic fit (half peak-to-peak)", "amplitude_deg": per["amplitude"],
+                     "stderr_deg": per["stderr"], "frame_a": -1, "frame_b": -1, "pitch_a_deg": np.nan,
                      "pitch_b_deg": np.nan, "n_frames": per["n"], "frequency_hz": per["frequency"],
-                     "mean_pitch_deg": deg(per["mean"]), "fit_rms_residual_deg": deg(per["rms_residual"])})
+                     "mean_pitch_deg": per["mean"], "fit_rms_residual_deg": per["rms_residual"]})
         res.add_table("pitch_periodic_fit", pd.DataFrame([{  # the fitted curve, for the figure
             "frequency_hz": per["frequency"], "mean_rad": per["mean"], "amplitude_rad": per["amplitude"],
             "phase_rad": per["phase"], "stderr_rad": per["stderr"]}]))
-    res.add_table("pitch_amplitude", pd.DataFrame(rows, columns=AMPLITUDE_COLUMNS))
+    res.add_table("pitch_amplitude", pd.DataFrame(rows, columns=AMPLITUDE_COLUMNS),
+                  units={c: "deg" for c in AMPLITUDE_COLUMNS if c.endswith("_deg")})
     nan = float("nan")
     res.add_value("pitch_amplitude_extreme", ext["amplitude"] if ext else nan, "rad", basis=basis)
     res.add_value("pitch_amplitude_extreme_stderr", ext["stderr"] if ext else nan, "rad", basis=basis)
@@ -114,17 +118,19 @@ def pose(ctx) -> Result:
         f"{len(frames)} frames (centroid {p.centroid}): {c['ok']} ok, {c['ambiguous']} ambiguous "
         "(a mirror/Necker solution fits "
         f"as well), {c['degenerate']} degenerate (angles not determined). View {p.view}, loss {p.loss}, "
-        f"scale {scale * 1e3:g} mm/px; median rms residual {sol.median_rms_px:.2f} px.")
+        f"scale {fmt_q(scale, 'mm')}/px; median rms residual {sol.median_rms_px:.2f} px.")
     if ext:
-        txt = (f"Pitch amplitude, the paper's extreme-frame method: {deg(ext['amplitude']):.2f} ± "
-               f"{deg(ext['stderr']):.2f}° (frames {rows[0]['frame_a']} and {rows[0]['frame_b']}).")
+        txt = (f"Pitch amplitude, the paper's extreme-frame method: {fmt_q(ext['amplitude'], 'deg', '.2f', bare=True)} ± "
+               f"{fmt_q(ext['stderr'], 'deg', '.2f')} (frames {rows[0]['frame_a']} and {rows[0]['frame_b']}).")
         if per:
-            txt += (f" Periodic fit at {per['frequency']:.2f} Hz: {deg(per['amplitude']):.2f} ± "
-                    f"{deg(per['stderr']):.2f}° about a mean of {deg(per['mean']):.2f}°. The extreme frames "
+            txt += (f" Periodic fit at {per['frequency']:.2f} Hz: {fmt_q(per['amplitude'], 'deg', '.2f', bare=True)} ± "
+                    f"{fmt_q(per['stderr'], 'deg', '.2f')} about a mean of {fmt_q(per['mean'], 'deg', '.2f')}. "
+                    "The extreme frames "
                     "are the two most noise-inflated of the sequence, so they overestimate the amplitude.")
         res.notes.append(txt)
     if basis == "synthetic" and per:
         res.note_claim("s6-synthetic-pitch-amplitude",
-                       f"periodic fit {deg(per['amplitude']):.3f} ± {deg(per['stderr']):.3f}°; extreme "
-                       f"frames {deg(ext['amplitude']):.3f} ± {deg(ext['stderr']):.3f}°.")
+                       f"periodic fit {fmt_q(per['amplitude'], 'deg', '.3f', bare=True)} ± "
+                       f"{fmt_q(per['stderr'], 'deg', '.3f')}; extreme frames "
+                       f"{fmt_q(ext['amplitude'], 'deg', '.3f', bare=True)} ± {fmt_q(ext['stderr'], 'deg', '.3f')}.")
     return res

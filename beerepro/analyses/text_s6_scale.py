@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..errors import SpecError
 from ..physics.tracking import scale as sc
@@ -37,17 +38,18 @@ def scale(ctx) -> Result:
     basis = ctx.basis("labels")
     res = Result()
     res.add_table("scale", pd.DataFrame({
-        "frame": out.frames, "distance_px": out.distance_px, "scale_mm_per_px": out.frame_scale * 1e3}))
+        "frame": out.frames, "distance_px": out.distance_px, "scale_mm_per_px": out.frame_scale}),
+                  units={"scale_mm_per_px": "mm"})  # a length per pixel: px is a count
     res.add_table("labelled_points", pd.DataFrame({
         "frame": out.frames, "u_a_px": pa[:, 0], "v_a_px": pa[:, 1], "u_b_px": pb[:, 0], "v_b_px": pb[:, 1]}))
     res.add_value("scale", out.scale, "m", basis=basis, description="length per pixel")
     res.add_value("scale_stderr", out.stderr, "m", basis=basis)
     res.add_value("pixels_per_mm", out.pixels_per_mm, "1", basis=basis)
     n = len(out.distance_px)
-    se = f" ± {out.stderr * 1e3:.5f}" if np.isfinite(out.stderr) else " (one frame: no error estimate)"
+    se = f" ± {fmt_q(out.stderr, 'mm', '.5f', bare=True)}" if np.isfinite(out.stderr) else " (one frame: no error estimate)"
     res.notes.append(f"{a} to {b}: {out.mean_distance_px:.2f} px on average over {n} frame(s) for "
-                     f"{p.known_length * 100:g} cm, so s = {out.scale * 1e3:.5f}{se} mm/px "
+                     f"{fmt_q(p.known_length, 'cm')}, so s = {fmt_q(out.scale, 'mm', '.5f', bare=True)}{se} mm/px "
                      f"({out.pixels_per_mm:.3f} px/mm). Give it to the pose experiment as its scale parameter: "
-                     f"\"{out.scale * 1e3:.5g} mm\".")
-    res.note_claim("s6-scale-roundtrip", f"{out.scale * 1e3:.5f}{se} mm/px from {n} frame(s).")
+                     f"\"{fmt_q(out.scale, 'mm', '.5g')}\".")
+    res.note_claim("s6-scale-roundtrip", f"{fmt_q(out.scale, 'mm', '.5f', bare=True)}{se} mm/px from {n} frame(s).")
     return res

@@ -7,6 +7,7 @@ import numpy as np
 
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.store.quantities import fmt_q, in_unit
 from ..errors import SpecError
 
 
@@ -97,6 +98,7 @@ def pose_time_series(s):
     fig, axes = figs.new(2, 1, width=figs.DOUBLE * 0.8, height=3.9, sharex=True)
     ax = axes[0]
     y, e = t_pose["pitch_deg"].to_numpy(), t_pose["pitch_stderr_deg"].to_numpy()
+    angle = s.unit("pose", "pitch_deg")  # the unit panel A's angles are drawn in
     ax.errorbar(t[ok], y[ok], yerr=e[ok], fmt="o", ms=1.8, lw=0.5, color="C0", ecolor="0.6",
                 label="pitch per frame ± standard error")
     if (~ok).any():
@@ -106,15 +108,16 @@ def pose_time_series(s):
         tt = np.linspace(t.min(), t.max(), 3000)
         om = 2 * np.pi * per["frequency_hz"]
         yy = per["mean_rad"] + per["amplitude_rad"] * np.cos(om * tt + per["phase_rad"])
-        ax.plot(tt, np.degrees(yy), color="C1", lw=0.8, zorder=1,
-                label=f"periodic fit ({per['frequency_hz']:.2f} Hz): {np.degrees(per['amplitude_rad']):.2f} ± "
-                      f"{np.degrees(per['stderr_rad']):.2f}°")
+        ax.plot(tt, in_unit(yy, angle, si="rad"), color="C1", lw=0.8, zorder=1,
+                label=f"periodic fit ({per['frequency_hz']:.2f} Hz): "
+                      f"{fmt_q(per['amplitude_rad'], angle, '.2f', si='rad', bare=True)} ± "
+                      f"{fmt_q(per['stderr_rad'], angle, '.2f', si='rad')}")
     if "extreme frames (Text S6)" in amp.index:
         ext = amp.loc["extreme frames (Text S6)"]
         pick = t_pose["frame"].isin([ext["frame_a"], ext["frame_b"]]).to_numpy()
         ax.plot(t[pick], y[pick], "D", mfc="none", mec="k", ms=6, mew=0.9,
                 label=f"extreme frames: {ext['amplitude_deg']:.2f} ± {ext['stderr_deg']:.2f}°")
-    ax.set_ylabel("pitch (°)")
+    ax.set_ylabel(f"pitch ({s.symbol('pose', 'pitch_deg')})")
     ttl = "SYNTHETIC labels" if _labels_source(s) == "SYNTHETIC labels" else None
     ax.legend(fontsize=6, ncol=2, loc="lower left", bbox_to_anchor=(0.0, 1.0), title=ttl, title_fontsize=6,
               alignment="left")
@@ -123,7 +126,7 @@ def pose_time_series(s):
     ax2b = ax2.twinx()
     ax2b.spines["right"].set_visible(True)
     ax2b.plot(t, t_pose["yaw_deg"], ".", ms=2.5, color="C4", label="yaw")
-    ax2.set_ylabel("roll (°)", color="C2")
-    ax2b.set_ylabel("yaw (°)", color="C4")
+    ax2.set_ylabel(f"roll ({s.symbol('pose', 'roll_deg')})", color="C2")
+    ax2b.set_ylabel(f"yaw ({s.symbol('pose', 'yaw_deg')})", color="C4")
     ax2.set_xlabel("time (s)")
     return fig

@@ -5,22 +5,24 @@ import numpy as np
 
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.store.quantities import fmt_q, symbol
 
 
 @figure("scale")
 def scale_per_frame(s):
     t, p = s.tables["scale"], s.params
-    mm, se = s.value("scale") * 1e3, s.value("scale_stderr") * 1e3
+    unit = s.unit("scale", "scale_mm_per_px")  # a length per pixel
+    mm, se = s.value_in("scale", unit), s.value_in("scale_stderr", unit)
     fig, ax = figs.new(width=figs.SINGLE, height=2.4)
     ax.plot(t["frame"], t["scale_mm_per_px"], "o", ms=3, color="C0", label="one frame: known length / distance")
-    ax.axhline(mm, color="C1", lw=0.8, label=f"s = {mm:.5f}" + (f" ± {se:.5f}" if np.isfinite(se) else "") + " mm/px")
+    ax.axhline(mm, color="C1", lw=0.8, label=f"s = {mm:.5f}" + (f" ± {se:.5f}" if np.isfinite(se) else "") + f" {symbol(unit)}/px")
     if np.isfinite(se):
         ax.axhspan(mm - se, mm + se, color="C1", alpha=0.2, lw=0)
     ax.xaxis.get_major_locator().set_params(integer=True)
     ax.set_xlabel("frame")
-    ax.set_ylabel("length per pixel (mm/px)")
+    ax.set_ylabel(f"length per pixel ({symbol(unit)}/px)")
     basis = (s.manifest.get("inputs") or {}).get("labels", {}).get("basis")
-    ax.legend(fontsize=6, title=f"{p.point_a} to {p.point_b}, {p.known_length * 100:g} cm"
+    ax.legend(fontsize=6, title=f"{p.point_a} to {p.point_b}, {fmt_q(p.known_length, 'cm')}"
               + ("; SYNTHETIC labels" if basis == "synthetic" else ""), title_fontsize=6,
               loc="lower left", bbox_to_anchor=(0.0, 1.0), alignment="left")
     return fig
@@ -48,7 +50,7 @@ def scale_labelled_image(s):
     mean_px = float(np.hypot(t["u_b_px"] - t["u_a_px"], t["v_b_px"] - t["v_a_px"]).mean())
     ua, va = t["u_a_px"].mean(), t["v_a_px"].mean()
     ub, vb = t["u_b_px"].mean(), t["v_b_px"].mean()
-    ax.annotate(f"{mean_px:.1f} px = {p.known_length * 100:g} cm", ((ua + ub) / 2, (va + vb) / 2),
+    ax.annotate(f"{mean_px:.1f} px = {fmt_q(p.known_length, 'cm')}", ((ua + ub) / 2, (va + vb) / 2),
                 textcoords="offset points", xytext=(0, 8), ha="center", fontsize=7)
     bar_m = _nice_length(p.known_length)
     bar_px = bar_m / scale
@@ -56,7 +58,7 @@ def scale_labelled_image(s):
     y_bar = max(va, vb) + 0.6 * span_v + 0.08 * mean_px
     x0 = min(ua, ub)
     ax.plot([x0, x0 + bar_px], [y_bar, y_bar], "-", color="k", lw=2, solid_capstyle="butt")
-    ax.annotate(f"{bar_m * 100:g} cm = {bar_px:.0f} px at s = {scale * 1e3:.4g} mm/px", (x0, y_bar),
+    ax.annotate(f"{fmt_q(bar_m, 'cm')} = {bar_px:.0f} px at s = {fmt_q(scale, 'mm', '.4g')}/px", (x0, y_bar),
                 textcoords="offset points", xytext=(0, -10), fontsize=6, va="top")
     ax.set_aspect("equal", adjustable="datalim")
     ax.invert_yaxis()                      # image rows grow downwards
