@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, field
 
 import pandas as pd
@@ -93,6 +94,15 @@ class Result:
                 f"claims={0 if self.claims is None else len(self.claims)})")
 
 
+def _numbers(col: pd.Series) -> bool:
+    """Whether every value of ``col`` is a number (or missing): an empty table's columns count."""
+    if pd.api.types.is_bool_dtype(col):
+        return False
+    if pd.api.types.is_numeric_dtype(col):
+        return True
+    return all(isinstance(v, numbers.Real) and not isinstance(v, bool) for v in col.dropna())
+
+
 def check_table_units(table: str, df: pd.DataFrame, units: dict[str, str], rows: dict[str, str]) -> dict:
     """The declaration of :meth:`Result.add_table`, checked: every column named exists and is numeric,
     every unit is one pint knows and has a factor from SI; a mistake is one line naming table and column."""
@@ -107,7 +117,7 @@ def check_table_units(table: str, df: pd.DataFrame, units: dict[str, str], rows:
     for col, unit in list(units.items()) + list(rows.items()):
         if col not in df.columns:
             raise refuse(col, f"declares a unit for a column the table does not have (it has {', '.join(map(str, df.columns))})")
-        if not pd.api.types.is_numeric_dtype(df[col]) or pd.api.types.is_bool_dtype(df[col]):
+        if not _numbers(df[col]):
             raise refuse(col, f"declares a unit for a column of {df[col].dtype} values, not numbers")
     for col, unit in units.items():
         try:

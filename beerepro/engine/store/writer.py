@@ -50,9 +50,7 @@ def written_table(df: "pd.DataFrame", declared: dict | None, *, to_si: bool = Fa
     the way back, from a table as written."""
     if not declared:
         return df
-    from beerepro.engine.store.quantities import (
-        factor_from_si,  # start-up time: pint only when a table declares units
-    )
+    from beerepro.engine.store.quantities import factor_from_si  # start-up time: pint only when declared
 
     def scaled(values, factor):
         return values / factor if to_si else values * factor

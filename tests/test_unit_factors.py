@@ -1,0 +1,108 @@
+"""No hand-written unit factor in the analyses and figures that declare their units: a table column's unit is
+declared once (Result.add_table(units=...)), a note's quantity goes through fmt_q, a figure reads the stored
+unit.  Found by the syntax tree: ``x * 1e3``, ``x / 1e6``, ``1e-3 * x``, ``np.degrees``/``np.radians``/
+``np.rad2deg``/``np.deg2rad`` (called or aliased) and ``* 180 / np.pi``, in code and inside f-strings."""
+import ast
+from pathlib import Path
+
+import pytest
+
+import beerepro
+
+PACKAGE = Path(beerepro.__file__).parent
+FACTORS = {1e3, 1e6, 1e9, 1e12, 1e-3, 1e-6, 1e-9, 1e-12}
+ANGLE_FUNCTIONS = {"degrees", "radians", "rad2deg", "deg2rad"}
+
+#: the modules whose units are declared once: none of them may hold a hand-written factor
+CONVERTED = (
+    "analyses/text_s1_energy.py", "plots/text_s1_energy.py",
+    "analyses/text_s1_plates.py", "plots/text_s1_plates.py",
+    "analyses/text_s2_capillary.py", "plots/text_s2_capillary.py",
+    "analyses/text_s3_surface_tension.py", "plots/text_s3_surface_tension.py",
+    "analyses/table_s1_mass.py", "plots/table_s1_mass.py",
+    "analyses/text_s4_takeoff.py", "plots/text_s4_takeoff.py",
+    "analyses/text_s4_pressure.py", "plots/text_s4_pressure.py",
+    "analyses/text_s4_momentum.py", "plots/text_s4_momentum.py",
+    "analyses/text_s6_pose.py", "plots/text_s6_pose.py",
+    "analyses/text_s6_scale.py", "plots/text_s6_scale.py",
+    "analyses/text_s6_labels.py",
+)
+
+
+def _is_factor(node) -> bool:
+    return (isinstance(node, ast.Constant) and isinstance(node.value, (int, float))
+            and not isinstance(node.value, bool) and float(node.value) in FACTORS)
+
+
+def _is_pi(node) -> bool:
+    return isinstance(node, ast.Attribute) and node.attr == "pi"
+
+
+def _is_180(node) -> bool:
+    return isinstance(node, ast.Constant) and node.value in (180, 180.0)
+
+
+def hand_factors(source: str) -> list[tuple[int, bool, str]]:
+    """(line, inside an f-string, text) of every hand-written unit factor in ``source``."""
+    found = []
+
+    def visit(node, in_fstring: bool):
+        for child in ast.iter_child_nodes(node):
+            inside = in_fstring or isinstance(node, ast.JoinedStr)
+            hit = False
+            if isinstance(child, ast.BinOp) and isinstance(child.op, (ast.Mult, ast.Div)):
+                hit = _is_factor(child.right) or (isinstance(child.op, ast.Mult) and _is_factor(child.left))
+                # 180 / pi, pi / 180 (alone or as the right operand of a product)
+                left_180 = _is_180(child.left) or (isinstance(child.left, ast.BinOp) and isinstance(child.left.op, ast.Mult)
+                                                   and (_is_180(child.left.right) or _is_180(child.left.left)))
+                hit = hit or (isinstance(child.op, ast.Div) and ((left_180 and _is_pi(child.right))
+                                                              or (_is_pi(child.left) and _is_180(child.right))))
+            elif isinstance(child, ast.Attribute) and child.attr in ANGLE_FUNCTIONS:
+                hit = True
+            if hit:
+                found.append((child.lineno, inside, ast.unparse(child)))
+            visit(child, inside)
+
+    visit(ast.parse(source), False)
+    return found
+
+
+def counts(rel: str) -> tuple[int, int]:
+    hits = hand_factors((PACKAGE / rel).read_text(encoding="utf-8"))
+    return sum(not f for _, f, _ in hits), sum(f for _, f, _ in hits)
+
+
+@pytest.mark.parametrize("source,expected", [
+    ("y = x * 1e3", [(1, False, "x * 1000.0")]),
+    ("y = 1e-6 * x", [(1, False, "1e-06 * x")]),
+    ("y = x / 1e3", [(1, False, "x / 1000.0")]),
+    ("deg = np.degrees\ny = deg(a)", [(1, False, "np.degrees")]),
+    ("y = np.radians(d)", [(1, False, "np.radians")]),
+    ("y = a * 180 / np.pi", [(1, False, "a * 180 / np.pi")]),
+    ("y = a * (180 / np.pi)", [(1, False, "180 / np.pi")]),
+    ("s = f'{x * 1e3:.1f} mN'", [(1, True, "x * 1000.0")]),
+    # an integer 1000 is a factor too; 2, a halving and a literal bound are not
+    ("y = x * 1000 + 2 * x + x / 2 + 1e3", [(1, False, "x * 1000")]),
+])
+def test_the_counter_finds_hand_factors(source, expected):
+    assert hand_factors(source) == expected
+
+
+@pytest.mark.parametrize("rel", CONVERTED)
+def test_no_hand_factor_in_converted_modules(rel):
+    hits = hand_factors((PACKAGE / rel).read_text(encoding="utf-8"))
+    assert hits == [], f"{rel}: hand-written unit factors {hits}; declare the column's unit or use fmt_q/in_unit"
+
+
+def test_report_the_rest(capsys):
+    """The modules not yet converted: their counts, printed (pytest -s) for the issue's tally."""
+    rest = sorted(str(p.relative_to(PACKAGE)) for d in ("analyses", "plots") for p in (PACKAGE / d).glob("*.py")
+                  if str(p.relative_to(PACKAGE)) not in CONVERTED)
+    table = {rel: counts(rel) for rel in rest}
+    with capsys.disabled():
+        for rel, (code, fstr) in table.items():
+            if code or fstr:
+                print(f"\n  {rel}: {code} in code, {fstr} in f-strings", end="")
+        print(f"\n  not yet converted: {sum(c for c, _ in table.values())} in code, "
+              f"{sum(f for _, f in table.values())} in f-strings")
+    assert all(rel in table for rel in ("analyses/text_s5_identify.py", "analyses/text_s7_eq62.py"))
