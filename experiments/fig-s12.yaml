@@ -66,6 +66,7 @@ claims:
     tolerance: {rel: 0.15}
     note: "With α0 fixed every term but buoyancy and τ_o scales with f², so the amplitude barely changes between 5 and 10 Hz."
   - id: s7-factor-three-calibrated
+    observes: [s7-factor-three]
     claim: "Some plausible (R, R', α0) reproduce the factor of three."
     where: "Text S7.2 para 8"
     paper_value: 3

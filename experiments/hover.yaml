@@ -53,6 +53,7 @@ assumptions:
     range: [2 uN*m/rad, 11 uN*m/rad]
     symbol: K_h
     source: "3-11 µN·m/rad for the standard wing hinge (public RoboBee models); ~4 µN·m/rad for the 0.65-scaled wing (scaling ∝ s^5, robobee-parameters sheet F)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   hinge_damping:
     value: 1 nN*m*s/rad
     range: [0.5 nN*m*s/rad, 5 nN*m*s/rad]
@@ -71,24 +72,29 @@ assumptions:
     range: [7.8 mm, 12.4 mm]
     symbol: R
     source: "standard RoboBee wing 12.0 mm scaled by 0.65 so that the quasi-steady hover lift at 265 Hz balances 175 mg (robobee-parameters sheet F: an inference, calibrated, not quoted)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   mean_chord:
     value: 2.82 mm
     range: [2.8 mm, 4.4 mm]
     source: "area / length of the scaled wing (22 mm^2 / 7.8 mm); standard wing 53 mm^2 / 12 mm = 4.41 mm"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   root_offset:
     value: 2.4 mm
     range: [2.3 mm, 5.6 mm]
     source: "stroke axis to membrane root 3.73 mm (RoboBee CAD) x 0.65"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   wing_cm_span: {value: 4.0 mm, range: [3 mm, 6 mm], source: "estimate: wing + hinge COM near mid-span of the scaled wing, consistent with the stroke inertia"}
   wing_cm_chord: {value: 0.5 mm, range: [0.3 mm, 1 mm], source: "estimate: about 1/5 of the mean chord behind the leading edge"}
   wing_inertia_stroke:
     value: 21.6 mg*mm^2
     range: [15 mg*mm^2, 51.1 mg*mm^2]
     source: "51.1 mg·mm^2 for the standard wing (Jafferis 2016 via public RoboBee models) x 0.65^2; puts the stroke resonance in air at ~265 Hz"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   wing_inertia_pitch:
     value: 0.52 mg*mm^2
     range: [0.4 mg*mm^2, 3.6 mg*mm^2]
     source: "1.23 mg·mm^2 for the standard wing x 0.65^2 (robobee-parameters sheet F)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   actuator_inertia:
     value: 3.5 mg*mm^2
     range: [2 mg*mm^2, 6 mg*mm^2]
@@ -133,5 +139,4 @@ claims:
     where: "Movie S1 legend; Fig. S8"
     paper_value: true
     computed: lift_supports_weight
-    target: true
     note: "The wing (membrane length {wing_length|mm:.2f} mm, a scaled standard RoboBee wing) was sized so that quasi-steady lift balances this weight at {frequency|Hz:g} Hz, so agreement is a round trip; the full model gives {lift_to_weight:.2f} × the weight."

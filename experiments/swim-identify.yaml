@@ -78,6 +78,7 @@ assumptions:
     range: [2 uN*m/rad, 11 uN*m/rad]
     symbol: K_h
     source: "3-11 µN·m/rad for the standard wing hinge (public RoboBee models); ~4 µN·m/rad for the 0.65-scaled wing (scaling ∝ s^5, robobee-parameters sheet F)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   hinge_damping:
     value: 1 nN*m*s/rad
     range: [0.5 nN*m*s/rad, 5 nN*m*s/rad]
@@ -96,24 +97,29 @@ assumptions:
     range: [7.8 mm, 12.4 mm]
     symbol: R
     source: "standard RoboBee wing 12.0 mm scaled by 0.65 so that the quasi-steady hover lift at 265 Hz balances 175 mg (robobee-parameters sheet F: an inference, calibrated, not quoted)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   mean_chord:
     value: 2.82 mm
     range: [2.8 mm, 4.4 mm]
     source: "area / length of the scaled wing (22 mm^2 / 7.8 mm); standard wing 53 mm^2 / 12 mm = 4.41 mm"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   root_offset:
     value: 2.4 mm
     range: [2.3 mm, 5.6 mm]
     source: "stroke axis to membrane root 3.73 mm (RoboBee CAD) x 0.65"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   wing_cm_span: {value: 4.0 mm, range: [3 mm, 6 mm], source: "estimate: wing + hinge COM near mid-span of the scaled wing, consistent with the stroke inertia"}
   wing_cm_chord: {value: 0.5 mm, range: [0.3 mm, 1 mm], source: "estimate: about 1/5 of the mean chord behind the leading edge"}
   wing_inertia_stroke:
     value: 21.6 mg*mm^2
     range: [15 mg*mm^2, 51.1 mg*mm^2]
     source: "51.1 mg·mm^2 for the standard wing (Jafferis 2016 via public RoboBee models) x 0.65^2; puts the stroke resonance in air at ~265 Hz"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   wing_inertia_pitch:
     value: 0.52 mg*mm^2
     range: [0.4 mg*mm^2, 3.6 mg*mm^2]
     source: "1.23 mg·mm^2 for the standard wing x 0.65^2 (robobee-parameters sheet F)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   actuator_inertia:
     value: 3.5 mg*mm^2
     range: [2 mg*mm^2, 6 mg*mm^2]
@@ -160,73 +166,87 @@ inputs:
 seed: 12
 claims:
   - id: identify-feasible-paper
+    observes: [fig-s2a-ascent-2cm-s, fig-s2b-pitch-under-5deg, movie-s5-low-frequency-plunges, movie-s6-high-frequency-upright, movie-s6-high-frequency-ascends, movie-s1-lift-carries-weight]
     claim: "Within the ranges of the assumptions, the paper's model as printed (no wing added mass, Text S5.3.2) has a parameter set meeting every swimming and flying observation at once."
     where: "Fig. S2 A-B; Movies S1, S5, S6"
     paper_value: true
     computed: feasible_paper
     note: "Over {samples_paper:.0f} samples per model; feasible fraction {feasible_fraction_paper:.3g}; sum of squared residuals of the identified set {best_total_residual_paper:.3g}."
   - id: identify-paper-fig-s2a-ascent-2cm-s
+    observes: [fig-s2a-ascent-2cm-s]
     claim: "With its identified set, the paper's model as printed swims toward the surface at about 2 cm/s at 9 Hz."
     where: "Fig. S2 A legend"
     paper_value: true
     computed: best_meets_fig_s2a_ascent_2cm_s_paper
   - id: identify-paper-fig-s2b-pitch-under-5deg
+    observes: [fig-s2b-pitch-under-5deg]
     claim: "With its identified set, the paper's model as printed pitches with an amplitude below 5° at 9 Hz."
     where: "Fig. S2 B legend"
     paper_value: true
     computed: best_meets_fig_s2b_pitch_under_5deg_paper
   - id: identify-paper-movie-s5-low-frequency-plunges
+    observes: [movie-s5-low-frequency-plunges]
     claim: "With its identified set, the paper's model as printed is unstable and plunges at 5 Hz."
     where: "Movie S5 legend"
     paper_value: true
     computed: best_meets_movie_s5_low_frequency_plunges_paper
   - id: identify-paper-movie-s6-high-frequency-upright
+    observes: [movie-s6-high-frequency-upright]
     claim: "With its identified set, the paper's model as printed stays upright (|pitch|, |roll| < 90°) at 11 Hz."
     where: "Movies S5, S6 legends"
     paper_value: true
     computed: best_meets_movie_s6_high_frequency_upright_paper
   - id: identify-paper-movie-s6-high-frequency-ascends
+    observes: [movie-s6-high-frequency-ascends]
     claim: "With its identified set, the paper's model as printed ascends at 11 Hz."
     where: "Movies S5, S6 legends"
     paper_value: true
     computed: best_meets_movie_s6_high_frequency_ascends_paper
   - id: identify-paper-movie-s1-lift-carries-weight
+    observes: [movie-s1-lift-carries-weight]
     claim: "With its identified set, the paper's model as printed makes lift at least its weight in air at 265 Hz."
     where: "Movie S1 legend; Fig. S8"
     paper_value: true
     computed: best_meets_movie_s1_lift_carries_weight_paper
   - id: identify-feasible-added-mass
+    observes: [fig-s2a-ascent-2cm-s, fig-s2b-pitch-under-5deg, movie-s5-low-frequency-plunges, movie-s6-high-frequency-upright, movie-s6-high-frequency-ascends, movie-s1-lift-carries-weight]
     claim: "Within the ranges of the assumptions, the shipped model (strip-theory wing added mass) has a parameter set meeting every swimming and flying observation at once."
     where: "Fig. S2 A-B; Movies S1, S5, S6"
     paper_value: true
     computed: feasible_added_mass
     note: "Over {samples_added_mass:.0f} samples per model; feasible fraction {feasible_fraction_added_mass:.3g}; sum of squared residuals of the identified set {best_total_residual_added_mass:.3g}."
   - id: identify-added-mass-fig-s2a-ascent-2cm-s
+    observes: [fig-s2a-ascent-2cm-s]
     claim: "With its identified set, the shipped model swims toward the surface at about 2 cm/s at 9 Hz."
     where: "Fig. S2 A legend"
     paper_value: true
     computed: best_meets_fig_s2a_ascent_2cm_s_added_mass
   - id: identify-added-mass-fig-s2b-pitch-under-5deg
+    observes: [fig-s2b-pitch-under-5deg]
     claim: "With its identified set, the shipped model pitches with an amplitude below 5° at 9 Hz."
     where: "Fig. S2 B legend"
     paper_value: true
     computed: best_meets_fig_s2b_pitch_under_5deg_added_mass
   - id: identify-added-mass-movie-s5-low-frequency-plunges
+    observes: [movie-s5-low-frequency-plunges]
     claim: "With its identified set, the shipped model is unstable and plunges at 5 Hz."
     where: "Movie S5 legend"
     paper_value: true
     computed: best_meets_movie_s5_low_frequency_plunges_added_mass
   - id: identify-added-mass-movie-s6-high-frequency-upright
+    observes: [movie-s6-high-frequency-upright]
     claim: "With its identified set, the shipped model stays upright (|pitch|, |roll| < 90°) at 11 Hz."
     where: "Movies S5, S6 legends"
     paper_value: true
     computed: best_meets_movie_s6_high_frequency_upright_added_mass
   - id: identify-added-mass-movie-s6-high-frequency-ascends
+    observes: [movie-s6-high-frequency-ascends]
     claim: "With its identified set, the shipped model ascends at 11 Hz."
     where: "Movies S5, S6 legends"
     paper_value: true
     computed: best_meets_movie_s6_high_frequency_ascends_added_mass
   - id: identify-added-mass-movie-s1-lift-carries-weight
+    observes: [movie-s1-lift-carries-weight]
     claim: "With its identified set, the shipped model makes lift at least its weight in air at 265 Hz."
     where: "Movie S1 legend; Fig. S8"
     paper_value: true

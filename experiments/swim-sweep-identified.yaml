@@ -61,6 +61,7 @@ assumptions:
     range: [2 uN*m/rad, 11 uN*m/rad]
     symbol: K_h
     source: "3-11 µN·m/rad for the standard wing hinge (public RoboBee models); ~4 µN·m/rad for the 0.65-scaled wing (scaling ∝ s^5, robobee-parameters sheet F)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   hinge_damping:
     value: 1 nN*m*s/rad
     range: [0.5 nN*m*s/rad, 5 nN*m*s/rad]
@@ -79,24 +80,29 @@ assumptions:
     range: [7.8 mm, 12.4 mm]
     symbol: R
     source: "standard RoboBee wing 12.0 mm scaled by 0.65 so that the quasi-steady hover lift at 265 Hz balances 175 mg (robobee-parameters sheet F: an inference, calibrated, not quoted)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   mean_chord:
     value: 2.82 mm
     range: [2.8 mm, 4.4 mm]
     source: "area / length of the scaled wing (22 mm^2 / 7.8 mm); standard wing 53 mm^2 / 12 mm = 4.41 mm"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   root_offset:
     value: 2.4 mm
     range: [2.3 mm, 5.6 mm]
     source: "stroke axis to membrane root 3.73 mm (RoboBee CAD) x 0.65"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   wing_cm_span: {value: 4.0 mm, range: [3 mm, 6 mm], source: "estimate: wing + hinge COM near mid-span of the scaled wing, consistent with the stroke inertia"}
   wing_cm_chord: {value: 0.5 mm, range: [0.3 mm, 1 mm], source: "estimate: about 1/5 of the mean chord behind the leading edge"}
   wing_inertia_stroke:
     value: 21.6 mg*mm^2
     range: [15 mg*mm^2, 51.1 mg*mm^2]
     source: "51.1 mg·mm^2 for the standard wing (Jafferis 2016 via public RoboBee models) x 0.65^2; puts the stroke resonance in air at ~265 Hz"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   wing_inertia_pitch:
     value: 0.52 mg*mm^2
     range: [0.4 mg*mm^2, 3.6 mg*mm^2]
     source: "1.23 mg·mm^2 for the standard wing x 0.65^2 (robobee-parameters sheet F)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   actuator_inertia:
     value: 3.5 mg*mm^2
     range: [2 mg*mm^2, 6 mg*mm^2]
@@ -142,11 +148,13 @@ sweep:
 seed: 6
 claims:
   - id: fig-s2-stable-9hz-identified
+    observes: [fig-s2b-pitch-under-5deg]
     claim: "At its resonant frequency of about 9 Hz the robot swims upward passively stable (both Text S7.2 conditions)."
     where: "Fig. S2; Movie S5 part 2"
     paper_value: true
     computed: resonant_stable
   - id: fig-s2-pitch-under-5deg-identified
+    observes: [fig-s2b-pitch-under-5deg]
     claim: "Flapping at 9 Hz, the body's pitch amplitude is below 5°."
     where: "Fig. S2 B legend"
     paper_value: [0, 5]
@@ -154,6 +162,7 @@ claims:
     computed: resonant_pitch_amplitude
     tolerance: {abs: 0}
   - id: fig-s2-speed-2cm-s-identified
+    observes: [fig-s2a-ascent-2cm-s]
     claim: "The robot swims toward the surface at about 2 cm/s (taken here as 1-4 cm/s, 'of the order of')."
     where: "Fig. S2 A legend"
     paper_value: [0.01, 0.04]
@@ -161,11 +170,13 @@ claims:
     computed: resonant_ascent_speed
     tolerance: {abs: 0}
   - id: movie-s5-5hz-plunges-identified
+    observes: [movie-s5-low-frequency-plunges]
     claim: "At 5 Hz the robot is unstable and plunges (a Text S7.2 condition fails)."
     where: "Movie S5 legend (previous design)"
     paper_value: true
     computed: low_frequency_unstable
   - id: movie-s5-11hz-rises-identified
+    observes: [movie-s6-high-frequency-upright, movie-s6-high-frequency-ascends]
     claim: "At 11 Hz the robot is stable and swims upward to the surface."
     where: "Movie S5 legend"
     paper_value: true

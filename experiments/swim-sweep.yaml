@@ -59,6 +59,7 @@ assumptions:
     range: [2 uN*m/rad, 11 uN*m/rad]
     symbol: K_h
     source: "3-11 µN·m/rad for the standard wing hinge (public RoboBee models); ~4 µN·m/rad for the 0.65-scaled wing (scaling ∝ s^5, robobee-parameters sheet F)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   hinge_damping:
     value: 1 nN*m*s/rad
     range: [0.5 nN*m*s/rad, 5 nN*m*s/rad]
@@ -77,24 +78,29 @@ assumptions:
     range: [7.8 mm, 12.4 mm]
     symbol: R
     source: "standard RoboBee wing 12.0 mm scaled by 0.65 so that the quasi-steady hover lift at 265 Hz balances 175 mg (robobee-parameters sheet F: an inference, calibrated, not quoted)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   mean_chord:
     value: 2.82 mm
     range: [2.8 mm, 4.4 mm]
     source: "area / length of the scaled wing (22 mm^2 / 7.8 mm); standard wing 53 mm^2 / 12 mm = 4.41 mm"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   root_offset:
     value: 2.4 mm
     range: [2.3 mm, 5.6 mm]
     source: "stroke axis to membrane root 3.73 mm (RoboBee CAD) x 0.65"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   wing_cm_span: {value: 4.0 mm, range: [3 mm, 6 mm], source: "estimate: wing + hinge COM near mid-span of the scaled wing, consistent with the stroke inertia"}
   wing_cm_chord: {value: 0.5 mm, range: [0.3 mm, 1 mm], source: "estimate: about 1/5 of the mean chord behind the leading edge"}
   wing_inertia_stroke:
     value: 21.6 mg*mm^2
     range: [15 mg*mm^2, 51.1 mg*mm^2]
     source: "51.1 mg·mm^2 for the standard wing (Jafferis 2016 via public RoboBee models) x 0.65^2; puts the stroke resonance in air at ~265 Hz"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   wing_inertia_pitch:
     value: 0.52 mg*mm^2
     range: [0.4 mg*mm^2, 3.6 mg*mm^2]
     source: "1.23 mg·mm^2 for the standard wing x 0.65^2 (robobee-parameters sheet F)"
+    calibrated_to: [movie-s1-lift-carries-weight]  # the wing's 0.65 scale balances the weight in hover
   actuator_inertia:
     value: 3.5 mg*mm^2
     range: [2 mg*mm^2, 6 mg*mm^2]
@@ -181,6 +187,7 @@ claims:
     trend: true
     note: "Eq. 62 gets its bias from a constant disturbance torque τ_o; the symmetric 10-DOF robot has none, so its bias comes only from the stroke's phase coupling."
   - id: fig-s2-speed-calibrated
+    observes: [fig-s2a-ascent-2cm-s]
     claim: "The robot swims toward the surface at 2 cm/s at 9 Hz (with the actuator amplitude calibrated to it)."
     where: "Fig. S2 A legend"
     paper_value: 0.02

@@ -346,10 +346,12 @@ class _Under:
 
 def _calibrated(res: Result) -> Result:
     """Every value here rests on a parameter set fitted to the paper's observations: basis ``calibrated``
-    (the engine adds what it records on top: a user's data would still win)."""
+    (the engine adds what it records on top: a user's data would still win), fitted to every observation
+    the identification fits, so a claim of one of them is a round trip."""
     for v in res.values.values():
         if v.basis in ("paper", "assumed"):
             v.basis = "calibrated"
+    res.fitted(obs_mod.observation_ids())
     return res
 
 

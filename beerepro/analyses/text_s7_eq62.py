@@ -244,7 +244,7 @@ def fig_s12(ctx) -> Result:
     read.append(_reading(f"fixed {p.fixed_duration:g} s from rest, whole window", win.whole, win.ratio_whole, win.mean))
     read.append(_reading(f"fixed {p.fixed_duration:g} s from rest, last period", win.last, win.ratio_last, win.mean))
     res.add_value("fixed_window_ratio", win.ratio_whole, "1")
-    res.add_value("calibrated_amplitude_ratio", cal.best_ratio, "1", basis="calibrated",
+    res.add_value("calibrated_amplitude_ratio", cal.best_ratio, "1", basis="calibrated", fitted_to=("s7-factor-three",),
                   description="closest ratio to 3 over the plausible (R, R', α0) box")
     res.add_value("calibration_found", float(cal.found), "1", basis="calibrated")
     b = cal.best

@@ -7,8 +7,11 @@ Verdicts:
                  states (no assumption, no data file but a transcribed table, no calibration):
                  the paper's own numbers disagree.  Decided here, from the recorded basis.
   not-checkable  the value cannot be checked here: it was a generator's or a
-                 calibration's target (a round trip, reading back an input), or
-                 it needs data the paper does not publish
+                 calibration's target and the round trip holds (reading back an input),
+                 or it needs data the paper does not publish
+A round trip (a value fitted to the very observation the claim states, recorded as ``fitted_to``:
+a calibrated assumption or input it rests on, or a fit the analysis made) is never ``reproduced``:
+it holds (``not-checkable``) or fails (``discrepancy``: even the fit cannot reach the target).
 Bases: paper, assumed, synthetic, calibrated, user-data (what the computed value rests on, recorded
 by the engine: see engine/run/depends.py).
 """
@@ -31,7 +34,7 @@ from beerepro.engine.store.result import Result
 from beerepro.errors import SpecError
 
 CLAIM_COLUMNS = ["claim_id", "paper_value", "computed_value", "unit", "tolerance", "verdict", "basis", "note",
-                 "claim", "where", "depends_on", "resolution", "evidence"]
+                 "claim", "where", "depends_on", "resolution", "evidence", "fitted_to"]
 VERDICTS = ("reproduced", "discrepancy", "erratum", "not-checkable")
 BASIS_ORDER = ("paper", "assumed", "calibrated", "synthetic", "user-data")
 
@@ -227,10 +230,21 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
         if c.id in result.claim_notes:
             notes.append(result.claim_notes[c.id])
         own_data = resolved.user_fit and "user-data" in resolved.input_basis.values()
-        if c.target and not own_data:  # a fit on a copy of the shipped file reads the same targets back
-            verdict = "not-checkable"
-            notes.insert(0, ("round trip holds: " if ok else "round trip FAILS: ") +
-                         "the paper's value was an input to this result (a generator's target, a calibration or a back-solve), so agreement is not evidence.")
+        fitted = sorted(set(val.fitted_to) & set(c.observes or [c.id]))
+        target = c.target and not own_data  # a fit on a copy of the shipped file reads the same targets back
+        if fitted or target:  # a round trip: it can hold or fail, never reproduce
+            why = (f"the value was fitted to {', '.join(fitted)}" if fitted else
+                   "the paper's value was an input to this result (a generator's target, a calibration or a "
+                   "back-solve)")
+            if not isinstance(c.paper_value, bool) and not math.isfinite(computed):
+                verdict = "not-checkable"
+                notes.insert(0, f"not computed from these inputs ({why}).")
+            elif ok:
+                verdict = "not-checkable"
+                notes.insert(0, f"round trip holds: {why}, so agreement is not evidence.")
+            else:
+                verdict = "discrepancy"
+                notes.insert(0, f"round trip FAILS: {why}, and even so the model misses it.")
         elif c.verdict == "not-checkable":
             verdict = "not-checkable"
         elif not isinstance(c.paper_value, bool) and not math.isfinite(computed):
@@ -273,5 +287,6 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
             "depends_on": ";".join(val.depends_on),
             "resolution": _resolution(val, c.unit),
             "evidence": evidence(result, val),
+            "fitted_to": ";".join(fitted),
         })
     return pd.DataFrame(rows, columns=CLAIM_COLUMNS)

@@ -356,6 +356,22 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
         v.depends_on = tuple(sorted(deps.get(name, ()))) + tuple(f"input:{i}" for i in ins)
         v.basis = depends.derive_basis(v.basis, deps.get(name, set()), [resolved.input_basis[i] for i in ins])
     result.params_read = sorted(read)
+    record_fits(resolved, result)
+
+
+def record_fits(resolved: "spec_mod.Resolved", result: "Result") -> None:
+    """Add to each value's ``fitted_to`` the observations of every calibrated assumption or input it rests
+    on (``calibrated_to`` in the spec), as found by the dependency pass."""
+    spec = resolved.spec
+    for v in result.values.values():
+        fitted = set(v.fitted_to)
+        for d in v.depends_on:
+            if d.startswith("input:"):
+                entry = spec.inputs.get(d[len("input:"):])
+            else:
+                entry = spec.assumptions.get(d)
+            fitted |= set(getattr(entry, "calibrated_to", None) or ())
+        v.fitted_to = tuple(sorted(fitted))
 
 
 def provenance_unit(resolved: "spec_mod.Resolved", name: str) -> str:

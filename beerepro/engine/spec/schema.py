@@ -43,6 +43,9 @@ class AssumptionEntry(_Strict):
     source: str
     symbol: str | None = None
     description: str | None = None
+    # the paper's observations this value was chosen to reproduce (a calibration): every computed value
+    # the engine finds resting on it was fitted to them, and a claim of one of them is a round trip
+    calibrated_to: list[str] = Field(default_factory=list)
 
 
 class InputEntry(_Strict):
@@ -50,6 +53,7 @@ class InputEntry(_Strict):
     synthetic: bool = False
     generator: str | None = None
     description: str | None = None
+    calibrated_to: list[str] = Field(default_factory=list)  # as for an assumption: what the file was fitted to
 
 
 class Tolerance(_Strict):
@@ -81,6 +85,9 @@ class ClaimEntry(_Strict):
     mismatch: Literal["discrepancy", "erratum"] | None = None
     verdict: Literal["not-checkable"] | None = None
     target: bool = False
+    # the paper's observations this claim tests (default: the claim's own id); a value fitted to one of them
+    # (``calibrated_to``, or a fit of the analysis) makes the claim a round trip, never evidence
+    observes: list[str] = Field(default_factory=list)
     # a yes/no of direction or monotonicity over a sweep, whose spread over the assumptions the analysis
     # cannot afford to compute itself (a simulator): it holds only if it holds in every committed
     # fragility sample as well (engine/claims/claims.py)

@@ -22,6 +22,9 @@ class Value:
     derived_from: tuple[str, ...] | None = None
     depends_on: tuple[str, ...] = ()  # recorded by the engine: assumptions and inputs it rests on
     resolution: float = float("nan")  # estimated numerical error (same unit), NaN: not estimated
+    # the paper's observations this value was fitted to: said by an analysis that fits, and added by the
+    # engine from every calibrated assumption or input it rests on (engine/run/runner.record_fits)
+    fitted_to: tuple[str, ...] = ()
 
 
 @dataclass
@@ -37,17 +40,28 @@ class Result:
     dependency_pass: str = ""
 
     def add_value(self, name: str, value: float, unit: str = "1", *, basis: str = "paper",
-                  description: str = "", derived_from: tuple[str, ...] | None = None, resolution: float | None = None) -> None:
+                  description: str = "", derived_from: tuple[str, ...] | None = None, resolution: float | None = None,
+                  fitted_to: tuple[str, ...] = ()) -> None:
         """``basis``: what the analysis knows the value rests on besides the params it reads (an input's
         basis, or ``calibrated``); the engine records the rest.  ``derived_from``: names of values this one
-        is computed from (a yes/no verdict from amplitudes; ``()`` for a check whose own nudge decides).  ``resolution``: its numerical error estimate."""
+        is computed from (a yes/no verdict from amplitudes; ``()`` for a check whose own nudge decides).  ``resolution``: its numerical error estimate.
+        ``fitted_to``: the paper's observations this analysis fitted the value to (a calibration's targets)."""
         if basis not in BASES:
             raise ValueError(f"unknown basis {basis!r}")
         if name in self.values:
             raise ValueError(f"value {name!r} added twice")
         v = float(value)
         self.values[name] = Value(v, unit, basis, description, None if derived_from is None else tuple(derived_from),
-                                  resolution=float("nan") if resolution is None else abs(float(resolution)))
+                                  resolution=float("nan") if resolution is None else abs(float(resolution)),
+                                  fitted_to=tuple(fitted_to))
+
+    def fitted(self, observations, *, only_calibrated: bool = True) -> None:
+        """Every value here (``only_calibrated``: every value of basis ``calibrated``) was fitted to
+        ``observations``: a run under a parameter set that a search fitted to them."""
+        obs = tuple(observations)
+        for v in self.values.values():
+            if v.basis == "calibrated" or not only_calibrated:
+                v.fitted_to = tuple(sorted(set(v.fitted_to) | set(obs)))
 
     def add_timing(self, name: str, seconds: float) -> None:
         """A clock-time measurement: it goes to the manifest, not to values.csv (same inputs, same bytes)."""

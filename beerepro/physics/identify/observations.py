@@ -77,6 +77,15 @@ def observations(o: ObservationSettings) -> tuple[Observation, ...]:
     )
 
 
+def observation_ids() -> tuple[str, ...]:
+    """The ids of the observations an identification fits (they do not depend on the settings)."""
+    return tuple(o.id for o in observations(ObservationSettings()))
+
+
+#: the observation a drive calibrated to the ascent target is fitted to
+ASCENT = "fig-s2a-ascent-2cm-s"
+
+
 FAILED = 10.0  # residual of an observation whose run failed or could not be built
 
 

@@ -78,6 +78,39 @@ def energy_rate_nonlinear(thetadot, c2):
     return -c2 * np.abs(w) * w ** 2
 
 
+def linear_acceleration(theta, thetadot, inertia, alpha1, alpha2):
+    """θ̈ of eq. 54: −(α1 θ + α2 θ̇) / I (rad/s²)."""
+    return (-alpha1 * np.asarray(theta) - alpha2 * np.asarray(thetadot)) / inertia
+
+
+#: complex-step size: dV/dx = Im V(x + ih) / h, exact to rounding for any h this small (no subtraction)
+COMPLEX_STEP = 1e-30
+
+
+def _chain_terms(theta, thetadot, inertia, alpha1, alpha2):
+    """The two terms of dV/dt along eq. 54, ∂V/∂θ θ̇ and ∂V/∂θ̇ θ̈, with the partials of eq. 55's V by
+    complex step and θ̈ from eq. 54 (W)."""
+    th, w = np.asarray(theta, dtype=float), np.asarray(thetadot, dtype=float)
+    h = COMPLEX_STEP
+    dV_dth = lyapunov_linear(th + 1j * h, w, inertia, alpha1).imag / h
+    dV_dw = lyapunov_linear(th, w + 1j * h, inertia, alpha1).imag / h
+    return dV_dth * w, dV_dw * linear_acceleration(th, w, inertia, alpha1, alpha2)
+
+
+def lyapunov_rate_chain(theta, thetadot, inertia, alpha1, alpha2):
+    """dV/dt along eq. 54, exactly (the chain rule of :func:`_chain_terms`), in W: equal to eq. 56's
+    −α2 θ̇² to rounding if eq. 56 follows from eqs. 54-55."""
+    a, b = _chain_terms(theta, thetadot, inertia, alpha1, alpha2)
+    return a + b
+
+
+def lyapunov_rate_rounding_scale(theta, thetadot, inertia, alpha1, alpha2):
+    """|∂V/∂θ θ̇| + |∂V/∂θ̇ θ̈|: what the rounding of :func:`lyapunov_rate_chain` is relative to (its two
+    terms nearly cancel when the damping is light)."""
+    a, b = _chain_terms(theta, thetadot, inertia, alpha1, alpha2)
+    return np.abs(a) + np.abs(b)
+
+
 def integrate_freefall(t, inertia, alpha1, c2, alpha2, theta0, thetadot0, *, nonlinear: bool, rtol=1e-11):
     """Integrate eq. 52 (``nonlinear``; uses α1 = c1 ż² r and c2) or eq. 54 (uses α1, α2).
 
@@ -90,7 +123,7 @@ def integrate_freefall(t, inertia, alpha1, c2, alpha2, theta0, thetadot0, *, non
             return [y[1], (-alpha1 * math.sin(y[0]) - c2 * abs(y[1]) * y[1]) / inertia]
     else:
         def f(_, y):
-            return [y[1], (-alpha1 * y[0] - alpha2 * y[1]) / inertia]
+            return [y[1], float(linear_acceleration(y[0], y[1], inertia, alpha1, alpha2))]
     sol = solve_ivp(f, (t[0], t[-1]), [theta0, thetadot0], t_eval=t, method="DOP853", rtol=rtol, atol=1e-14)
     if not sol.success:  # pragma: no cover - smooth problem
         raise RuntimeError(sol.message)
@@ -115,8 +148,9 @@ RESOLUTION_FACTOR = 10
 DRIFT = 1e-9
 #: eq. 57's closed form matches the numerics when they agree to this times max(|θ0|, 1e-3 rad)
 EQ57_MATCH = 1e-8
-#: eq. 56 holds when the numerical dV/dt matches −α2 θ̇² to this (relative)
-EQ56_TOLERANCE = 1e-4
+#: eq. 56 holds when the exact dV/dt matches −α2 θ̇² to this, relative to the size of dV/dt's terms:
+#: ten thousand roundings of a double, and below any part of α2 θ̇² that a wrong eq. 56 would leave
+EQ56_TOLERANCE = 1e-12
 
 
 @dataclass(frozen=True)
@@ -150,10 +184,12 @@ class Traces:
     theta_nonlinear: np.ndarray
     theta_exact: np.ndarray            # closed form of eq. 54
     lyapunov: np.ndarray               # V of eq. 55 along eq. 54
-    lyapunov_rate_numeric: np.ndarray  # dV/dt of the numerical solution
+    lyapunov_rate_numeric: np.ndarray  # dV/dt of the numerical solution (finite differences, for figures)
     lyapunov_rate_eq56: np.ndarray     # −α2 θ̇²
     energy: np.ndarray                 # E along eq. 52
     energy_rate: np.ndarray
+    lyapunov_rate_chain: np.ndarray    # dV/dt at each state, exact (chain rule, complex step): eq. 56's check
+    lyapunov_rate_scale: np.ndarray    # the size of its two terms, which its rounding is relative to
 
 
 @dataclass(frozen=True)
@@ -212,7 +248,9 @@ def _traces(p: FreefallParams, alpha1: float, alpha2: float, *, rtol: float = RT
     exact_th, _ = linear_solution(t, I, alpha1, alpha2, th0, w0)
     V = lyapunov_linear(lin_th, lin_w, I, alpha1)
     return Traces(t, lin_th, lin_w, nl_th, exact_th, V, derivative(V, t[1] - t[0]), lyapunov_rate_linear(lin_w, alpha2),
-                  energy_nonlinear(nl_th, nl_w, I, alpha1), energy_rate_nonlinear(nl_w, c2))
+                  energy_nonlinear(nl_th, nl_w, I, alpha1), energy_rate_nonlinear(nl_w, c2),
+                  lyapunov_rate_chain(lin_th, lin_w, I, alpha1, alpha2),
+                  lyapunov_rate_rounding_scale(lin_th, lin_w, I, alpha1, alpha2))
 
 
 def solve_eq57(p: FreefallParams, alpha2: float) -> Eq57Check:
@@ -245,11 +283,11 @@ def _fitted_decay(t, V, alpha2) -> float:
 
 
 def _eq56_error(tr: Traces, alpha2: float, duration: float) -> float:
-    Vdot56, Vdot_num, V = tr.lyapunov_rate_eq56, tr.lyapunov_rate_numeric, tr.lyapunov
-    scale = max(np.abs(Vdot56).max(), 1e-300)
-    interior = slice(3, -3)
-    return float(np.abs(Vdot_num - Vdot56)[interior].max() / scale) if alpha2 > 0 else float(
-        np.abs(Vdot_num[interior]).max() / max(V.max() / duration, 1e-300))
+    """Largest |exact dV/dt − eq. 56's rate| along the solution, relative to the size of dV/dt's two terms
+    there.  Exact, not a finite difference: it is rounding (~1e-16) if eq. 56 holds, far below its tolerance,
+    so noise cannot decide it; a wrong eq. 56 (a factor, a sign) leaves a part of order one of α2 θ̇²."""
+    err = np.abs(tr.lyapunov_rate_chain - tr.lyapunov_rate_eq56)
+    return float(err.max() / max(tr.lyapunov_rate_scale.max(), 1e-300))
 
 
 @dataclass(frozen=True)
