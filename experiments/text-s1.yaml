@@ -55,41 +55,55 @@ claims:
     paper_value: 16
     unit: J
     computed: measured_energy
-    note: "Faraday's law needs {faraday_charge|C:.2f} C ({faraday_current|mA:.1f} mA over the stated time) for {water_moles|mol:.3g} mol; the paper's 16 J at {voltage|V:g} V carries less charge than that, so the paper's numbers disagree with each other."
+    note: "Faraday's law needs {faraday_charge|C:.2f} C ({faraday_current|mA:.1f} mA over the stated time) for {water_moles|mol:.3g} mol; at {voltage|V:g} V that charge costs {measured_energy|J:.1f} J, more than the paper's 16 J. The recomputation rests on the current reading (current_model), which the paper leaves unstated."
+  # The chain after the energy (efficiency, battery mass, flight time): each claim is judged on the paper's own
+  # inputs, its 3.8 J and 16 J, as the paper computes it; the reading corrected to the recomputed energy
+  # stands beside it as its own claim (...-corrected).
   - id: s1-efficiency-23pct
     claim: The device efficiency (ideal over measured energy) is 23 %.
     where: Text S1, para 4
     paper_value: 23
     unit: "%"
-    computed: efficiency
+    computed: efficiency_from_paper_energy
     tolerance: {abs: 1.25}
-    note: "The tolerance covers the rounding of '23 %' (half a point) and of the paper's 16 J; {ideal_energy|J:.2f} J over the paper's 16 J is {efficiency_from_paper_energy|percent:.1f} %."
-  - id: s1-efficiency-from-16j
-    claim: The 23 % efficiency is consistent with the paper's own 3.8 J and 16 J.
+    note: "On the paper's own energies: {ideal_energy|J:.2f} J over 16 J. The tolerance covers the rounding of '23 %' (half a point) and of the paper's 16 J. With the recomputed {measured_energy|J:.1f} J it is {efficiency|percent:.1f} % (s1-efficiency-corrected)."
+  - id: s1-efficiency-corrected
+    claim: "The 23 % efficiency, with the measured energy recomputed from Faraday's charge at 7.5 V."
     where: Text S1, para 4
     paper_value: 23
     unit: "%"
-    computed: efficiency_from_paper_energy
+    computed: efficiency
     tolerance: {abs: 1.25}
+    note: "{ideal_energy|J:.2f} J over the recomputed {measured_energy|J:.1f} J."
   - id: s1-battery-10mg
     claim: Each take-off uses the energy of about 10 mg of lithium battery (1.8 J/mg).
     where: Text S1, para 4
     paper_value: 10
     unit: mg
+    computed: battery_mass_from_paper_energy
+    tolerance: {rel: 0.15}
+    note: "On the paper's own 16 J at {battery_energy_density|J/mg:g} J/mg; 'approximately 10 mg' read as ±15 %. With the recomputed {measured_energy|J:.1f} J it is {battery_mass|mg:.1f} mg (s1-battery-corrected)."
+  - id: s1-battery-corrected
+    claim: "The 10 mg of battery, with the measured energy recomputed from Faraday's charge at 7.5 V."
+    where: Text S1, para 4
+    paper_value: 10
+    unit: mg
     computed: battery_mass
     tolerance: {rel: 0.15}
-    note: "'approximately 10 mg' read as ±15 %."
+    note: "The recomputed {measured_energy|J:.1f} J at {battery_energy_density|J/mg:g} J/mg; 'approximately 10 mg' read as ±15 %."
   - id: s1-flight-40-60s
     claim: That energy would buy 40–60 s of hovering at 300 mW.
     where: Text S1, para 4
     paper_value: [40, 60]
     unit: s
-    computed: flight_time
+    computed: flight_time_from_paper_energy
     tolerance: {abs: 0}
-  - id: s1-flight-from-16j
-    claim: The paper's 16 J buys 40–60 s of hovering at 300 mW.
+    note: "On the paper's own 16 J at {hover_power|mW:g} mW. With the recomputed {measured_energy|J:.1f} J it is {flight_time|s:.1f} s (s1-flight-corrected)."
+  - id: s1-flight-corrected
+    claim: "The 40–60 s of hovering, with the measured energy recomputed from Faraday's charge at 7.5 V."
     where: Text S1, para 4
     paper_value: [40, 60]
     unit: s
-    computed: flight_time_from_paper_energy
+    computed: flight_time
     tolerance: {abs: 0}
+    note: "The recomputed {measured_energy|J:.1f} J at {hover_power|mW:g} mW."

@@ -33,8 +33,12 @@ def test_text_s1_chain_and_verdicts():
     # 16 J rests on the assumed gas state and current model: a discrepancy, not the paper's own slip
     assert c.loc["s1-energy-16j", "verdict"] == "discrepancy"
     assert set(c.loc["s1-energy-16j", "depends_on"].split(";")) == {"current_model", "gas_pressure", "gas_temperature"}
-    assert c.loc["s1-flight-from-16j", "verdict"] == "reproduced"
-    assert c.loc["s1-flight-from-16j", "basis"] == "paper"
+    # the chain after the energy is judged on the paper's own 16 J (53 s, 8.9 mg), as the paper computes it;
+    # the recomputed energy's readings stand beside as ...-corrected
+    assert c.loc["s1-flight-40-60s", "verdict"] == "reproduced" and c.loc["s1-flight-40-60s", "basis"] == "paper"
+    assert float(c.loc["s1-flight-40-60s", "computed_value"]) == pytest.approx(16 / 0.3)
+    assert float(c.loc["s1-battery-10mg", "computed_value"]) == pytest.approx(16 / 1.8)
+    assert c.loc["s1-flight-corrected", "verdict"] == "discrepancy"
     assert set(c["basis"]) == {"paper", "assumed"}
     table = out.tables["current_models"].set_index("current_model")
     assert table.loc["ohmic", "energy_j"] == pytest.approx(7.5 ** 2 / 98 * 120)
@@ -49,7 +53,8 @@ def test_text_s1_warm_gas_misses_the_moles():
 def test_text_s1_ohmic_reading_changes_verdicts():
     out = beerepro.run("text-s1", {"current_model": "ohmic"}, write=False)
     assert out.values["measured_energy"] == pytest.approx(68.88, rel=1e-3)
-    assert _claims(out).loc["s1-battery-10mg", "verdict"] == "discrepancy"
+    assert _claims(out).loc["s1-battery-corrected", "verdict"] == "discrepancy"
+    assert _claims(out).loc["s1-battery-10mg", "verdict"] == "reproduced"  # the paper's own 16 J: no current read
 
 
 def test_fig_s4_back_solve_and_verdicts():
