@@ -116,7 +116,7 @@ def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str |
 
     ``params`` overrides parameters/assumptions by name; values may carry
     units (``"72.8 mN/m"``) and ``"sweep.NAME"`` keys replace a sweep.
-    Returns a :class:`~beerepro.engine.runner.RunOutcome` with ``.tables``,
+    Returns a :class:`~beerepro.engine.run.runner.RunOutcome` with ``.tables``,
     ``.values`` and ``.claims``.
     """
     runner = _engine()

@@ -82,7 +82,7 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
     sample, except under ``ref=None`` where experiments with committed samples use them and those of
     :data:`FRAGILITY_COMMITTED` without any are skipped).  ``commit``: also write the samples there.
     ``on_start(id, how)`` is called before each experiment (``how``: ``sampling``, ``committed`` or
-    ``skipped: ...``).  Returns one :class:`~beerepro.engine.fragility.FragilityOutcome` per experiment run.
+    ``skipped: ...``).  Returns one :class:`~beerepro.engine.fragility.run.FragilityOutcome` per experiment run.
     """
     _engine()
     from beerepro.engine.fragility import design as frag  # start-up time
@@ -114,7 +114,7 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
 
 def fragility_summary(results: str | Path | None, experiment_id: str) -> dict | None:
     """Which verdicts of ``experiment_id`` are fragile, what flips them, and how and when they were sampled
-    (see :func:`beerepro.engine.fragility_io.fragility_summary`); None if no fragility run is stored."""
+    (see :func:`beerepro.engine.fragility.io.fragility_summary`); None if no fragility run is stored."""
     from beerepro.engine.fragility.io import (
         fragility_summary as summary,  # start-up time
     )

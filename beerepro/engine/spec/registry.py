@@ -88,7 +88,7 @@ def analysis(name: str, *, params: type, inputs: dict[str, Input] | None = None,
 
 def figure(analysis_name: str, name: str | None = None):
     """Register a figure of ``analysis_name``, drawn from stored results; saved as ``name`` (default: the
-    function's name).  The function takes a :class:`~beerepro.engine.stored.Stored` and returns a figure."""
+    function's name).  The function takes a :class:`~beerepro.engine.store.reader.Stored` and returns a figure."""
 
     def deco(func):
         _FIGURES.setdefault(analysis_name, {})[name or func.__name__] = func
