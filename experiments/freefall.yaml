@@ -63,7 +63,7 @@ claims:
     where: "Text S7.1, eq. 56"
     paper_value: true
     computed: eq56_holds
-    note: "Numerical derivative of V against -α2 θ̇², relative error below 1e-4."
+    note: "Eq. 56 is an identity: dV/dt along eq. 54 is computed exactly (the chain rule through eq. 55's V, its partials by complex step) and compared with -α2 θ̇², relative to the size of dV/dt's two terms."
   - id: s7-nonlinear-energy
     claim: "For the nonlinear eq. 52 the energy ½Iθ̇² + α1(1 - cos θ) never increases (free fall is upright-stable)."
     where: "Text S7.1, eq. 52"

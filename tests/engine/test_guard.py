@@ -36,6 +36,22 @@ def _claims(run, exp: str) -> pd.DataFrame:
     return df
 
 
+def _values_frame(exp: str, values: dict) -> pd.DataFrame:
+    """As the report builds it from values.csv (10 significant digits) and the manifest's resolutions."""
+    rows = [{"experiment": exp, "name": n, "value": f"{v:.10g}", "unit": u, "resolution": "" if r != r else repr(r)}
+            for n, (v, u, r) in values.items()]
+    return report_mod.values_rows(pd.DataFrame(rows))
+
+
+def _run_values(run, exp: str) -> pd.DataFrame:
+    return _values_frame(exp, {n: (v.value, v.unit, v.resolution) for n, v in run.values.items()})
+
+
+def _values_baseline(ids) -> pd.DataFrame:
+    base = pd.read_csv(experiments_dir() / report_mod.VALUES_BASELINE_NAME, keep_default_na=False, dtype=str)
+    return base[base["experiment"].isin(ids)]
+
+
 def _other_blas_env() -> dict:
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
     if platform.machine() in ("x86_64", "AMD64"):
@@ -49,6 +65,7 @@ def test_the_guard_holds_under_another_blas_kernel_and_thread_count(tmp_path):
               "for e in sys.argv[1:]:\n"
               "    r = beerepro.run(e, write=False, force=True)\n"
               "    out[e] = r.claims.astype(str).to_dict('list')\n"
+              "    out[e + ' values'] = {n: [repr(v.value), v.unit, repr(v.resolution)] for n, v in r.values.items()}\n"
               "print(json.dumps(out))\n")
     p = subprocess.run([sys.executable, "-c", script, *QUICK], env=_other_blas_env(), capture_output=True,
                        text=True, timeout=600, cwd=tmp_path)
@@ -71,6 +88,9 @@ def test_the_guard_holds_under_another_blas_kernel_and_thread_count(tmp_path):
         frames.append(df)
     diffs = report_mod.compare(_baseline(QUICK), pd.concat(frames, ignore_index=True))
     assert diffs == [], diffs
+    values = pd.concat([_values_frame(exp, {n: (float(v), u, float(r)) for n, (v, u, r) in other[exp + " values"].items()})
+                        for exp in QUICK], ignore_index=True)
+    assert report_mod.compare_values(_values_baseline(QUICK), values) == []
     # the floor has room above what another kernel moves: at least a decade
     assert spread < report_mod.PLATFORM_REL / 10, spread
 
@@ -101,3 +121,32 @@ def test_tolerance_is_the_resolution_or_the_platform_floor():
     assert not report_mod.value_moved("59.12549689", "59.1254968", floor)
     assert report_mod.value_moved("59.12549689", f"{59.12549689 * 1.001:.10g}", floor)
     assert report_mod.value_moved("59.12549689", f"{59.12549689 * (1 + 1e-6):.10g}", floor)
+
+
+def test_the_values_guard_sees_a_fit_s_standard_errors(monkeypatch):
+    """Scaling the plate fit's standard errors by 0.8 moves no claim; the values guard must see it."""
+    from beerepro.physics import fitting
+
+    here = beerepro.run("plate-resistance", write=False, force=True)
+    assert report_mod.compare_values(_values_baseline(["plate-resistance"]), _run_values(here, "plate-resistance")) == []
+    from dataclasses import replace
+
+    real = fitting.linear_lstsq
+    monkeypatch.setattr(fitting, "linear_lstsq", lambda *a, **kw: replace(real(*a, **kw), stderr=real(*a, **kw).stderr * 0.8))
+    mutated = beerepro.run("plate-resistance", write=False, force=True)
+    diffs = report_mod.compare_values(_values_baseline(["plate-resistance"]), _run_values(mutated, "plate-resistance"))
+    assert any("stderr" in d for d in diffs), diffs
+
+
+def test_compare_values_reports_moved_new_and_gone():
+    base = report_mod.values_rows(pd.DataFrame([
+        {"experiment": "e", "name": "a", "value": "2.5", "unit": "m", "resolution": ""},
+        {"experiment": "e", "name": "b", "value": "1", "unit": "1", "resolution": "0.01"},
+        {"experiment": "e", "name": "gone", "value": "1", "unit": "1", "resolution": ""}]))
+    now = report_mod.values_rows(pd.DataFrame([
+        {"experiment": "e", "name": "a", "value": f"{2.5 * 1.001:.10g}", "unit": "m", "resolution": ""},
+        {"experiment": "e", "name": "b", "value": "1.015", "unit": "1", "resolution": "0.01"},
+        {"experiment": "e", "name": "new", "value": "3", "unit": "1", "resolution": ""}]))
+    d = report_mod.compare_values(base, now)
+    assert len(d) == 3 and d[0].startswith("e/a: value 2.5025, baseline 2.5 m")
+    assert any("e/gone" in x and "not computed" in x for x in d) and any("e/new" in x for x in d)

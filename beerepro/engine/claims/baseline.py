@@ -108,3 +108,35 @@ def compare_evidence(name: str, old: str, new: str) -> list[str]:
     return diffs
 
 
+
+
+# --------------------------------------------------------------------- every computed value, not only the claims'
+
+VALUES_BASELINE_NAME = "values-baseline.csv"
+VALUES_COLUMNS = ["experiment", "name", "value", "unit", "tolerance"]
+
+
+def values_rows(values: pd.DataFrame) -> pd.DataFrame:
+    """The values guard's rows from ``experiment, name, value, unit, resolution`` (values.csv of each run with
+    the resolutions of its manifest): each value with its :func:`tolerance_text`."""
+    rows = values.copy()
+    rows["tolerance"] = [tolerance_text(v, r) for v, r in zip(rows["value"], rows["resolution"])]
+    return rows[VALUES_COLUMNS]
+
+
+def compare_values(base: pd.DataFrame, now: pd.DataFrame) -> list[str]:
+    """Every computed value (a fit's parameters and standard errors, an R², what a note prints) that moved
+    beyond its tolerance, appeared or went, against the values baseline."""
+    diffs = []
+    b = {(r["experiment"], r["name"]): r for r in base.to_dict("records")}
+    c = {(r["experiment"], r["name"]): r for r in now.to_dict("records")}
+    for k in sorted(set(b) | set(c)):
+        name = f"{k[0]}/{k[1]}"
+        if k not in c:
+            diffs.append(f"{name}: value in the baseline but not computed")
+        elif k not in b:
+            diffs.append(f"{name}: new value {c[k]['value']} {c[k]['unit']}, not in the baseline")
+        elif value_moved(str(b[k]["value"]), str(c[k]["value"]), str(b[k]["tolerance"])):
+            diffs.append(f"{name}: value {c[k]['value']}, baseline {b[k]['value']} {b[k]['unit']} "
+                         f"(tolerance {b[k]['tolerance']})")
+    return diffs

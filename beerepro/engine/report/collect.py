@@ -116,3 +116,20 @@ def collect(results_root: Path) -> tuple[pd.DataFrame, list[str], list, list[str
     return claims, missing, specs, skipped
 
 
+
+
+def collect_values(results_root: Path, experiments) -> pd.DataFrame:
+    """``experiment, name, value, unit, resolution`` of every computed value of the given (accepted) runs:
+    values.csv as written, and the resolution each run's manifest records."""
+    frames = []
+    for e in experiments:
+        f = results_root / e / "values.csv"
+        if not f.is_file():
+            continue
+        df = pd.read_csv(f, keep_default_na=False, dtype=str)
+        res = (read_manifest(results_root / e) or {}).get("value_resolution") or {}
+        df.insert(0, "experiment", e)
+        df["resolution"] = [str(res.get(n, "")) for n in df["name"]]
+        frames.append(df)
+    return (pd.concat(frames, ignore_index=True) if frames else
+            pd.DataFrame(columns=["experiment", "name", "value", "unit", "resolution"]))

@@ -10,12 +10,15 @@ import pandas as pd
 from beerepro.engine.claims.baseline import (
     BASELINE_COLUMNS,
     BASELINE_NAME,
+    VALUES_BASELINE_NAME,
     compare,
+    compare_values,
     value_tolerance,
+    values_rows,
 )
 from beerepro.engine.claims.claims import BASIS_ORDER, VERDICTS
 from beerepro.engine.report import html as html_report
-from beerepro.engine.report.collect import collect
+from beerepro.engine.report.collect import collect, collect_values
 from beerepro.engine.report.html import claims_rows, ledger_rows
 from beerepro.engine.run.runner import default_results_root
 from beerepro.engine.spec import spec as spec_mod
@@ -60,6 +63,8 @@ def build(results_root: Path | None = None, *, strict: bool = False, update_base
     root = results_root or default_results_root()
     claims, missing, specs, skipped = collect(root)
     baseline_path = spec_mod.experiments_dir() / BASELINE_NAME
+    values_path = spec_mod.experiments_dir() / VALUES_BASELINE_NAME
+    accepted = list(dict.fromkeys(claims["experiment"])) if len(claims) else []
     diffs: list[str] = []
     if update_baseline:
         if missing:
@@ -68,10 +73,14 @@ def build(results_root: Path | None = None, *, strict: bool = False, update_base
         rows = claims.copy()
         rows["value_tolerance"] = [value_tolerance(r) for r in rows.to_dict("records")]
         write_csv(rows[BASELINE_COLUMNS], baseline_path)
+        write_csv(values_rows(collect_values(root, accepted)), values_path)
     elif strict:
-        if not baseline_path.is_file():
-            raise SpecError("no committed baseline", where=str(baseline_path), hint="update-baseline")
+        for path in (baseline_path, values_path):
+            if not path.is_file():
+                raise SpecError("no committed baseline", where=str(path), hint="update-baseline")
         diffs = compare(pd.read_csv(baseline_path, keep_default_na=False, dtype=str), claims)
+        base_values = pd.read_csv(values_path, keep_default_na=False, dtype=str)
+        diffs += compare_values(base_values, values_rows(collect_values(root, accepted)))
     text = render(root, claims, missing, specs, skipped)
     out = root / "REPORT.md"
     check_writable(root)

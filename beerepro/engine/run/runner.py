@@ -298,6 +298,8 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
         "params_read": getattr(result, "params_read", []),
         "dependency_pass": getattr(result, "dependency_pass", ""),
         "value_depends_on": {n: list(d) for n, d in dependency_map(result).items()},
+        # each value's numerical resolution where one was estimated: the values guard's tolerance
+        "value_resolution": {n: v.resolution for n, v in result.values.items() if v.resolution == v.resolution},
     }
     writer.write_result(result, outdir, manifest, f"{resolved.id}: {resolved.spec.title}",
                        figures=resolved.analysis.figures, build_params=resolved.analysis.build_params)

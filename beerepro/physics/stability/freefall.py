@@ -151,6 +151,8 @@ EQ57_MATCH = 1e-8
 #: eq. 56 holds when the exact dV/dt matches −α2 θ̇² to this, relative to the size of dV/dt's terms:
 #: ten thousand roundings of a double, and below any part of α2 θ̇² that a wrong eq. 56 would leave
 EQ56_TOLERANCE = 1e-12
+#: the resolution of eq. 56's check: sixteen roundings of a double, what another machine's libm may move it by
+EQ56_ROUNDING = 16 * 2.0 ** -52
 
 
 @dataclass(frozen=True)
@@ -328,7 +330,9 @@ def resolve(p: FreefallParams, sol: "FreefallResult") -> FreefallResolution:
         energy=np.abs(c.energy - Ef) + fine_rtol * np.abs(Ef),
         decay_rate_fitted=abs(sol.decay_rate_fitted - _fitted_decay(tr.t, tr.lyapunov, sol.alpha2)),
         linear_max_error=abs(sol.linear_max_error - lin_err_f),
-        eq56_relative_error=abs(sol.eq56_relative_error - _eq56_error(tr, sol.alpha2, p.duration)),
+        # the check is rounding by construction: its spread between machines is its own size, some ulps
+        eq56_relative_error=max(abs(sol.eq56_relative_error - _eq56_error(tr, sol.alpha2, p.duration)),
+                                EQ56_ROUNDING),
         attenuation_in_window=abs(sol.attenuation_in_window - att_f),
         eq57_max_error=float(np.abs(e.numeric - num_f).max()))
 
