@@ -1,28 +1,42 @@
-"""Rotations, defined once: elementary rotations, the Z-Y-X Euler convention of eqs. 20 and 50, and its inverse.
+"""Rotations, defined once: the elementary rotation, the Z-Y-X Euler convention of eqs. 20 and 50, and its inverse.
 
 R = R_z(ψ) R_y(θ) R_x(φ): yaw ψ about z, pitch θ about y, roll φ about x
-(Text S5 eq. 20 for the body, Text S6 eq. 50 for the tracked pose).  Every
-function broadcasts over leading axes and keeps a complex dtype, so the
-dynamics can differentiate through it by complex step; scipy's ``Rotation``
-(used in the tests as the reference) cannot.  The compiled kernels of the
-Text S5 simulator carry their own scalar copy of the elementary rotation
-(numba cannot call these array functions); a test checks the two agree.
+(Text S5 eq. 20 for the body, Text S6 eq. 50 for the tracked pose).  The one formula is
+:func:`fill_rotation`, the entries of an elementary rotation from its cosine and sine; every other
+rotation here is a product of elementary ones (:func:`mul3`), and its derivative is the same
+formula at (−sin, cos).  :func:`fill_rotation` is plain indexing and arithmetic, so the same source
+serves numpy arrays (here, broadcasting over leading axes and keeping a complex dtype, so the
+dynamics can differentiate through it by complex step; scipy's ``Rotation``, the tests' reference,
+cannot), the scalar 3x3 arrays of the compiled Text S5 kernels (numba compiles this very function,
+``kernel_core``) and sympy expressions in an object array (the tests' symbolic derivation of D).
 """
 from __future__ import annotations
 
 import numpy as np
 
 
-def _rot(a, axis):
-    a = np.asarray(a)
-    c, s = np.cos(a), np.sin(a)
-    R = np.zeros(a.shape + (3, 3), dtype=np.result_type(a.dtype, float))
-    i, j = [(1, 2), (2, 0), (0, 1)][axis]
-    R[..., axis, axis] = 1.0
+def fill_rotation(c, s, axis, R):
+    """Write the rotation by an angle of cosine ``c`` and sine ``s`` about ``axis`` (0 x, 1 y, 2 z) into ``R``
+    (..., 3, 3), whose other entries must be zero: R[k, k] = 1 on the axis, and with (i, j) the next two
+    axes in cyclic order, R[i, i] = R[j, j] = c, R[i, j] = -s, R[j, i] = s."""
+    i = (axis + 1) % 3
+    j = (axis + 2) % 3
+    R[..., axis, axis] = 1
     R[..., i, i] = c
     R[..., j, j] = c
     R[..., i, j] = -s
     R[..., j, i] = s
+
+
+def _rot(a, axis, derivative=False):
+    a = np.asarray(a)
+    c, s = np.cos(a), np.sin(a)
+    R = np.zeros(a.shape + (3, 3), dtype=np.result_type(a.dtype, float))
+    if derivative:  # d/da of the entries: c -> -s, s -> c, and the axis entry constant
+        fill_rotation(-s, c, axis, R)
+        R[..., axis, axis] = 0
+    else:
+        fill_rotation(c, s, axis, R)
     return R
 
 
@@ -39,9 +53,20 @@ def rot_z(a):
     return _rot(a, 2)
 
 
+def mul3(A, B):
+    """A B for stacks of 3x3 matrices, entry by entry in numpy's elementwise arithmetic (no BLAS kernel, so
+    the rounding is the same on every machine and equals writing the product's entries out)."""
+    A, B = np.broadcast_arrays(A, B)
+    out = np.empty(A.shape, dtype=np.result_type(A.dtype, B.dtype))
+    for i in range(3):
+        for j in range(3):
+            out[..., i, j] = A[..., i, 0] * B[..., 0, j] + A[..., i, 1] * B[..., 1, j] + A[..., i, 2] * B[..., 2, j]
+    return out
+
+
 def body_rotation(phi, theta, psi):
-    """R_b = R_psi R_theta R_phi (eq. 20)."""
-    return rot_z(psi) @ rot_y(theta) @ rot_x(phi)
+    """R_b = R_psi R_theta R_phi (eq. 20); broadcasts, keeps a complex dtype."""
+    return mul3(mul3(rot_z(psi), rot_y(theta)), rot_x(phi))
 
 
 def euler_from_rotation(R):
@@ -52,61 +77,17 @@ def euler_from_rotation(R):
 
 
 def rotation_matrix(roll, pitch, yaw) -> np.ndarray:
-    """R = Rz(yaw) Ry(pitch) Rx(roll) (eq. 50); broadcasts, returns shape (..., 3, 3)."""
+    """R = Rz(yaw) Ry(pitch) Rx(roll) (eq. 50) of real angles; broadcasts, returns shape (..., 3, 3)."""
     roll, pitch, yaw = np.broadcast_arrays(*(np.asarray(a, float) for a in (roll, pitch, yaw)))
-    cf, sf = np.cos(roll), np.sin(roll)
-    ct, st = np.cos(pitch), np.sin(pitch)
-    cp, sp = np.cos(yaw), np.sin(yaw)
-    R = np.empty(roll.shape + (3, 3))
-    R[..., 0, 0] = cp * ct
-    R[..., 0, 1] = cp * st * sf - sp * cf
-    R[..., 0, 2] = cp * st * cf + sp * sf
-    R[..., 1, 0] = sp * ct
-    R[..., 1, 1] = sp * st * sf + cp * cf
-    R[..., 1, 2] = sp * st * cf - cp * sf
-    R[..., 2, 0] = -st
-    R[..., 2, 1] = ct * sf
-    R[..., 2, 2] = ct * cf
-    return R
+    return body_rotation(roll, pitch, yaw)
 
 
 def rotation_derivatives(roll, pitch, yaw) -> np.ndarray:
     """dR/d(roll, pitch, yaw), shape (..., 3, 3, 3) with the angle index third from last."""
     roll, pitch, yaw = np.broadcast_arrays(*(np.asarray(a, float) for a in (roll, pitch, yaw)))
-    cf, sf = np.cos(roll), np.sin(roll)
-    ct, st = np.cos(pitch), np.sin(pitch)
-    cp, sp = np.cos(yaw), np.sin(yaw)
-    z = np.zeros_like(roll)
-    d = np.empty(roll.shape + (3, 3, 3))
-    # d/droll
-    d[..., 0, 0, 0] = z
-    d[..., 0, 0, 1] = cp * st * cf + sp * sf
-    d[..., 0, 0, 2] = -cp * st * sf + sp * cf
-    d[..., 0, 1, 0] = z
-    d[..., 0, 1, 1] = sp * st * cf - cp * sf
-    d[..., 0, 1, 2] = -sp * st * sf - cp * cf
-    d[..., 0, 2, 0] = z
-    d[..., 0, 2, 1] = ct * cf
-    d[..., 0, 2, 2] = -ct * sf
-    # d/dpitch
-    d[..., 1, 0, 0] = -cp * st
-    d[..., 1, 0, 1] = cp * ct * sf
-    d[..., 1, 0, 2] = cp * ct * cf
-    d[..., 1, 1, 0] = -sp * st
-    d[..., 1, 1, 1] = sp * ct * sf
-    d[..., 1, 1, 2] = sp * ct * cf
-    d[..., 1, 2, 0] = -ct
-    d[..., 1, 2, 1] = -st * sf
-    d[..., 1, 2, 2] = -st * cf
-    # d/dyaw
-    d[..., 2, 0, 0] = -sp * ct
-    d[..., 2, 0, 1] = -sp * st * sf - cp * cf
-    d[..., 2, 0, 2] = -sp * st * cf + cp * sf
-    d[..., 2, 1, 0] = cp * ct
-    d[..., 2, 1, 1] = cp * st * sf - sp * cf
-    d[..., 2, 1, 2] = cp * st * cf + sp * sf
-    d[..., 2, 2, :] = 0.0
-    return d
+    Z, Y, X = rot_z(yaw), rot_y(pitch), rot_x(roll)
+    return np.stack([mul3(mul3(Z, Y), _rot(roll, 0, True)), mul3(mul3(Z, _rot(pitch, 1, True)), X),
+                     mul3(mul3(_rot(yaw, 2, True), Y), X)], axis=-3)
 
 
 def wrap_angle(a):

@@ -1,4 +1,5 @@
-"""Quasi-steady blade-element forces on both wings (Text S5.3.2, eqs. 32-41), computed by ``kernels.wing_loads``.
+"""Quasi-steady blade-element forces on both wings (Text S5.3.2, eqs. 32-41), computed by ``kernels.wing_loads``
+(eqs. 34-35 are ``kernels.force_coefficients``, eq. 41 ``kernels.cop_fraction``).
 
 For strip i of a wing (span station r_i, chord c_i, width dr):
   v_le   velocity of its leading-edge point, J_v qdot (eq. 32), body motion included;
@@ -21,40 +22,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from functools import lru_cache
-
+from . import kernels
+from .geometry import Strips, strips  # noqa: F401  (the strips are part of this module's interface)
 from .kinematics import Frames, cross
+from .packing import K_DR, packed
 from .params import RobotParams
-
-
-@dataclass(frozen=True)
-class Strips:
-    r: np.ndarray       # span stations from the pivot (N,), m
-    chord: np.ndarray   # local chord (N,), m
-    dr: float           # strip width, m
-
-
-@lru_cache(maxsize=64)
-def strips(P: RobotParams) -> Strips:
-    """N equal strips along the membrane, chord from the planform at each strip's midpoint."""
-    n = P.strips
-    rh = (np.arange(n) + 0.5) / n
-    return Strips(P.root_offset + rh * P.wing_length, P.mean_chord * P.planform.chord_at(rh), P.wing_length / n)
-
-
-def cop_fraction(aoa, gamma):
-    """Centre of pressure behind the leading edge, as a fraction of the chord (eq. 41): the printed formula,
-    for checks (the model evaluates it in ``kernels.wing_loads``)."""
-    return 0.25 + 0.25 / (1.0 + np.exp(gamma * (1.0 - 4.0 / np.pi * aoa)))
-
-
-def coefficients(aoa, P: RobotParams):
-    """(C_L, C_D) at angles of attack ``aoa`` (eqs. 34-35): the printed formulas, for checks (the model
-    evaluates them in ``kernels.wing_loads``)."""
-    cl = P.lift_coefficient * np.sin(2 * aoa)
-    cd = 0.5 * (P.drag_coefficient_min + P.drag_coefficient_max) - \
-        0.5 * (P.drag_coefficient_max - P.drag_coefficient_min) * np.cos(2 * aoa)
-    return cl, cd
 
 
 @dataclass
@@ -66,26 +38,16 @@ class WingLoads:
     tau: np.ndarray       # (10,) generalised force (eq. 40)
 
 
-@lru_cache(maxsize=64)
-def packed(P: RobotParams, fluid: bool = True, clamp_body: bool = False):
-    """The kernels' constants of ``P`` (cached: ``P`` is frozen)."""
-    from . import kernels
-
-    return kernels.pack(P, fluid, clamp_body)
-
-
 def wing_loads(fr: Frames, qd, P: RobotParams, st: Strips | None = None) -> WingLoads:
     """Strip forces on both wings at one state (``fr`` built from a single state).
 
     Computed by ``kernels.wing_loads``, the function the integrator calls: what is reported is what
     was integrated.
     """
-    from . import kernels
-
     c, rs, chords, _ = packed(P)
     if st is not None and (st.r.size != rs.size or not np.array_equal(st.r, rs) or not np.array_equal(st.chord, chords)):
         c = c.copy()
-        c[kernels.K_DR] = st.dr
+        c[K_DR] = st.dr
         rs, chords = np.ascontiguousarray(st.r, float), np.ascontiguousarray(st.chord, float)
     q = np.ascontiguousarray(np.real(fr.q[0]), float)
     qd = np.ascontiguousarray(qd, float)

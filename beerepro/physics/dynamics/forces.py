@@ -15,20 +15,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import kernels
+from .geometry import actuator_amplitudes  # noqa: F401  (part of this module's interface)
 from .kinematics import Frames
+from .packing import packed
 from .params import RobotParams
-
-
-def actuator_amplitudes(P: RobotParams) -> tuple[float, float]:
-    """(A_r, A_l): a mirror-symmetric drive has A_l = -A_r (see params.py on R_f)."""
-    return P.actuator_amplitude, -P.actuator_amplitude * (1.0 + P.actuator_asymmetry)
 
 
 def body_fluid_tau(fr: Frames, qd, P: RobotParams):
     """Generalised force of body drag and damping torque, the drag force and the torque (world), by the kernels."""
-    from . import kernels
-    from .blade_element import packed
-
     c = packed(P)[0]
     tau, FG = np.zeros(10), np.empty((2, 3))
     kernels.body_fluid(np.ascontiguousarray(np.real(fr.q[0]), float), np.ascontiguousarray(qd, float), c, tau, FG)
@@ -37,9 +32,6 @@ def body_fluid_tau(fr: Frames, qd, P: RobotParams):
 
 def joint_tau(q, qd, t, P: RobotParams):
     """Flexure, hinge-stop, transmission and actuator torques on (alpha_r, beta_r, alpha_l, beta_l), by the kernels."""
-    from . import kernels
-    from .blade_element import packed
-
     tau = np.zeros(10)
     kernels.joint_torques(float(t), np.ascontiguousarray(q, float), np.ascontiguousarray(qd, float), packed(P)[0], tau)
     return tau

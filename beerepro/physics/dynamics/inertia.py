@@ -15,25 +15,15 @@ The printed eq. 12 differentiates D_kj by q_j instead of q_i; that C does not ma
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
 
+from .geometry import body_mass_tensor, wing_added_mass_6x6, wing_com_local  # noqa: F401
 from .kinematics import IAL, IAR, IBL, IBR, MASK_BODY, MASK_LEFT, MASK_RIGHT, NQ, Frames, cross
 from .params import RobotParams
 
 ANGLES = np.arange(3, 10)
 _MASKS = (MASK_BODY, MASK_RIGHT, MASK_LEFT)
 _H = 1e-30
-
-
-def wing_com_local(P: RobotParams) -> np.ndarray:
-    return np.array([0.0, P.wing_cm_span, -P.wing_cm_chord])
-
-
-def body_mass_tensor(P: RobotParams) -> np.ndarray:
-    """Body mass tensor in body axes: m 1 + rho l diag(S_x, S_y, S_z) (eq. 31)."""
-    return P.body_mass * np.eye(3) + P.fluid_density * P.added_mass_length * np.diag(P.body_areas)
 
 
 def mass_matrix(q, P: RobotParams, fr: Frames | None = None):
@@ -57,33 +47,6 @@ def mass_matrix(q, P: RobotParams, fr: Frames | None = None):
     if P.wing_added_mass > 0 and P.fluid_density > 0:
         D += wing_added_mass_matrix(fr, P)
     return D
-
-
-@lru_cache(maxsize=64)
-def wing_added_mass_6x6(P: RobotParams) -> np.ndarray:
-    """Constant 6x6 added-mass matrix of one wing in wing axes, for V = [v_pivot; omega] (wing frame).
-
-    NOT in the paper's model (off unless wing_added_mass > 0).  Each strip is a flat plate of chord c:
-    fluid mass m = rho pi c^2/4 dr moving with the mid-chord point p along the wing normal n, plus
-    rho pi c^4/128 dr about the span axis s (so that about the leading edge the plate's added inertia
-    is the classical 9 pi rho c^4/128 dr), all scaled by wing_added_mass.  With n.v_p = n.v_o + omega.(p x n)
-    the fluid's kinetic energy is 1/2 V^T M6 V.
-    """
-    from .blade_element import strips
-
-    st = strips(P)
-    k = P.wing_added_mass * P.fluid_density * np.pi * st.dr
-    m_n = k * st.chord ** 2 / 4.0
-    i_s = k * st.chord ** 4 / 128.0
-    n = np.array([1.0, 0.0, 0.0])
-    p = np.zeros((st.r.size, 3))
-    p[:, 1] = st.r
-    p[:, 2] = -0.5 * st.chord
-    rows = np.concatenate([np.broadcast_to(n, p.shape), np.cross(p, n)], axis=1)   # (N, 6)
-    M6 = np.einsum("n,ni,nj->ij", m_n, rows, rows)
-    M6[4, 4] += i_s.sum()
-    M6.setflags(write=False)
-    return M6
 
 
 def wing_added_mass_matrix(fr: Frames, P: RobotParams, M6: np.ndarray | None = None):
@@ -181,14 +144,6 @@ def coriolis_vector(dD, qd):
     return Ddot @ qd - 0.5 * np.einsum("i,kij,j->k", qd, dD, qd)
 
 
-def gravity_points(q, P: RobotParams):
-    """World positions of the body COM, both wing COMs and the centre of buoyancy (B, 4, 3)."""
-    fr = Frames(np.atleast_2d(q), P)
-    wc = wing_com_local(P)
-    cb = fr.X + fr.Rb @ np.array([0.0, 0.0, P.buoyancy_height])
-    return fr, np.stack([fr.X, fr.o_r + fr.Rr @ wc, fr.o_l + fr.Rl @ wc, cb], axis=1)
-
-
 def gravity_vector(q, P: RobotParams, fr: Frames | None = None):
     """g(q) = dP/dq for weight and buoyancy (eqs. 13, 30); buoyancy acts at the centre of buoyancy.
 
@@ -206,23 +161,3 @@ def gravity_vector(q, P: RobotParams, fr: Frames | None = None):
     dz = (a[..., 0] * rel[..., 1] - a[..., 1] * rel[..., 0]) * masks
     dz[..., 2] = 1.0
     return np.einsum("n,bnj->bj", w, dz)
-
-
-def potential_energy(q, P: RobotParams):
-    """Gravity + buoyancy + flexure + transmission springs (J), per state."""
-    q = np.atleast_2d(np.asarray(q, float))
-    _, pts = gravity_points(q, P)
-    w = P.gravity * np.array([P.body_mass, P.wing_mass, P.wing_mass, -P.fluid_density * P.displaced_volume])
-    Ug = pts[:, :, 2] @ w
-    Us = 0.5 * P.hinge_stiffness * (q[:, IBR] ** 2 + q[:, IBL] ** 2) + \
-        0.5 * P.transmission_stiffness * (q[:, IAR] ** 2 + q[:, IAL] ** 2)
-    return Ug + Us
-
-
-def total_energy(q, qd, P: RobotParams):
-    """Kinetic (1/2 qdot^T D qdot) + potential energy for states (B, 10)."""
-    q = np.atleast_2d(np.asarray(q, float))
-    qd = np.atleast_2d(np.asarray(qd, float))
-    D = mass_matrix(q, P)
-    T = 0.5 * np.einsum("bi,bij,bj->b", qd, D, qd)
-    return T + potential_energy(q, P)

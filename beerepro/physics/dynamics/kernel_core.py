@@ -7,49 +7,21 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import njit
-
-# indices into the constant vector (filled by kernels.pack)
-(K_PY, K_PZ, K_WCS, K_WCC, K_MB, K_MW, K_IB0, K_IB1, K_IB2, K_IW0, K_IW1, K_IW2, K_MT0, K_MT1, K_MT2, K_JA, K_G,
- K_BUOY, K_BH, K_PH, K_S0, K_S1, K_S2, K_RHO, K_CD, K_KT, K_CL0, K_CD0, K_CDM, K_GAM, K_KH, K_DH, K_KTR, K_DTR,
- K_AR, K_AL, K_F, K_ADD, K_CLAMP, K_FLUID, K_DR, K_HSTOP, K_KSTOP) = range(43)
-NK = 43
-TIP_PITCH = np.radians(85.0)
-TIP_ROLL = np.radians(90.0)
+from ..rotations import fill_rotation
+from .packing import (K_BH, K_BUOY, K_G, K_IB0, K_JA, K_MT0, K_MW, K_PY, K_PZ, K_WCC,  # noqa: F401
+                      K_WCS, K_MB)
 
 # ----------------------------------------------------------------------------- frames
+
+# the elementary rotation of rotations.py, compiled (its one definition; numba compiles the same source)
+_fill_rotation = njit(cache=True)(fill_rotation)
 
 
 @njit(cache=True)
 def _rot_into(a, axis, R):
     """The rotation by ``a`` about body axis ``axis`` (0 x, 1 y, 2 z), written into the 3x3 array R."""
-    c = np.cos(a)
-    s = np.sin(a)
     R[:, :] = 0.0
-    if axis == 0:
-        R[0, 0] = 1.0
-        R[1, 1] = c
-        R[2, 2] = c
-        R[1, 2] = -s
-        R[2, 1] = s
-    elif axis == 1:
-        R[1, 1] = 1.0
-        R[0, 0] = c
-        R[2, 2] = c
-        R[2, 0] = -s
-        R[0, 2] = s
-    else:
-        R[2, 2] = 1.0
-        R[0, 0] = c
-        R[1, 1] = c
-        R[0, 1] = -s
-        R[1, 0] = s
-
-
-@njit(cache=True)
-def _rot(a, axis, dt):
-    R = np.zeros((3, 3), dtype=dt)
-    _rot_into(a, axis, R)
-    return R
+    _fill_rotation(np.cos(a), np.sin(a), axis, R)
 
 
 @njit(cache=True)

@@ -7,9 +7,9 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import njit
-from .kernel_core import (K_AL, K_AR, K_CD, K_CD0, K_CDM, K_CL0, K_CLAMP, K_DH, K_DR, K_DTR, K_F, K_FLUID, K_GAM,
-                          K_HSTOP, K_KH, K_KSTOP, K_KT, K_KTR, K_PH, K_RHO, K_S0, _cholesky, _cholesky_solve, _cross, frames, gravity_in,
-                          mass_matrix_and_bias_in)
+from .kernel_core import _cholesky, _cholesky_solve, _cross, frames, gravity_in, mass_matrix_and_bias_in
+from .packing import (K_AL, K_AR, K_CD, K_CD0, K_CDM, K_CL0, K_CLAMP, K_DH, K_DR, K_DTR, K_F, K_FLUID, K_GAM, K_HSTOP,
+                      K_KH, K_KSTOP, K_KT, K_KTR, K_PH, K_RHO, K_S0)
 
 
 # ----------------------------------------------------------------------------- loads
@@ -46,6 +46,28 @@ def joint_torques(t, q, qd, c, tau):
 
 
 @njit(cache=True)
+def force_coefficients(nv, cv, cl0, cd0, cdmax):
+    """Eqs. 34-35 at a strip whose unit relative velocity v̂ has components ``nv`` along the wing normal and
+    ``cv`` along the chord (so sin α = |nv| and cos α = |cv| for the angle of attack α in [0, 90°]).
+
+    Returns (lift, C_D): C_D = (C_D0 + C_Dmax)/2 - (C_Dmax - C_D0)/2 cos 2α with cos 2α = (cv² - nv²) / (cv² + nv²),
+    and ``lift`` such that C_L f̂_L = lift (n - nv v̂), with C_L = C_L0 sin 2α: |n - nv v̂| = |cv| and
+    sin 2α = 2 |nv| |cv|, so lift = -2 C_L0 nv, the sign putting the lift on the side the wing deflects the
+    flow away from.  No trigonometric function and no division by the speed or by |cv| (finite at α = 90°).
+    Plain arithmetic, so numpy arrays work too.
+    """
+    lift = -2.0 * cl0 * nv
+    cd = 0.5 * (cd0 + cdmax) - 0.5 * (cdmax - cd0) * ((cv * cv - nv * nv) / (cv * cv + nv * nv))
+    return lift, cd
+
+
+@njit(cache=True)
+def cop_fraction(aoa, gamma):
+    """Centre of pressure behind the leading edge as a fraction of the chord (eq. 41); numpy arrays work too."""
+    return 0.25 + 0.25 / (1.0 + np.exp(gamma * (1.0 - 4.0 / np.pi * aoa)))
+
+
+@njit(cache=True)
 def wing_loads(q, qd, c, rs, chords, force, cop, aoa_out, speed_out, tau):
     """Blade-element loads (eqs. 32-41) of both wings: strip forces (2, N, 3) and centres of pressure
     (2, N, 3) in the world frame (relative to the body COM), angle of attack and |v_perp| (2, N),
@@ -59,8 +81,8 @@ def wing_loads_in(q, qd, c, rs, chords, force, cop, aoa_out, speed_out, tau, R, 
     """``wing_loads`` with the frames of q given; with ``store`` false only ``tau`` is written."""
     rho = c[K_RHO]
     cl0 = c[K_CL0]
-    cdm = 0.5 * (c[K_CD0] + c[K_CDM])
-    cda = 0.5 * (c[K_CDM] - c[K_CD0])
+    cd0 = c[K_CD0]
+    cdmax = c[K_CDM]
     gam = c[K_GAM]
     dr = c[K_DR]
     n = rs.size
@@ -110,15 +132,12 @@ def wing_loads_in(q, qd, c, rs, chords, force, cop, aoa_out, speed_out, tau, R, 
                 nv = e0 * n0 + e1 * n1 + e2 * n2
                 cv = e0 * h0 + e1 * h1 + e2 * h2
                 aoa = np.arctan2(abs(nv), abs(cv))
-                # cos 2α from the components, the identity cos(2 atan2(a, b)) = (b² - a²) / (b² + a²):
-                # the same drag law without a cosine per strip
-                cd = cdm - cda * ((cv * cv - nv * nv) / (cv * cv + nv * nv))
+                lift, cd = force_coefficients(nv, cv, cl0, cd0, cdmax)
                 qdyn = 0.5 * rho * U * U * ch * dr
-                lift = -2.0 * cl0 * nv
                 f0 = qdyn * (lift * (n0 - nv * e0) - cd * e0)
                 f1 = qdyn * (lift * (n1 - nv * e1) - cd * e1)
                 f2 = qdyn * (lift * (n2 - nv * e2) - cd * e2)
-                rc = (0.25 + 0.25 / (1.0 + np.exp(gam * (1.0 - 4.0 / np.pi * aoa)))) * ch
+                rc = cop_fraction(aoa, gam) * ch
             x0 += rc * h0
             x1 += rc * h1
             x2 += rc * h2

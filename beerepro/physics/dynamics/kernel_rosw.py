@@ -1,6 +1,7 @@
-"""Compiled kernels of the Text S5 model, part 4: a stiff integrator, the Rosenbrock-W method ROS34PW2.
+"""Compiled kernels of the Text S5 model, part 4: the step of a stiff integrator, the Rosenbrock-W method ROS34PW2.
 
-Import through ``kernels`` (which places numba's cache by a hash of every kernel source file).
+The step and its Jacobian upkeep only: step-size control (with the predictive limit below), sampling and the
+tip-over event are the driver's (``kernel_integrate.integrate``).  Import through ``kernels`` (which places numba's cache by a hash of every kernel source file).
 
 ROS34PW2 (Rang & Angermann, "New Rosenbrock W-methods of order 3 for partial differential algebraic
 equations of index 1", BIT Numer. Math. 45 (2005) 761-787): 4 stages, order 3 with an embedded
@@ -37,11 +38,12 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import njit
-from .kernel_core import TIP_PITCH, TIP_ROLL
-from .kernel_loads import rhs, rhs_and_rate
+from .kernel_loads import rhs
 
 JAC_EVERY = 20  # accepted steps between Jacobian refreshes
 REJECT_REFRESH_AGE = 10  # a rejected step refreshes a Jacobian at least this many accepted steps old
+ERROR_ORDER = 2   # order of the embedded solution whose difference is the error estimate
+FAC_MAX = 5.0     # the largest step growth
 
 
 def ros34pw2():
@@ -151,7 +153,7 @@ def _jacobian(t, y, f, c, rs, chords, M6, thresh, J):
 
 
 @njit(cache=True)
-def _dense(y, U, P, x):
+def dense(y, U, P, x):
     """y + Σ_i U_i Σ_j P_ij x^(j+1)."""
     out = y.copy()
     ns = U.shape[0]
@@ -167,194 +169,95 @@ def _dense(y, U, P, x):
 
 
 @njit(cache=True)
-def _tip(y):
-    return min(TIP_PITCH - abs(y[4]), TIP_ROLL - abs(y[3]))
-
-
-@njit(cache=True)
-def _norm(v, y, y_new, atol, rtol):
-    s = 0.0
-    for i in range(v.size):
-        sc = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol
-        e = v[i] / sc
-        s += e * e
-    return np.sqrt(s / v.size)
-
-
-@njit(cache=True)
-def integrate_rosw(y0, t_end, t_eval, rtol, atol, max_step, stop_on_tip, c, rs, chords, M6, RA, RC, RM, RE, RP,
-                   ralpha, rgamma, jac_every):
-    """ROS34PW2 (tables of ``ros34pw2``) as one compiled loop; returns (t, y, status, nfev) as ``integrate``.
-
-    status 0: reached t_end; 1: |pitch| reached 85 deg or |roll| 90 deg (the state there, located on the
-    dense output, is the last row); -1: the step size fell below the spacing of floats (rows up to the
-    failure are kept).  nfev counts every right-hand side, the Jacobian's included.
-    """
-    n = y0.size
-    ne = t_eval.size
+def step(t, y, f, ft, hh, U, J, W, piv, ut, Ys, r, c, rs, chords, M6, RA, RC, RM, RE, ralpha, rgamma):
+    """One ROS34PW2 step of size ``hh`` from (t, y), f = f(t, y), ft = ∂f/∂t there, with the approximate
+    Jacobian J: (ok, y_new, error estimate, right-hand sides used).  ok is False when the iteration matrix
+    I/(hγ) - J is singular.  The stage increments are left in U (4, n) for :func:`dense`; the error
+    estimate is the work array ``r``."""
+    n = y.size
     ns = RM.size
-    Tout = np.empty(ne + 1)
-    Yout = np.empty((ne + 1, n))
-    nout = 0
-    y = y0.copy()
-    t = 0.0
-    f, ft = rhs_and_rate(t, y, c, rs, chords, M6, True)
-    nfev = 1
-    thresh = np.empty(n)
+    nfev = 0
+    d = 1.0 / (hh * rgamma)
     for i in range(n):
-        thresh[i] = max(atol[i] / rtol, 1e-8)
-    # initial step (Hairer, Norsett & Wanner, as scipy's select_initial_step, for an order-2 error estimate)
-    d0 = _norm(y, y, y, atol, rtol)
-    d1 = _norm(f, y, y, atol, rtol)
-    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
-    h0 = min(h0, t_end)
-    f1 = rhs(t + h0, y + h0 * f, c, rs, chords, M6)
-    nfev += 1
-    d2 = _norm(f1 - f, y, y, atol, rtol) / h0
-    if d1 <= 1e-15 and d2 <= 1e-15:
-        h1 = max(1e-6, h0 * 1e-3)
-    else:
-        h1 = (0.01 / max(d1, d2)) ** (1.0 / 3.0)
-    h = min(100 * h0, h1, max_step)
-    if not h > 0:            # a non-finite start: let the step control shrink to its failure
-        h = min(1e-6, t_end)
-    while nout < ne and t_eval[nout] <= t:
-        Tout[nout] = t
-        Yout[nout] = y
-        nout += 1
-    J = np.empty((n, n))
-    W = np.empty((n, n))
-    piv = np.empty(n, dtype=np.int64)
-    U = np.empty((ns, n))
-    ut = np.empty(ns)
-    Ys = np.empty(n)
-    r = np.empty(n)
-    _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
-    nfev += n
-    jac_fresh = True          # J was evaluated at the current (t, y)
-    age = 0
-    h_prev = 0.0              # the last accepted step and its error norm (for the predictive control)
-    en_prev = 1.0
-    g_old = _tip(y)
-    while t < t_end:
-        min_step = 10 * np.abs(np.nextafter(t, np.inf) - t)
-        h = min(h, max_step)
-        if h < min_step:
-            h = min_step
-        rejected = False
-        while True:
-            if not h >= min_step:
-                return Tout[:nout], Yout[:nout], -1, nfev
-            t_new = t + h
-            if t_new - t_end > 0:
-                t_new = t_end
-            hh = t_new - t
-            d = 1.0 / (hh * rgamma)
+        for j in range(n):
+            W[i, j] = -J[i, j]
+        W[i, i] += d
+    if not _lu(W, piv):
+        return False, y, r, nfev
+    for s in range(ns):
+        # the time row of the autonomised system (t' = 1, a zero Jacobian row): its stage
+        # increment ut[s] carries ∂f/∂t into the stage solve
+        acc_t = 1.0
+        for j in range(s):
+            acc_t += RC[s, j] * ut[j] / hh
+        ut[s] = hh * rgamma * acc_t
+        if s == 0:
             for i in range(n):
-                for j in range(n):
-                    W[i, j] = -J[i, j]
-                W[i, i] += d
-            ok = _lu(W, piv)
-            finite = ok
-            if ok:
-                for s in range(ns):
-                    # the time row of the autonomised system (t' = 1, a zero Jacobian row): its stage
-                    # increment ut[s] carries ∂f/∂t into the stage solve
-                    acc_t = 1.0
-                    for j in range(s):
-                        acc_t += RC[s, j] * ut[j] / hh
-                    ut[s] = hh * rgamma * acc_t
-                    if s == 0:
-                        for i in range(n):
-                            r[i] = f[i] + ft[i] * ut[s]
-                    else:
-                        for i in range(n):
-                            acc = y[i]
-                            for j in range(s):
-                                acc += RA[s, j] * U[j, i]
-                            Ys[i] = acc
-                        fs = rhs(t + ralpha[s] * hh, Ys, c, rs, chords, M6)
-                        nfev += 1
-                        for i in range(n):
-                            acc = fs[i] + ft[i] * ut[s]
-                            for j in range(s):
-                                acc += RC[s, j] * U[j, i] / hh
-                            r[i] = acc
-                    _lu_solve(W, piv, r)
-                    for i in range(n):
-                        U[s, i] = r[i]
-                y_new = y.copy()
-                for i in range(n):
-                    acc = 0.0
-                    ea = 0.0
-                    for s in range(ns):
-                        acc += RM[s] * U[s, i]
-                        ea += RE[s] * U[s, i]
-                    y_new[i] += acc
-                    r[i] = ea
-                en = _norm(r, y, y_new, atol, rtol)
-                finite = np.isfinite(en)
-            if not finite:
-                h = 0.2 * hh
-                rejected = True
-                if not jac_fresh:
-                    _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
-                    nfev += n
-                    jac_fresh = True
-                    age = 0
-                continue
-            if en < 1:
-                if en == 0:
-                    fac = 5.0
-                else:
-                    fac = min(5.0, 0.9 * en ** (-1.0 / 3.0))
-                    if h_prev > 0.0:
-                        # Gustafsson's predictive control (Hairer & Wanner II, eq. IV.8.21)
-                        fac = min(fac, 0.9 * (hh / h_prev) * (en_prev / en) ** (1.0 / 3.0) * en ** (-1.0 / 3.0))
-                if rejected:
-                    fac = min(1.0, fac)
-                h_prev = hh
-                en_prev = max(en, 1e-4)
-                h = hh * fac
-                break
-            h = hh * max(0.2, 0.9 * en ** (-1.0 / 3.0))
-            rejected = True
-            if not jac_fresh and age >= REJECT_REFRESH_AGE:
-                _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
-                nfev += n
-                jac_fresh = True
-                age = 0
-        f_new, ft_new = rhs_and_rate(t_new, y_new, c, rs, chords, M6, True)
-        nfev += 1
-        # tip-over event on the dense output (bisection)
-        t_stop = t_new
-        g_new = _tip(y_new) if stop_on_tip else 1.0
-        hit = stop_on_tip and g_old > 0 and g_new <= 0
-        if hit:
-            a, b = 0.0, 1.0
-            for _ in range(60):
-                m = 0.5 * (a + b)
-                if _tip(_dense(y, U, RP, m)) > 0:
-                    a = m
-                else:
-                    b = m
-            t_stop = t + b * hh
-        while nout < ne and t_eval[nout] <= t_stop:
-            x = (t_eval[nout] - t) / hh
-            Tout[nout] = t_eval[nout]
-            Yout[nout] = _dense(y, U, RP, x) if t_eval[nout] < t_new else y_new
-            nout += 1
-        if hit:
-            Tout[nout] = t_stop
-            Yout[nout] = _dense(y, U, RP, (t_stop - t) / hh)
-            nout += 1
-            return Tout[:nout], Yout[:nout], 1, nfev
-        t, y, f, ft, g_old = t_new, y_new, f_new, ft_new, g_new
-        age += 1
-        jac_fresh = False
-        if age >= jac_every and t < t_end:
-            _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
-            nfev += n
-            jac_fresh = True
-            age = 0
-    return Tout[:nout], Yout[:nout], 0, nfev
+                r[i] = f[i] + ft[i] * ut[s]
+        else:
+            for i in range(n):
+                acc = y[i]
+                for j in range(s):
+                    acc += RA[s, j] * U[j, i]
+                Ys[i] = acc
+            fs = rhs(t + ralpha[s] * hh, Ys, c, rs, chords, M6)
+            nfev += 1
+            for i in range(n):
+                acc = fs[i] + ft[i] * ut[s]
+                for j in range(s):
+                    acc += RC[s, j] * U[j, i] / hh
+                r[i] = acc
+        _lu_solve(W, piv, r)
+        for i in range(n):
+            U[s, i] = r[i]
+    y_new = y.copy()
+    for i in range(n):
+        acc = 0.0
+        ea = 0.0
+        for s in range(ns):
+            acc += RM[s] * U[s, i]
+            ea += RE[s] * U[s, i]
+        y_new[i] += acc
+        r[i] = ea
+    return True, y_new, r, nfev
+
+
+# Jacobian upkeep: ``jac`` = [fresh (J evaluated at the current (t, y)), age (accepted steps since)];
+# each function returns the right-hand sides it used.
+
+
+@njit(cache=True)
+def jacobian_start(t, y, f, atol, rtol, thresh, J, jac, c, rs, chords, M6):
+    """The first Jacobian, at the start, and the difference thresholds of ``_jacobian``."""
+    for i in range(y.size):
+        thresh[i] = max(atol[i] / rtol, 1e-8)
+    _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
+    jac[0] = 1
+    jac[1] = 0
+    return y.size
+
+
+@njit(cache=True)
+def jacobian_after_reject(finite, t, y, f, thresh, J, jac, c, rs, chords, M6):
+    """After a rejected step: refresh a stale Jacobian when the step gave no finite result, or when it is
+    ``REJECT_REFRESH_AGE`` or more accepted steps old."""
+    if jac[0] == 0 and (not finite or jac[1] >= REJECT_REFRESH_AGE):
+        _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
+        jac[0] = 1
+        jac[1] = 0
+        return y.size
+    return 0
+
+
+@njit(cache=True)
+def jacobian_after_advance(more, t, y, f, thresh, J, jac, jac_every, c, rs, chords, M6):
+    """After the driver has moved to the accepted step's end: refresh every ``jac_every`` accepted steps
+    (``more``: the run goes on)."""
+    jac[1] += 1
+    jac[0] = 0
+    if jac[1] >= jac_every and more:
+        _jacobian(t, y, f, c, rs, chords, M6, thresh, J)
+        jac[0] = 1
+        jac[1] = 0
+        return y.size
+    return 0

@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .inertia import christoffel_matrix, christoffel_matrix_as_printed, mass_matrix_and_derivatives, wing_com_local
+from .geometry import wing_com_local
+from .inertia import christoffel_matrix, christoffel_matrix_as_printed, mass_matrix_and_derivatives
 from .kinematics import MASK_LEFT, MASK_RIGHT, R_F, Frames, rot_y, rot_z
 from .params import RobotParams
 

@@ -16,14 +16,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from . import blade_element as be
 from . import kernels
+from .packing import packed
 from .inertia import coriolis_vector, gravity_vector, mass_matrix_and_coriolis, mass_matrix_and_derivatives
 from .kinematics import IAL, IAR, IBL, IBR, IPHI, IPSI, ITHETA, NQ
 from .params import RobotParams
 
 METHODS = ("Radau", "BDF", "LSODA", "RK45", "DOP853", "ROS34PW2")
-COMPILED = ("RK45", "ROS34PW2")  # methods with a compiled loop on the kernels (ROS34PW2 has only that)
+COMPILED = ("RK45", "ROS34PW2")  # methods of the compiled driver on the kernels (ROS34PW2 runs only there)
 BACKENDS = ("auto", "numba", "numpy")
 TIP_PITCH = kernels.TIP_PITCH
 TIP_ROLL = kernels.TIP_ROLL
@@ -123,9 +123,9 @@ def simulate(P: RobotParams, duration: float, *, q0=None, qd0=None, method: str 
     Output is sampled ``samples_per_period`` times per flapping period (1/frequency).
     ``backend``: ``auto``/``numba`` (the kernels, compiled when numba is installed) or ``numpy``
     (the reference route of :class:`Model`).  ``method="RK45"`` on the kernels runs scipy's RK45
-    algorithm as one compiled loop (``kernels.integrate``) unless ``compiled=False``, which calls
+    algorithm in the compiled driver (``kernels.integrate``) unless ``compiled=False``, which calls
     scipy's ``solve_ivp`` with the same right-hand side.  ``method="ROS34PW2"`` is the stiff
-    Rosenbrock-W method as one compiled loop (``kernels.integrate_rosw``), on the kernels only.
+    Rosenbrock-W method in the same compiled driver, on the kernels only.
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
@@ -163,11 +163,9 @@ def simulate(P: RobotParams, duration: float, *, q0=None, qd0=None, method: str 
     kw = {"max_step": max_step} if max_step else {}
     try:
         if use_compiled:
-            run = kernels.integrate_rosw if method == "ROS34PW2" else kernels.integrate
-            table = kernels.ros34pw2() if method == "ROS34PW2" else kernels.tableau()
-            T, Y, status_code, nfev = run(
+            T, Y, status_code, nfev = kernels.integrate(
                 y0, float(duration), t_eval, float(rtol), np.broadcast_to(np.asarray(atol, float), (2 * NQ,)).copy(),
-                float(max_step or np.inf), bool(stop_on_tip), *model._packed, *table)
+                float(max_step or np.inf), bool(stop_on_tip), *model._packed, *kernels.method_tables(method))
             model.nfev = int(nfev)
             message = {0: "The solver successfully reached the end of the integration interval.",
                        1: "A termination event occurred.", -1: "Required step size is less than spacing between "
@@ -256,7 +254,7 @@ def trajectory_columns(sim: SimResult) -> dict:
 def wing_loads_along(sim: SimResult) -> dict:
     """Total wing fluid force and its torque about the body COM (eq. 42) at every output sample (world frame),
     by ``kernels.loads_along`` (the integrator's own wing loads)."""
-    c, rs, chords, _ = be.packed(sim.params)
+    c, rs, chords, _ = packed(sim.params)
     F, G = kernels.loads_along(np.ascontiguousarray(sim.t, float), np.ascontiguousarray(sim.q, float),
                                np.ascontiguousarray(sim.qd, float), c, rs, chords)
     return {"force": F, "torque": G}
@@ -265,7 +263,7 @@ def wing_loads_along(sim: SimResult) -> dict:
 def cycle_mean_wing_force(sim: SimResult, periods: int = 3) -> np.ndarray:
     """Mean world-frame fluid force of both wings over the last ``periods`` periods (N)."""
     m, _ = steady_window(sim, periods)
-    c, rs, chords, _ = be.packed(sim.params)
+    c, rs, chords, _ = packed(sim.params)
     F, _ = kernels.loads_along(np.ascontiguousarray(sim.t[m], float), np.ascontiguousarray(sim.q[m], float),
                                np.ascontiguousarray(sim.qd[m], float), c, rs, chords)
     tw = sim.t[m]

@@ -6,6 +6,8 @@ from beerepro.physics.dynamics import Planform, RobotParams
 from beerepro.physics.dynamics import blade_element as be
 from beerepro.physics.dynamics.kinematics import Frames
 
+from . import oracle
+
 TRI = Planform((0.0, 1.0), (2.0, 0.0))  # chord 2 c_mean at the root, closing linearly at the tip
 
 
@@ -33,7 +35,7 @@ def test_strip_sum_matches_closed_form(beta_deg):
     qd[6] = w
     L = loads_at(P, q, qd)
     aoa = np.radians(90.0 + beta_deg)
-    cl, cd = be.coefficients(aoa, P)
+    cl, cd = oracle.coefficients(aoa, P)
     I2 = tri_moment(P, 2)
     F = L.force[0].sum(axis=0)
     # leading edge of the right wing (along +y) moves along -x for a positive stroke rate
@@ -80,7 +82,7 @@ def test_generalised_force_is_the_jacobian_projection_of_the_strip_forces():
             J = fr.point_jacobian(L.cop[w][None], mask)[0]             # (N, 3, 10)
             tau += np.einsum("nij,ni->j", J, L.force[w])
             # the strip force law, from the printed coefficients: |f| = q_dyn sqrt(C_L^2 + C_D^2)
-            cl, cd = be.coefficients(L.aoa[w], P)
+            cl, cd = oracle.coefficients(L.aoa[w], P)
             st = be.strips(P)
             qdyn = 0.5 * P.fluid_density * L.speed[w] ** 2 * st.chord * st.dr
             assert np.allclose(np.linalg.norm(L.force[w], axis=1), qdyn * np.hypot(cl, cd), rtol=1e-10)
@@ -112,9 +114,38 @@ def test_torque_about_com_matches_body_rotation_forces():
 
 
 def test_centre_of_pressure_eq41():
-    assert be.cop_fraction(np.pi / 4, 5.0) == pytest.approx(0.375)
-    assert be.cop_fraction(0.0, 50.0) == pytest.approx(0.25)
-    assert be.cop_fraction(np.pi / 2, 50.0) == pytest.approx(0.5)
+    """The model's eq. 41 (kernels.cop_fraction) at its limits and midpoint, and against the printed formula."""
+    from beerepro.physics.dynamics import kernels
+
+    assert kernels.cop_fraction(np.pi / 4, 5.0) == pytest.approx(0.375)
+    assert kernels.cop_fraction(0.0, 50.0) == pytest.approx(0.25)
+    assert kernels.cop_fraction(np.pi / 2, 50.0) == pytest.approx(0.5)
+    aoa = np.linspace(0.0, np.pi / 2, 7)
+    assert np.allclose([kernels.cop_fraction(a, 3.0) for a in aoa], oracle.cop_fraction(aoa, 3.0), rtol=1e-14)
+
+
+@pytest.mark.parametrize("aoa_deg", [0.0, 10.0, 45.0, 60.0, 90.0])
+def test_force_coefficients_are_eqs_34_35(aoa_deg):
+    """kernels.force_coefficients, trigonometry-free, against eqs. 34-35 as printed: a unit relative velocity at
+    angle of attack α to the chord in the plane of normal n and chord h gives |lift (n - (n.v̂) v̂)| = C_L0 sin 2α,
+    the lift vector normal to v̂, and C_D of eq. 35 (both signs of the normal component)."""
+    from beerepro.physics.dynamics import kernels
+
+    P = RobotParams()
+    a = np.radians(aoa_deg)
+    cl, cd = oracle.coefficients(a, P)
+    n, h = np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, -1.0])
+    for sign in (1.0, -1.0):
+        v = np.cos(a) * h + sign * np.sin(a) * n
+        nv, cv = v @ n, v @ h
+        lift, cd_k = kernels.force_coefficients(nv, cv, P.lift_coefficient, P.drag_coefficient_min,
+                                                P.drag_coefficient_max)
+        L = lift * (n - nv * v)
+        assert np.linalg.norm(L) == pytest.approx(cl, rel=1e-12, abs=1e-15)
+        assert abs(L @ v) < 1e-15
+        assert cd_k == pytest.approx(cd, rel=1e-12)
+        # the lift pushes the plate away from the side the flow comes from: opposite to the normal component
+        assert L @ n * sign <= 1e-15
 
 
 @pytest.mark.parametrize("span,chord,msg", [

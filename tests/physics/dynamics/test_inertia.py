@@ -4,9 +4,10 @@ import pytest
 
 from beerepro.physics.dynamics import RobotParams
 from beerepro.physics.dynamics.inertia import (christoffel_matrix, christoffel_matrix_as_printed, coriolis_vector,
-                                               gravity_vector, mass_matrix, mass_matrix_and_derivatives,
-                                               potential_energy)
+                                               gravity_vector, mass_matrix, mass_matrix_and_derivatives)
 from beerepro.physics.dynamics.kinematics import Frames, body_rotation, euler_from_rotation
+
+from .oracle import potential_energy
 
 RNG = np.random.default_rng(20170906)
 STATES = [RNG.uniform(-1.2, 1.2, 10) for _ in range(4)]
@@ -73,7 +74,7 @@ def test_printed_eq12_breaks_skew_symmetry():
 
 def test_symbolic_route_agrees():
     pytest.importorskip("sympy")
-    from beerepro.physics.dynamics.symbolic import build_jacobians, mass_matrix_symbolic
+    from .symbolic_reference import build_jacobians, mass_matrix_symbolic
 
     P = RobotParams(fluid_density=1000.0)
     jac = build_jacobians(P)

@@ -3,8 +3,9 @@ import numpy as np
 import pytest
 
 from beerepro.physics.dynamics import RobotParams, simulate, summarize
-from beerepro.physics.dynamics.inertia import total_energy
 from beerepro.physics.dynamics.simulate import Model, initial_state
+
+from .oracle import total_energy
 
 
 def test_energy_conserved_without_fluid_forces_damping_or_drive():

@@ -1,28 +1,37 @@
-"""An independent route to D(q): Jacobians by symbolic differentiation (sympy), used by the tests.
+"""An independent route to D(q): Jacobians by symbolic differentiation (sympy), for the tests.
 
 The numeric route (kinematics.py, inertia.py) builds Jacobian columns from joint axes (a_j x (x - o_j)).
 Here the positions of the three centres of mass and the three rotation matrices are written as
 sympy expressions of q and differentiated: J_v = d p / d q and the angular-velocity columns are
 vee(dR/dq_j R^T).  The Jacobians are lambdified once per parameter set; D follows from eq. 11.
-sympy is needed only for this module (a test dependency).
+sympy is needed only for this module (a test dependency).  The elementary rotations are
+``beerepro.physics.rotations.fill_rotation`` (the one definition) with sympy's cos and sin.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .params import RobotParams
+from beerepro.physics.dynamics.geometry import body_mass_tensor
+from beerepro.physics.dynamics.params import RobotParams
+from beerepro.physics.rotations import fill_rotation
+
+
+def _rot(a, axis, sp):
+    R = np.zeros((3, 3), dtype=object)
+    fill_rotation(sp.cos(a), sp.sin(a), axis, R)
+    return sp.Matrix(R)
 
 
 def _rx(a, sp):
-    return sp.Matrix([[1, 0, 0], [0, sp.cos(a), -sp.sin(a)], [0, sp.sin(a), sp.cos(a)]])
+    return _rot(a, 0, sp)
 
 
 def _ry(a, sp):
-    return sp.Matrix([[sp.cos(a), 0, sp.sin(a)], [0, 1, 0], [-sp.sin(a), 0, sp.cos(a)]])
+    return _rot(a, 1, sp)
 
 
 def _rz(a, sp):
-    return sp.Matrix([[sp.cos(a), -sp.sin(a), 0], [sp.sin(a), sp.cos(a), 0], [0, 0, 1]])
+    return _rot(a, 2, sp)
 
 
 def build_jacobians(P: RobotParams):
@@ -59,8 +68,6 @@ def build_jacobians(P: RobotParams):
 
 def mass_matrix_symbolic(jac, qn, P: RobotParams) -> np.ndarray:
     """D(q) of eq. 11 from the symbolic Jacobians (wing added mass not included)."""
-    from .inertia import body_mass_tensor
-
     Jv, Jw, Rs = jac(qn)
     masses = [Rs[0] @ body_mass_tensor(P) @ Rs[0].T, P.wing_mass * np.eye(3), P.wing_mass * np.eye(3)]
     inertias = [np.diag(P.body_inertia), np.diag(P.wing_cm_inertia()), np.diag(P.wing_cm_inertia())]
