@@ -76,6 +76,90 @@ def test_no_cli_flag_spelled_below_the_cli(sub):
     assert bad == []
 
 
+def _module_graph(sub: str) -> dict[str, set[str]]:
+    """{module: modules of the same folder it imports}, imports at any depth of a file included."""
+    files = {".".join(f.relative_to(PKG.parent).with_suffix("").parts).removesuffix(".__init__"): f
+             for f in _files(sub)}
+    graph = {}
+    for mod, f in files.items():
+        deps = set()
+        for name in _imports(f):
+            while name and name not in files:
+                name = name.rpartition(".")[0]
+            if name and name != mod:
+                deps.add(name)
+        graph[mod] = deps
+    return graph
+
+
+def _cycles(graph) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index, low, stack, on, out = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in graph:
+        if v not in index:
+            visit(v)
+    return out
+
+
+DYN = "beerepro.physics.dynamics."
+# the chain of physics/dynamics, bottom up: each module may import only modules of earlier links
+CHAIN = (("params",), ("geometry", "kinematics"), ("packing", "inertia"), ("kernel_core",), ("kernel_loads",),
+         ("kernel_rk45", "kernel_rosw"), ("kernel_integrate",), ("kernels",), ("blade_element", "forces", "printed"),
+         ("simulate",), ("runs",), ("__init__",))
+
+
+def test_dynamics_is_one_chain():
+    """physics/dynamics imports one way, geometry -> packing -> compiled kernels -> numpy wrappers: no circle
+    (function-local imports included) and every import points to an earlier link of CHAIN."""
+    graph = _module_graph("physics/dynamics")
+    assert _cycles(graph) == []
+    link = {DYN + m: k for k, mods in enumerate(CHAIN) for m in mods}
+    link["beerepro.physics.dynamics"] = link.pop(DYN + "__init__")
+    assert set(link) == set(graph), set(graph) ^ set(link)
+    upward = [f"{m} imports {d}" for m, deps in graph.items() for d in deps if link[d] >= link[m]]
+    assert upward == []
+
+
+def test_function_local_imports_in_dynamics_say_why():
+    """A function-local import in physics/dynamics is there for start-up time only, and says so."""
+    bad = []
+    for f in _files("physics/dynamics"):
+        lines = f.read_text(encoding="utf-8").splitlines()
+        for fn in ast.walk(ast.parse("\n".join(lines))):
+            if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                for node in ast.walk(fn):
+                    if isinstance(node, (ast.Import, ast.ImportFrom)) and "start-up" not in lines[node.lineno - 1]:
+                        bad.append(f"{f.name}:{node.lineno}")
+    assert bad == []
+
+
+def test_the_cycle_search_finds_a_circle():
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+    assert _cycles({"a": {"b"}, "b": set()}) == []
+
+
 # ----------------------------------------------------------------------------- formulas written once
 #
 # Found by their shape in the syntax tree, not by a function's name, so that a copy under any name fails:

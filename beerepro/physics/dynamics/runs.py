@@ -21,7 +21,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ...params import choice, integer, quantity
-from . import printed
+from .. import stability as st
+from . import kernels, printed
 from .kinematics import IAL, IAR, IBL, IBR
 from .params import RobotParams
 from .simulate import (BACKENDS, METHODS, SimResult, cycle_mean_wing_force, initial_state, simulate, summarize,
@@ -107,8 +108,6 @@ def warm_kernels() -> None:
     """Compile the kernels (or load numba's on-disk cache) in this process, with one line on stderr when it
     compiles: call it in the parent before mapping jobs over worker processes, so that they load the
     cache instead of each compiling its own copy."""
-    from . import kernels
-
     kernels.warm()
 
 
@@ -190,13 +189,8 @@ def eq62_beside(stroke_amplitude, frequency, P: RobotParams):
     """Eq. 62 (Text S7.2) with its printed coefficients, R = wing length and R' = mean chord, driven with the
     10-DOF model's stroke amplitude (rad) at each frequency (Hz); NaN amplitudes take the mean of the others.
 
-    Returns the steady state (amplitude, bias in rad, status) or None when nothing can be driven or the
-    stability module is not available.
+    Returns the steady state (amplitude, bias in rad, status) or None when nothing can be driven.
     """
-    try:
-        from .. import stability as st
-    except ImportError:  # pragma: no cover - depends on the other module being present
-        return None
     a0 = np.asarray(stroke_amplitude, float)
     ok = np.isfinite(a0)
     if not ok.any():
