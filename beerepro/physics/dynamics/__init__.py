@@ -3,17 +3,23 @@
 Generalised coordinates (eq. 9), in this order everywhere:
 ``q = [x, y, z, phi, theta, psi, alpha_r, beta_r, alpha_l, beta_l]`` (SI: m, rad).
 
-Modules
-  params         RobotParams (every model constant in SI), RobotSpec (the robot as a spec states it), the planform
-  kinematics     rotations, frames, joint axes, point Jacobians (eqs. 14-26, derived)
-  inertia        D(q) (eqs. 11, 31), dD/dq, Christoffel C (eq. 12, corrected), g(q) (eqs. 13, 30), energy
-  blade_element  quasi-steady strip forces on both wings at once (eqs. 32-41)
-  forces         body drag and damping torque (28-29), flexures, actuators, transmission (43-48)
-  simulate       the ODE right-hand side, integration, run summaries (Text S7.2 stability)
-  runs           RunSettings and the runs of the swim, swim-sweep and hover experiments (calibration by brentq)
-  kernels        the same right-hand side compiled with numba
-  printed        the check of the printed eqs. 12 and 22-26
-  symbolic       an independent sympy derivation of D, used by the tests
+Modules, in the order they import one another (each imports only modules above it)
+  params            RobotParams (every model constant in SI), RobotSpec (the robot as a spec states it), the planform
+  geometry          blade-element strips, body mass tensor (eq. 31), wing 6x6 inertia and added mass, drive amplitudes
+  kinematics        frames, joint axes, point Jacobians (eqs. 14-26, derived), on numpy arrays
+  packing           the kernels' constant vector: the K_* layout and pack(P)
+  inertia           the numpy route to D(q) (eqs. 11, 31), dD/dq, Christoffel C (eq. 12, corrected), g(q) (13, 30)
+  kernel_core       compiled: frames, D(q) and C(q, q̇) q̇ (analytic), g(q), Cholesky
+  kernel_loads      compiled: joint torques (43-48), strip loads (32-41), body fluid loads (28-29), the right-hand side
+  kernel_rk45       compiled: the step of scipy's RK45
+  kernel_rosw       compiled: the step of the stiff Rosenbrock-W method ROS34PW2
+  kernel_integrate  compiled: the one integration driver (step control, sampling, tip-over event)
+  kernels           the compiled kernels in one namespace (numba's cache keyed by all their sources), warm()
+  blade_element     the strip loads of one state as arrays (WingLoads), by the kernels
+  forces            body fluid loads and joint torques of one state, by the kernels
+  printed           the check of the printed eqs. 12 and 22-26
+  simulate          the ODE right-hand side, integration, run summaries (Text S7.2 stability)
+  runs              RunSettings and the runs of the swim, swim-sweep and hover experiments (calibration by brentq)
 """
 from . import printed  # noqa: F401
 from .params import Planform, RobotParams, RobotSpec, default_planform  # noqa: F401

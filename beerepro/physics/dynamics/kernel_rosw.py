@@ -1,7 +1,8 @@
 """Compiled kernels of the Text S5 model, part 4: the step of a stiff integrator, the Rosenbrock-W method ROS34PW2.
 
-The step and its Jacobian upkeep only: step-size control (with the predictive limit below), sampling and the
-tip-over event are the driver's (``kernel_integrate.integrate``).  Import through ``kernels`` (which places numba's cache by a hash of every kernel source file).
+The step and its Jacobian upkeep only: step-size control (with the predictive limit below), sampling
+and the tip-over event are the driver's (``kernel_integrate.integrate``).  Import through ``kernels``
+(which places numba's cache by a hash of every kernel source file).
 
 ROS34PW2 (Rang & Angermann, "New Rosenbrock W-methods of order 3 for partial differential algebraic
 equations of index 1", BIT Numer. Math. 45 (2005) 761-787): 4 stages, order 3 with an embedded
@@ -26,8 +27,8 @@ triangular solve with the factor of D) and a zero t row, which puts every stage 
 A zero t column would also be a W-method of order 3, but a poor one here: the hinge's fast mode
 (eigenvalues near -7000 /s) is driven through the stroke, and with the drive's rate left out the error
 estimate of the hinge rate held the step to ~0.2 ms at rtol 1e-2; with it a run takes about a third
-of the right-hand sides, at better accuracy (tests/physics/dynamics/test_dynamics_stiff.py).  The step size follows the usual
-controller with Gustafsson's predictive limit (Hairer & Wanner II, eq. IV.8.21), which cuts the
+of the right-hand sides, at better accuracy (tests/physics/dynamics/test_dynamics_stiff.py).  The driver's step-size control
+adds Gustafsson's predictive limit (Hairer & Wanner II, eq. IV.8.21) for this method, which cuts the
 rejected steps.
 
 The step is in the transformed variables of Hairer & Wanner (Solving ODEs II, sec. IV.7, eq. 7.25):

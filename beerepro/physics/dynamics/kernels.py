@@ -1,22 +1,24 @@
-"""The equations of the 10-DOF model, written once (compiled by numba when installed).
+"""The compiled kernels of the 10-DOF model in one namespace (compiled by numba when installed).
 
-Everything the integrator and the reports use comes from here: the joint torques with the optional
-hinge stop (eqs. 43-48), the blade-element strip loads (eqs. 32-41), the body drag and damping
-torque (28-29), gravity and buoyancy (13, 30), D(q) (eq. 11 with eq. 31) and the Coriolis and
-centrifugal vector C(q, q̇) q̇.  ``blade_element.wing_loads``, ``forces.joint_tau`` and
-``forces.body_fluid_tau`` call these functions; ``inertia.py`` keeps an independent numpy
-derivation of D (by explicit Jacobians) and of C q̇ (by the complex step), used only to check this one.
+Everything the integrator and the reports use comes from here, each equation written once in the
+kernel files: the joint torques with the optional hinge stop (eqs. 43-48), the blade-element strip
+loads (eqs. 32-41, with eqs. 34-35 in ``force_coefficients`` and eq. 41 in ``cop_fraction``), the body
+drag and damping torque (28-29), gravity and buoyancy (13, 30), D(q) (eq. 11 with eq. 31) and the
+Coriolis and centrifugal vector C(q, q̇) q̇ (kernel_core.py, kernel_loads.py).
+``blade_element.wing_loads``, ``forces.joint_tau`` and ``forces.body_fluid_tau`` call these functions;
+``inertia.py`` keeps an independent numpy derivation of D (by explicit Jacobians) and of C q̇ (by the
+complex step), which the tests check this one against and ``backend="numpy"`` runs.
 
 C q̇ is analytic: each rigid body has a constant 6x6 inertia M about a body-fixed point in body axes
 (the body about its COM, with the eq. 31 added mass; a wing about its pivot, with the optional
 strip-theory added mass), body-frame twist u = B(q) q̇, and
     D = Σ Bᵀ M B,    C q̇ = Σ Bᵀ [M (Ḃ q̇) + (Ω × P, Ω × L + V × P)],   (P, L) = M u
 (Kirchhoff's equations projected on q), with Ḃ q̇ from the joint axes' rates ȧ_j = ω_parent × a_j.
-The strip loops are scalar (no temporary arrays).  ``integrate`` is the one integration driver (kernel_integrate.py: initial step, error norm, step-size
-control, sampling on the dense output, tip-over event) with the step of scipy's RK45 (kernel_rk45.py, the
-same Dormand-Prince tableau, read from scipy) or of the stiff Rosenbrock-W method ROS34PW2
-(kernel_rosw.py); ``method_tables(name)`` gives its trailing arguments.
-numba is optional: ``available()`` says whether it is compiled.
+The strip loops are scalar (no temporary arrays).  ``integrate`` is the one integration driver
+(kernel_integrate.py: initial step, error norm, step-size control, sampling on the dense output,
+tip-over event) with the step of scipy's RK45 (kernel_rk45.py, the same Dormand-Prince tableau, read
+from scipy) or of the stiff Rosenbrock-W method ROS34PW2 (kernel_rosw.py); ``method_tables(name)``
+gives its trailing arguments.  numba is optional: ``available()`` says whether it is compiled.
 """
 from __future__ import annotations
 

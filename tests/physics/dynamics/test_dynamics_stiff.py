@@ -168,3 +168,14 @@ def test_a_failed_run_is_data_not_an_exception(monkeypatch):
 def test_numpy_backend_is_refused():
     with pytest.raises(ValueError, match="ROS34PW2"):
         simulate(RobotParams(), 0.01, method="ROS34PW2", backend="numpy")
+
+
+def test_both_methods_run_in_one_compiled_driver():
+    """RK45 and ROS34PW2 are the same compiled loop (kernels.integrate), one signature for both methods."""
+    P = RobotParams(frequency=9.0, wing_added_mass=1.0, strips=4)
+    a = simulate(P, 0.02, method="RK45", rtol=1e-4)
+    b = simulate(P, 0.02, method="ROS34PW2", rtol=1e-4)
+    assert a.status == b.status == "ok" and a.t.size == b.t.size
+    assert np.abs(a.q[-1] - b.q[-1]).max() < 1e-3 * np.abs(a.q[-1]).max()
+    if kernels.available():
+        assert len(kernels.integrate.signatures) == 1
