@@ -115,8 +115,7 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
 def fragility_summary(results: str | Path | None, experiment_id: str) -> dict | None:
     """Which verdicts of ``experiment_id`` are fragile, what flips them, and how and when they were sampled
     (see :func:`beerepro.engine.fragility.io.fragility_summary`); None if no fragility run is stored."""
-    from beerepro.engine.fragility.io import (
-        fragility_summary as summary,  # start-up time
-    )
+    # start-up time: the fragility modules load pandas
+    from beerepro.engine.fragility.io import fragility_summary as summary
 
     return summary(Path(results) if results is not None else None, experiment_id)

@@ -279,9 +279,8 @@ def _write_result(result, outdir, manifest, title, *, figures, build_params) -> 
         if result.table_units:  # what figures read the written columns' units from (Stored.unit)
             manifest = dict(manifest, table_units=result.table_units)
         if figures:
-            from beerepro.engine.store.reader import (
-                Stored,  # start-up time: pandas only when figures are drawn
-            )
+            # start-up time: pandas only when figures are drawn
+            from beerepro.engine.store.reader import Stored
 
             stored = Stored.read(tmp, build_params, manifest=manifest)
             written += [f"figures/{n}" for n in draw_figures(tmp / "figures", figures, stored)]
