@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MPLBACKEND := Agg
 
-.PHONY: install test test-min test-latest lock all-figures report check-claims bench clean distclean
+.PHONY: install test test-min test-latest lock all-figures report check-claims mutations bench clean distclean
 
 $(BIN)/python:
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found (set PYTHON=...)" >&2; exit 2; }
@@ -67,6 +67,10 @@ report: $(STAMP)
 check-claims: $(STAMP)
 	@d=$$(mktemp -d) && $(BIN)/beerepro run --all --executor process --results $$d && \
 	  $(BIN)/beerepro report --results $$d --strict; rc=$$?; rm -rf $$d; exit $$rc
+
+# each physics mutation of docs/mutations.md applied to a copy of the committed tree: the guard must catch it
+mutations: $(STAMP)
+	$(BIN)/python tools/mutations.py
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py

@@ -58,6 +58,12 @@ claims:
     where: "Text S7.1, eqs. 55-56"
     paper_value: true
     computed: lyapunov_nonincreasing
+  - id: s7-lyapunov-strictly-negative
+    claim: "The derivative of the Lyapunov function V is strictly negative along the motion."
+    where: "Text S7.1, the sentence before eq. 55"
+    paper_value: true
+    computed: lyapunov_rate_strictly_negative
+    note: "Eq. 56 makes V̇ = -α2 θ̇², which is zero wherever θ̇ = 0; along this run θ̇ passes through zero {pitch_rate_zeros:.0f} times (at every turning point of the oscillation). So V̇ ≤ 0, not < 0. The stability the text concludes still follows, by LaSalle's invariance principle (V̇ ≡ 0 forces θ̇ ≡ 0 and then θ = 0), not from a strictly negative derivative."
   - id: s7-eq56
     claim: "Along the solution of eq. 54, dV/dt = -α2 θ̇² (eq. 56)."
     where: "Text S7.1, eq. 56"

@@ -1,4 +1,4 @@
-"""Numerical resolution of the Text S5 simulator runs (issue 10, item 3), shared by swim, hover and
+"""Numerical resolution of the Text S5 simulator runs, shared by swim, hover and
 swim-sweep: a rerun at a tighter solver tolerance and a finer output grid, the error estimate
 |coarse − fine| of each summary number, and the Text S7.2 conditions read against it.
 

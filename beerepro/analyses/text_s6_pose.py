@@ -35,8 +35,8 @@ class PoseExperimentParams(tracking.PoseParams):
                             "'frames/f{frame:05d}.png', relative to the labels file), or 'none'")
 
 
-#: where the spread starts run: "flagged" frames only (issue 9's speed item; the angles move by < 1e-7° from
-#: running them everywhere), or "all" frames (the tables of before issue 9, byte for byte)
+#: where the spread starts run: "flagged" frames only (quicker; the angles move by < 1e-7° from running them
+#: everywhere), or "all" frames
 SPREAD = "flagged"
 
 POSE_ANGLES = ("roll_deg", "pitch_deg", "yaw_deg", "roll_stderr_deg", "pitch_stderr_deg", "yaw_stderr_deg",

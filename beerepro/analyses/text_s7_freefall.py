@@ -67,6 +67,11 @@ def freefall(ctx) -> Result:
     if r56 is not None:
         res.note_claim("s7-eq56", ("Flat: within resolution of the bound. " if side56 == "flat" else "")
                        + f"Relative error {sol.eq56_relative_error:.3g} ± {r56:.2g} against {ff.EQ56_TOLERANCE:g}.")
+    zeros = sol.pitch_rate_zeros
+    res.add_value("pitch_rate_zeros", float(zeros), "1",
+                  description="how often θ̇ passes through zero along eq. 54, where V̇ = -α2 θ̇² is zero")
+    res.add_value("lyapunov_rate_strictly_negative", float(zeros == 0 and sol.alpha2 > 0), "1", derived_from=(),
+                  description="V̇ < 0 at every instant: false wherever θ̇ = 0, which eq. 56 makes V̇ = 0")
     res.add_value("energy_nonincreasing", float(checks["energy"]), "1",
                   description="no step of E rises beyond the numerical resolution")
     res.add_value("stable_in_window", float(sol.stable_in_window), "1")

@@ -47,3 +47,16 @@ def test_a_wrong_eq56_fails(monkeypatch, factor):
     monkeypatch.setattr(ff, "lyapunov_rate_linear", lambda w, a2: factor * real(w, a2))
     sol = ff.solve(_params(rotational_damping=5e-9))
     assert not sol.eq56_holds, sol.eq56_relative_error
+
+
+def test_the_pitch_rate_passes_zero_at_every_turning_point_so_vdot_is_not_strictly_negative():
+    oscillating = ff.solve(_params())
+    # under-damped: θ̇ changes sign twice per period of the natural frequency
+    periods = oscillating.natural_frequency * 0.5
+    assert abs(oscillating.pitch_rate_zeros - 2 * periods) <= 2
+    # over-damped and kicked from upright: one turning point, at the largest tilt
+    kicked = ff.solve(_params(rotational_damping=5e-9, initial_pitch=0.0, initial_pitch_rate=30.0))
+    assert kicked.roots.imag.max() == 0 and kicked.pitch_rate_zeros == 1
+    # over-damped and already falling back: θ̇ keeps its sign, V̇ < 0 at every instant
+    back = ff.solve(_params(rotational_damping=5e-8, initial_pitch=0.2, initial_pitch_rate=-1.0))
+    assert back.roots.imag.max() == 0 and back.pitch_rate_zeros == 0

@@ -1,4 +1,4 @@
-"""Fragility of every verdict over the plausible ranges of a spec's assumptions (issue 10, item 4).
+"""Fragility of every verdict over the plausible ranges of a spec's assumptions.
 
 A design (:mod:`.sampling`) is drawn over every assumption with a ``range:`` in the spec; each row is
 run through the engine as an ordinary run with those values as overrides (no results written) and

@@ -105,8 +105,9 @@ def render(root: Path, claims: pd.DataFrame, missing: list[str], specs, skipped=
          f"Generated {now} from `{root}`. Each numeric claim of the supplement that an experiment can check is "
          "recomputed and compared with the paper's value.", "",
          "Verdicts: **reproduced** (agrees within tolerance), **discrepancy** (does not), **erratum** (the paper's "
-         "own numbers disagree with each other), **not-checkable** (needs unpublished data, or the paper's value "
-         "was a target of a generator or a calibration, so agreement would be reading back an input). "
+         "own numbers disagree with each other), **not-checkable** (needs unpublished data, or a round trip that "
+         "holds: the value was fitted to the very observation the claim states, or the paper's value was a "
+         "generator's target, so agreement only reads it back; a round trip that fails is a **discrepancy**). "
          "Basis: what the computed value rests on — `paper` (only the paper's stated numbers), `synthetic` "
          "(shipped synthetic data), `calibrated`, `user-data`.", ""]
     L += ["## Counts", "", _md_table(counts_table(claims).reset_index().rename(columns={"index": "verdict"})), ""]

@@ -234,6 +234,13 @@ class FreefallResult:
         return self.lyapunov_largest_rise <= DRIFT
 
     @property
+    def pitch_rate_zeros(self) -> int:
+        """How often θ̇ of eq. 54 passes through zero along the run (a sign change between samples, or a
+        sample at zero): at each such instant eq. 56's V̇ = −α2 θ̇² is zero, not negative."""
+        w = self.traces.thetadot_linear
+        return int(np.count_nonzero(w == 0) + np.count_nonzero(np.signbit(w[:-1]) != np.signbit(w[1:])))
+
+    @property
     def eq56_holds(self) -> bool:
         return self.eq56_relative_error < EQ56_TOLERANCE
 
