@@ -115,7 +115,10 @@ def test_hover_in_air_clamped_body():
     assert 5 < lift["stroke_amplitude_deg"][0] < 120
     k = out.tables["kinematics"]
     assert 0 <= k["phase"].iloc[0] < 0.1 and k["phase"].iloc[-1] == pytest.approx(1.0)
-    assert out.claims.set_index("claim_id").loc["movie-s1-lift-carries-weight", "verdict"] == "not-checkable"
+    # the wing's scale was chosen so that it carries the weight: a round trip, which holds or fails
+    c = out.claims.set_index("claim_id").loc["movie-s1-lift-carries-weight"]
+    assert c["fitted_to"] == "movie-s1-lift-carries-weight" and c["note"].startswith("round trip")
+    assert c["verdict"] == ("not-checkable" if c["note"].startswith("round trip holds") else "discrepancy")
 
 
 def test_calibration_finds_the_target():
