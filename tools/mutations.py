@@ -76,7 +76,7 @@ for e in ids:
     claims.append(c)
     values.append(pd.DataFrame([{"experiment": e, "name": n, "value": f"{v.value:.10g}", "unit": v.unit,
                                  "resolution": "" if v.resolution != v.resolution else repr(v.resolution)}
-                                for n, v in r.values.items()]))
+                                for n, v in r.result.values.items()]))
 base = pd.read_csv(experiments_dir() / b.BASELINE_NAME, keep_default_na=False, dtype=str)
 vbase = pd.read_csv(experiments_dir() / b.VALUES_BASELINE_NAME, keep_default_na=False, dtype=str)
 diffs = b.compare(base[base["experiment"].isin(ids)], pd.concat(claims, ignore_index=True))

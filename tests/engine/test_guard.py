@@ -44,7 +44,7 @@ def _values_frame(exp: str, values: dict) -> pd.DataFrame:
 
 
 def _run_values(run, exp: str) -> pd.DataFrame:
-    return _values_frame(exp, {n: (v.value, v.unit, v.resolution) for n, v in run.values.items()})
+    return _values_frame(exp, {n: (v.value, v.unit, v.resolution) for n, v in run.result.values.items()})
 
 
 def _values_baseline(ids) -> pd.DataFrame:
@@ -65,7 +65,7 @@ def test_the_guard_holds_under_another_blas_kernel_and_thread_count(tmp_path):
               "for e in sys.argv[1:]:\n"
               "    r = beerepro.run(e, write=False, force=True)\n"
               "    out[e] = r.claims.astype(str).to_dict('list')\n"
-              "    out[e + ' values'] = {n: [repr(v.value), v.unit, repr(v.resolution)] for n, v in r.values.items()}\n"
+              "    out[e + ' values'] = {n: [repr(v.value), v.unit, repr(v.resolution)] for n, v in r.result.values.items()}\n"
               "print(json.dumps(out))\n")
     p = subprocess.run([sys.executable, "-c", script, *QUICK], env=_other_blas_env(), capture_output=True,
                        text=True, timeout=600, cwd=tmp_path)
