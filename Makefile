@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MPLBACKEND := Agg
 
-.PHONY: install test test-min test-latest lock all-figures report check-claims bench clean distclean
+.PHONY: install test test-fast test-min test-latest lock all-figures report check-claims bench clean distclean
 
 $(BIN)/python:
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found (set PYTHON=...)" >&2; exit 2; }
@@ -22,8 +22,14 @@ $(STAMP): $(BIN)/python pyproject.toml $(LOCK)
 
 install: $(STAMP)
 
+# the whole suite on two workers (pytest-xdist; each test file stays on one worker: see tests/conftest.py)
+XDIST ?= -n 2 --dist loadfile
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest $(XDIST)
+
+# the inner loop: everything but the tests marked slow (engine runs, subprocesses, numba compiles, Dask)
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -m "not slow"
 
 # the suite against the lowest versions pyproject.toml allows (requirements-min.txt), in its own venv
 VENV_MIN ?= .venv-min

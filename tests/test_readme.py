@@ -2,6 +2,8 @@
 import importlib.util
 from pathlib import Path
 
+import pytest
+
 REPO = Path(__file__).resolve().parents[1]
 
 
@@ -18,6 +20,7 @@ def test_readme_text_s5_block_is_the_rendering_of_the_committed_identification()
     assert tool.splice(readme, tool.render()) == readme, "run: python tools/readme_text_s5.py"
 
 
+@pytest.mark.slow
 def test_the_rendering_follows_the_data(tmp_path):
     import shutil
 

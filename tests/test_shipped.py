@@ -82,6 +82,7 @@ def test_text_s5_experiments_share_one_set_of_assumptions():
             assert entry == ref[name], f"{sid}.yaml: assumption {name} differs from swim.yaml"
 
 
+@pytest.mark.slow
 def test_text_s5_experiments_share_the_stated_constants():
     by_spec = _text_s5_entries("params")
     ref = by_spec["swim"]

@@ -13,8 +13,9 @@ def test_classify_and_resolution():
     assert np.allclose(rd.resolution([1.0, 2.0], [1.1, 2.0], 1e-9), [0.1 + 1e-9, 1e-9])
 
 
-def test_direction_and_monotonic_claims_do_not_hang_on_noise_or_the_sweep_start():
-    runs = [beerepro.run("fig-s12", write=False),
+@pytest.mark.slow
+def test_direction_and_monotonic_claims_do_not_hang_on_noise_or_the_sweep_start(shipped_run):
+    runs = [shipped_run("fig-s12"),
             beerepro.run("fig-s12", {"sweep.frequency": {"start": "3.5 Hz", "stop": "15 Hz", "num": 24}}, write=False)]
     for out in runs:
         c = out.claims.set_index("claim_id")

@@ -4,6 +4,7 @@ a legend entry for every curve of Fig. S12 F."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 import beerepro
 from beerepro.engine.stored import Stored
@@ -39,10 +40,11 @@ def _legends_clear_of_data(fig) -> None:
             assert not inside.any(), f"legend {[t.get_text() for t in leg.get_texts()]} covers data"
 
 
-def test_plate_maps_title_is_clear_of_the_next_panel_and_the_scale_holds_every_value(results):
+@pytest.mark.slow
+def test_plate_maps_title_is_clear_of_the_next_panel_and_the_scale_holds_every_value(shipped_results):
     from beerepro.plots.text_s1_plates import fig_s1gh_resistance_maps
 
-    s = Stored.read(beerepro.run("plate-resistance", results=results).outdir)
+    s = Stored.read(shipped_results("plate-resistance"))
     fig = fig_s1gh_resistance_maps(s)
     r = _renderer(fig)
     g, h = fig.axes[0], fig.axes[1]
@@ -56,10 +58,11 @@ def test_plate_maps_title_is_clear_of_the_next_panel_and_the_scale_holds_every_v
     assert norm.vmax <= 1.5 * measured.max() + 1e-9
 
 
-def test_stability_map_scale_ends_where_the_data_end(results):
+@pytest.mark.slow
+def test_stability_map_scale_ends_where_the_data_end(shipped_results):
     from beerepro.plots.text_s7_eq62 import stability_map
 
-    s = Stored.read(beerepro.run("stability-map", results=results).outdir)
+    s = Stored.read(shipped_results("stability-map"))
     t = s.tables["stability_map"]
     top = t.loc[t["status"] == "periodic", "max_abs_pitch_deg"].max()
     fig = stability_map(s)
@@ -69,17 +72,18 @@ def test_stability_map_scale_ends_where_the_data_end(results):
     assert any("f²" in t.get_text() and "α0" in t.get_text() for t in fig.texts)
 
 
-def test_fig_s12_f_names_every_curve(results):
+@pytest.mark.slow
+def test_fig_s12_f_names_every_curve(shipped_results):
     from beerepro.plots.text_s7_eq62 import fig_s12_f
 
-    out = beerepro.run("fig-s12", results=results)
-    fig = fig_s12_f(Stored.read(out.outdir, beerepro.api.show("fig-s12").analysis.build_params))
+    fig = fig_s12_f(Stored.read(shipped_results("fig-s12"), beerepro.api.show("fig-s12").analysis.build_params))
     for ax in fig.axes[:2]:
         labels = [t.get_text() for t in ax.get_legend().get_texts()]
         assert len(labels) == len(ax.get_lines()) - sum(ln.get_label().startswith("_") for ln in ax.get_lines())
         assert "|bias|" in labels
 
 
+@pytest.mark.slow
 def test_takeoff_legend_is_off_a_users_data(tmp_path):
     from beerepro.plots.text_s4_takeoff import fig_s6de_takeoff_speed
 
@@ -88,6 +92,7 @@ def test_takeoff_legend_is_off_a_users_data(tmp_path):
     _legends_clear_of_data(fig_s6de_takeoff_speed(Stored.read(out.outdir)))
 
 
+@pytest.mark.slow
 def test_swim_sweep_legends_are_off_the_data(tmp_path):
     from beerepro.plots.text_s5_sweep import swim_sweep, swim_sweep_calibrated
 

@@ -15,8 +15,8 @@ def _claims(out):
     return out.claims.set_index("claim_id")
 
 
-def test_text_s1_chain_and_verdicts():
-    out = beerepro.run("text-s1", write=False)
+def test_text_s1_chain_and_verdicts(shipped_run):
+    out = shipped_run("text-s1")
     v = out.values
     assert v["water_moles"] == pytest.approx(1.3385e-5, rel=1e-3)
     assert v["ideal_energy"] == pytest.approx(3.828, rel=1e-3)
@@ -52,8 +52,8 @@ def test_text_s1_ohmic_reading_changes_verdicts():
     assert _claims(out).loc["s1-battery-10mg", "verdict"] == "discrepancy"
 
 
-def test_fig_s4_back_solve_and_verdicts():
-    out = beerepro.run("fig-s4", write=False)
+def test_fig_s4_back_solve_and_verdicts(shipped_run):
+    out = shipped_run("fig-s4")
     v = out.values
     assert math.degrees(v["backsolved_contact_angle_soapy"]) == pytest.approx(54.566, abs=0.01)
     assert math.degrees(v["backsolved_contact_angle_clean"]) == pytest.approx(78.84, abs=0.02)
@@ -73,8 +73,8 @@ def test_fig_s4_a_poorly_wetting_plate_fails_the_34um_check():
     assert _claims(out).loc["s2-34um-ok", "verdict"] == "discrepancy"
 
 
-def test_surface_tension_readings():
-    out = beerepro.run("surface-tension", write=False)
+def test_surface_tension_readings(shipped_run):
+    out = shipped_run("surface-tension")
     v = out.values
     w = 175e-6 * 9.8
     assert v["eq6_surface_force"] == pytest.approx(0.972e-3)
@@ -87,8 +87,8 @@ def test_surface_tension_readings():
     assert len(t) == 12 and t["can_hover"].sum() == 4  # 4×2 soapy; 2×2, 4×1, 4×2 clean
 
 
-def test_table_s1_sums():
-    out = beerepro.run("table-s1", write=False)
+def test_table_s1_sums(shipped_run):
+    out = shipped_run("table-s1")
     assert out.values["total_mass_low"] == pytest.approx(163.5e-6)
     assert out.values["total_mass_high"] == pytest.approx(170.5e-6)
     c = _claims(out)
@@ -109,8 +109,8 @@ def test_plate_generator_anchors():
     assert gen.true_resistance(0.2, 0.2) == pytest.approx(98.0)
 
 
-def test_plate_round_trip_recovers_truth_within_errors():
-    out = beerepro.run("plate-resistance", write=False)
+def test_plate_round_trip_recovers_truth_within_errors(shipped_run):
+    out = shipped_run("plate-resistance")
     fitted = out.tables["plate_resistance"].set_index("plate")
     _, truth = gen.make(gen.SEED)
     truth = truth.assign(plate=truth["plate"].astype(str)).set_index("plate")  # plate ids are labels
@@ -135,7 +135,7 @@ def test_plate_round_trip_recovers_truth_within_errors():
                                                                 "resistance_stderr_ohm"]
 
 
-def test_plate_linear_above_method_agrees():
-    a = beerepro.run("plate-resistance", write=False).values["resistance_design"]
+def test_plate_linear_above_method_agrees(shipped_run):
+    a = shipped_run("plate-resistance").values["resistance_design"]
     b = beerepro.run("plate-resistance", {"onset_method": "linear-above"}, write=False).values["resistance_design"]
     assert a == pytest.approx(b, rel=0.05)

@@ -27,6 +27,8 @@ def searched(tmp_path_factory):
     return d, out, files
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_identify_writes_the_committed_sets_format(searched):
     d, out, files = searched
     names = [f.name for f in files]
@@ -46,6 +48,7 @@ def test_identify_writes_the_committed_sets_format(searched):
         assert (d / "results" / "swim-identify" / "figures" / f"{fig}.png").is_file(), fig
 
 
+@pytest.mark.slow
 def test_figures_name_units_as_a_reader_writes_them_and_keep_keys_off_the_points(searched):
     """The pairwise scatter labels each unknown with its declared unit (µN·m, not the column slug 'unm') and
     shows each unknown's distribution on the diagonal (bars, not the x = x line); the Pareto figure's axes say
@@ -73,6 +76,7 @@ def test_figures_name_units_as_a_reader_writes_them_and_keep_keys_off_the_points
     assert all(ax.get_ylabel().startswith("residual") for ax in fig.axes if ax.get_ylabel())
 
 
+@pytest.mark.slow
 def test_tables_have_the_columns_the_issue_names(searched):
     _, out, _ = searched
     best, obs, smp = out.tables["best"], out.tables["observations"], out.tables["samples"]
@@ -88,6 +92,7 @@ def test_tables_have_the_columns_the_issue_names(searched):
     assert "Latin-hypercube samples" in c.loc["identify-feasible-paper", "note"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", ["paper", "added-mass"])
 def test_best_set_reproduces_through_run_swim(searched, tmp_path, model):
     _, out, _ = searched
@@ -106,6 +111,7 @@ def test_best_set_reproduces_through_run_swim(searched, tmp_path, model):
     assert summ["pitch_amplitude_deg"] == pytest.approx(o["fig-s2b-pitch-under-5deg"], rel=1e-9, abs=1e-12)
 
 
+@pytest.mark.slow
 def test_check_mode_runs_the_committed_set_again(searched):
     d, out, _ = searched
     r = runner.prepare("swim-identify", {**RUN, **OBS}, inputs={"identified": d / "data" / "swim_identified.csv",
@@ -124,6 +130,7 @@ def test_unknown_model_and_bad_sample_count_are_one_line_errors(tmp_path):
     assert not any(tmp_path.iterdir())
 
 
+@pytest.mark.slow
 def test_sweep_runs_under_the_identified_set(searched):
     d, out, _ = searched
     r = runner.prepare("swim-sweep-identified", {**RUN, "model": "added-mass", "sweep.frequency": ["20 Hz", "25 Hz"],
@@ -146,6 +153,7 @@ def test_sweep_runs_under_the_identified_set(searched):
     assert sw.result.values["resonant_ascent_speed"].basis == "user-data"
 
 
+@pytest.mark.slow
 def test_reference_reruns_pair_with_screened_rows_and_give_the_identified_set(searched):
     _, out, _ = searched
     smp, best = out.tables["samples"], out.tables["best"]
@@ -167,6 +175,7 @@ def test_reference_reruns_pair_with_screened_rows_and_give_the_identified_set(se
                                  "scale", "max_error_over_scale", "verdict_flips"]
 
 
+@pytest.mark.slow
 def test_screening_error_is_zero_when_screening_runs_at_the_reference_settings(tmp_path):
     same = {"screen_rtol": 1e-4, "screen_paper_solver": "RK45", "paper_rtol": 1e-4, "rtol": 1e-4,
             "confirm_samples": 1, "accuracy_samples": 1}
@@ -197,6 +206,7 @@ def _committed_air_run(model, *, rtol, nudge=0.0):
                       clamp_body=True).lift_to_weight
 
 
+@pytest.mark.slow
 def test_finding_the_paper_models_air_run_is_sensitive_to_its_inputs():
     """docs/dynamics.md: a 1e-13 change of the drive moves the paper model's lift in air by a sizeable
     fraction of the weight, at any tolerance; the shipped model's converges as the tolerance tightens."""

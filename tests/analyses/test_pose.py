@@ -14,8 +14,8 @@ POSE_COLUMNS = ["frame", "roll_deg", "pitch_deg", "yaw_deg", "rms_residual_m", "
                 "pitch_stderr_deg", "yaw_stderr_deg", "status"]
 
 
-def test_shipped_pose_recovers_generator_pitch():
-    out = beerepro.run("pose", write=False)
+def test_shipped_pose_recovers_generator_pitch(shipped_run):
+    out = shipped_run("pose")
     t = out.tables["pose"]
     assert list(t.columns[:1]) == ["frame"] and set(POSE_COLUMNS) <= set(t.columns)
     assert len(t) == 180 and (t["status"] == "ok").all()
@@ -35,8 +35,8 @@ def test_shipped_pose_recovers_generator_pitch():
     assert c.loc["fig-s2b-pitch-below-5deg", "verdict"] == "not-checkable"
 
 
-def test_shipped_scale_round_trip():
-    out = beerepro.run("scale", write=False)
+def test_shipped_scale_round_trip(shipped_run):
+    out = shipped_run("scale")
     assert out.values["scale"] == pytest.approx(sp.SCALE_M_PER_PX, rel=2e-3)
     assert 0 < out.values["scale_stderr"] < 1e-3 * sp.SCALE_M_PER_PX
 
@@ -141,6 +141,8 @@ def test_scale_bad_points(tmp_path):
     assert out.values["scale"] == pytest.approx(sp.SCALE_M_PER_PX, rel=3e-3)
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_frame_image_is_drawn_under_the_fit(tmp_path):
     from matplotlib import image
 
@@ -156,6 +158,8 @@ def test_frame_image_is_drawn_under_the_fit(tmp_path):
         beerepro.fit("pose", files, {**params, "frame_image": "frames/g{frame}.png"}, write=False)
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_figures_redraw_from_stored_results(tmp_path):
     from beerepro import api
 

@@ -1,12 +1,15 @@
 """The scale experiment's labelled-image figure (issue 11, item 21) and the table it is drawn from."""
 import numpy as np
 import pandas as pd
+import pytest
 from matplotlib import image as mpimg
 
 import beerepro
 from beerepro.plots.text_s6_scale import _nice_length
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_labelled_points_table_gives_back_the_distances_and_the_figure_is_drawn(results):
     out = beerepro.run("scale", results=results, force=True)
     pts = pd.read_csv(out.outdir / "tables" / "labelled_points.csv")

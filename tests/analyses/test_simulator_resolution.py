@@ -78,8 +78,8 @@ def test_engine_flat_against_a_bound():
     assert not within_resolution(c, 4.99, "")  # no estimate: the plain check decides
 
 
-def test_hover_resolution_is_positive_and_small():
-    out = beerepro.run("hover", write=False)
+def test_hover_resolution_is_positive_and_small(shipped_run):
+    out = shipped_run("hover")
     v = out.result.values
     for name in ("stroke_amplitude", "hinge_pitch_amplitude", "mean_lift", "lift_to_weight"):
         r = v[name].resolution
@@ -88,6 +88,7 @@ def test_hover_resolution_is_positive_and_small():
     assert "±" in c["note"] and c["evidence"].startswith("mean_lift=")
 
 
+@pytest.mark.slow
 def test_freefall_resolution_is_positive_small_and_bounds_the_checks():
     p = ff.FreefallParams(inertia=8e-9, drag_coefficient=1.2e-4, moment_arm=5e-3, rotational_damping=3e-10,
                           descent_speed=4.8, gravity=9.8, initial_pitch=math.radians(10),

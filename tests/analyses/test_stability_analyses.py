@@ -21,6 +21,7 @@ def _verdict(out, cid):
     return c.loc[cid, "verdict"], c.loc[cid, "computed_value"]
 
 
+@pytest.mark.slow
 def test_fig_s12_table_and_claims(s12):
     t = s12.tables["pitch_vs_frequency"]
     for col in ("frequency_hz", "pitch_amplitude_deg", "pitch_bias_deg", "status"):
@@ -45,6 +46,7 @@ def test_fig_s12_table_and_claims(s12):
     assert s12.values["text_direction_holds"] + s12.values["caption_direction_holds"] <= 1
 
 
+@pytest.mark.slow
 def test_fig_s12_torque_limited_sweep(s12):
     t = s12.tables["pitch_vs_frequency_torque_limited"]
     assert list(t["stroke_amplitude_deg"]) == pytest.approx([60, 30])
@@ -52,6 +54,7 @@ def test_fig_s12_torque_limited_sweep(s12):
     assert a[0] / a[1] == pytest.approx(2.0, rel=0.02)
 
 
+@pytest.mark.slow
 def test_fig_s12_readings(s12):
     r = s12.tables["factor_of_three_readings"].set_index("reading")
     tl = [k for k in r.index if k.startswith("steady state, torque-limited")][0]
@@ -59,6 +62,8 @@ def test_fig_s12_readings(s12):
     assert s12.values["torque_limited_ratio"] == pytest.approx(2.0, rel=0.02)
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_freefall_claims_and_errata(tmp_path):
     out = beerepro.run("freefall", {"n_points": 300, "eq57_decay_times": 0.5, "duration": "0.5 s"}, results=tmp_path)
     c = out.claims.set_index("claim_id")
@@ -70,6 +75,8 @@ def test_freefall_claims_and_errata(tmp_path):
     assert out.values["decay_rate"] == pytest.approx(out.values["alpha2"] / (2 * 8e-9), rel=1e-6)
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_stability_map_marks_a_failing_point_and_keeps_the_rest(tmp_path):
     # τ_o = 2e-6 N·m exceeds F_b,b l = 4e-7 N·m: that point has no orbit and tumbles
     out = beerepro.run("stability-map", {"sweep.frequency": [5, 10], "sweep.stroke_amplitude": ["30 deg"],
@@ -109,6 +116,7 @@ def test_batches_are_sized_as_points_over_workers():
     assert batch_size(360, 2, limit=64) == 64 and batch_size(3, 8) == 1
 
 
+@pytest.mark.slow
 def test_stability_map_table_is_the_same_for_serial_and_process_executors():
     from beerepro.engine.store import CSV_KW
 

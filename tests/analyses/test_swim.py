@@ -13,6 +13,7 @@ TRAJ = ["t_s", "x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg", "stroke_
         "stroke_left_deg", "pitch_left_deg"]
 
 
+@pytest.mark.slow
 def test_swim_tables_values_and_claims():
     out = beerepro.run("swim", params=FAST, write=False)
     tr, sm = out.tables["trajectory"], out.tables["summary"]
@@ -43,6 +44,7 @@ def test_swim_tables_values_and_claims():
         assert c.loc[cid, "verdict"] == "erratum", cid
 
 
+@pytest.mark.slow
 def test_no_fluid_no_drive_is_free_fall():
     out = beerepro.run("swim", params=dict(FAST, fluid_density="0 kg/m^3", actuator_amplitude="0 uN*m",
                                            gravity="9.8 m/s^2"), write=False)
@@ -51,6 +53,7 @@ def test_no_fluid_no_drive_is_free_fall():
     assert out.tables["summary"]["stable"][0] == False  # noqa: E712 - it falls
 
 
+@pytest.mark.slow
 def test_initial_attitude_is_applied():
     out = beerepro.run("swim", params=dict(FAST, initial_pitch="10 deg", duration="0.05 s"), write=False)
     assert out.tables["trajectory"]["pitch_deg"].iloc[0] == pytest.approx(10.0)
@@ -67,6 +70,7 @@ def test_bad_values_are_one_line_errors(key, value, frag):
         beerepro.run("swim", params=dict(FAST, **{key: value}), write=False)
 
 
+@pytest.mark.slow
 def test_sweep_point_is_executor_independent():
     from beerepro.engine import runner
 
@@ -83,6 +87,7 @@ def test_sweep_point_is_executor_independent():
     assert pickle.loads(pickle.dumps(job)) == job  # what an executor ships
 
 
+@pytest.mark.slow
 def test_sweep_two_points_and_eq62_column():
     out = beerepro.run("swim-sweep", params=dict(FAST, calibrate_drive=False,
                                                  **{"sweep.frequency": ["18 Hz", "20 Hz"]}), write=False)
@@ -94,6 +99,7 @@ def test_sweep_two_points_and_eq62_column():
     assert set(out.claims["verdict"]) <= {"reproduced", "discrepancy", "not-checkable", "erratum"}
 
 
+@pytest.mark.slow
 def test_sweep_calibrated_path_runs():
     # without gravity the wings' lift makes the robot rise, so the first drive already meets a tiny target
     out = beerepro.run("swim-sweep", params=dict(FAST, gravity="0 m/s^2", target_ascent_speed="0.001 cm/s",
@@ -106,6 +112,7 @@ def test_sweep_calibrated_path_runs():
     assert c.loc["fig-s2-pitch-under-5deg-calibrated", "basis"] == "calibrated"
 
 
+@pytest.mark.slow
 def test_hover_in_air_clamped_body():
     out = beerepro.run("hover", params={"duration": "0.0189 s", "strips": 4, "steady_periods": 2, "backend": "numpy",
                                         "samples_per_period": 20}, write=False)

@@ -11,9 +11,9 @@ from beerepro.synthetic import pressure as psyn
 from beerepro.synthetic import takeoff as tsyn
 
 
-@pytest.fixture(scope="module")
-def shipped_takeoff():
-    return beerepro.run("takeoff-speed", write=False)
+@pytest.fixture
+def shipped_takeoff(shipped_run):
+    return shipped_run("takeoff-speed")
 
 
 def test_takeoff_round_trip_recovers_every_trial_within_its_error(tmp_path):
@@ -86,8 +86,8 @@ def test_pressure_events_of_an_analytic_trace_file(tmp_path):
     assert np.isnan(out.values["peak_reduction_factor"])  # no reference: the shipped one is not mixed in
 
 
-def test_shipped_pressure_run_recovers_its_calibration():
-    out = beerepro.run("pressure", write=False)
+def test_shipped_pressure_run_recovers_its_calibration(shipped_run):
+    out = shipped_run("pressure")
     v = out.values
     assert v["peak_reduction_factor"] == pytest.approx(3.4, rel=0.02)
     assert v["pulse_width_increase"] == pytest.approx(0.39, abs=0.015)
@@ -97,9 +97,9 @@ def test_shipped_pressure_run_recovers_its_calibration():
     assert set(out.claims["basis"]) == {"synthetic"}  # synthetic traces, calibrated to the paper: synthetic
 
 
-@pytest.fixture(scope="module")
-def shipped_momentum():
-    return beerepro.run("water-momentum", write=False)
+@pytest.fixture
+def shipped_momentum(shipped_run):
+    return shipped_run("water-momentum")
 
 
 def test_shipped_water_momentum_budget(shipped_momentum):

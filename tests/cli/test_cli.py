@@ -37,6 +37,8 @@ def test_list_and_show(cli):
     assert "ASSUMPTION [--set]" in r.output and "30 deg" in r.output
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_run_with_override_and_cache(cli, results):
     r = cli.invoke(main, ["run", "fig-s4", "--results", str(results), "--set", 'surface_tension=72.8 mN/m'])
     assert r.exit_code == 0, r.output
@@ -89,6 +91,7 @@ def _write(tmp_path, text):
     return p
 
 
+@pytest.mark.slow
 def test_fit_on_user_data(cli, tmp_path):
     src = (EXPERIMENTS / "data" / "plate_resistance_synthetic.csv").read_text()
     user = _write(tmp_path, "\n".join(l for l in src.splitlines() if not l.startswith("#")) + "\n")
@@ -137,6 +140,7 @@ def private_experiments(tmp_path, monkeypatch):
     return exp
 
 
+@pytest.mark.slow
 def test_report_counts_and_strict_baseline(cli, results, private_experiments):
     r = cli.invoke(main, ["report", "--results", str(results)])
     assert r.exit_code == 0 and "not run yet" in r.output
@@ -174,6 +178,7 @@ def test_generate_writes_synthetic_file(cli, tmp_path):
     assert r.exit_code == 2
 
 
+@pytest.mark.slow
 def test_python_dash_m_has_every_command():
     """`python -m beerepro` and `python -m beerepro.cli` offer what the `beerepro` script offers (the audit
     found only the five core commands under `-m beerepro.cli`: the others register on the imported module)."""

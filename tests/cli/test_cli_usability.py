@@ -58,6 +58,7 @@ def test_numbers_that_need_no_unit_still_work(cli, results):
 
 # ------------------------------------------------------------------ item 13: where results go by default
 
+@pytest.mark.slow
 def test_default_results_root_is_the_project_you_stand_in_else_dot_results(cli, tmp_path, monkeypatch):
     outside = tmp_path / "elsewhere"
     outside.mkdir()
@@ -81,6 +82,7 @@ def test_default_results_root_is_the_project_you_stand_in_else_dot_results(cli, 
 
 # ------------------------------------------------------------------ item 14: per-experiment help
 
+@pytest.mark.slow
 def test_fit_help_for_one_experiment_lists_its_inputs_and_parameters(cli):
     r = cli.invoke(main, ["fit", "pressure", "--help"])
     assert r.exit_code == 0, r.output
@@ -102,6 +104,7 @@ def test_show_lists_input_columns_parameter_ranges_and_sources(cli):
     assert "[source: Text S7.2]" in r.output
 
 
+@pytest.mark.slow
 def test_the_help_examples_of_fit_run(cli, results):
     # the README's and fit --help's plate example, on the shipped plate data
     r = cli.invoke(main, ["fit", "plate-resistance", "--data", str(PLATES), "--set", "onset_method=linear-above",
@@ -112,6 +115,7 @@ def test_the_help_examples_of_fit_run(cli, results):
 
 # ------------------------------------------------------------------ item 16: name what the user typed
 
+@pytest.mark.slow
 def test_fit_pose_without_geometry_says_which_file_it_used(cli, results):
     r = cli.invoke(main, ["fit", "pose", "--labels", str(LABELS), "--results", str(results)])
     assert r.exit_code == 0, r.output
@@ -127,6 +131,7 @@ def test_a_unit_error_in_a_fit_option_names_that_option(cli, results):
 
 # ------------------------------------------------------------------ item 18: --json
 
+@pytest.mark.slow
 def test_json_output_of_list_show_run_and_report(cli, results):
     listed = json.loads(cli.invoke(main, ["list", "--json"]).output)
     assert {"fig-s4", "text-s1"} <= {e["id"] for e in listed}
@@ -144,6 +149,7 @@ def test_json_output_of_list_show_run_and_report(cli, results):
 
 # ------------------------------------------------------------------ item 20: shell completion
 
+@pytest.mark.slow
 def test_shell_completion_offers_experiment_ids(cli):
     env = {"_BEEREPRO_COMPLETE": "bash_complete", "COMP_WORDS": "beerepro fit p", "COMP_CWORD": "2"}
     r = cli.invoke(main, [], env=env, prog_name="beerepro")

@@ -3,6 +3,7 @@ import csv
 import json
 import shutil
 
+import pytest
 from click.testing import CliRunner
 
 from beerepro.cli import main
@@ -13,6 +14,7 @@ def _run(root, *extra):
     assert r.exit_code == 0, r.output
 
 
+@pytest.mark.slow
 def test_diff_lists_moved_values_and_changed_verdicts(tmp_path):
     a, b = tmp_path / "a", tmp_path / "b"
     _run(a)

@@ -83,6 +83,7 @@ def test_numeric_ids_are_echoed_as_written(tmp_path):
     assert "plate 2:" in r.output and "2.0" not in r.output
 
 
+@pytest.mark.slow
 def test_text_plate_ids_are_accepted_and_kept(tmp_path):
     df = _sweeps()
     names = {k: f"{chr(ord('A') + k - 1)}" for k in df["plate"].unique()}

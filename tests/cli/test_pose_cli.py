@@ -17,6 +17,7 @@ def cli():
     return CliRunner()
 
 
+@pytest.mark.slow
 def test_fit_pose_with_view_loss_and_scale(cli, tmp_path):
     r = cli.invoke(main, ["fit", "pose", "--labels", str(LABELS), "--geometry", str(GEOMETRY), "--scale", "0.125 mm",
                           "--view", "paper", "--loss", "paper", "--results", str(tmp_path)])
@@ -59,6 +60,8 @@ def test_fit_pose_bad_file_exit_2(cli, tmp_path):
     assert not out.exists() or not any(out.rglob("*"))
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_fit_scale_and_runs(cli, tmp_path):
     r = cli.invoke(main, ["fit", "scale", "--labels", str(DATA / "scale_aquarium_synthetic.csv"),
                           "--known-length", "30 cm", "--results", str(tmp_path)])

@@ -49,8 +49,9 @@ def test_calibrate_rejects_other_experiments_and_bad_options(cli):
     assert r.exit_code == 2 and "stroke_amplitude" in r.output
 
 
-def test_calibrate_reports_the_search(cli):
-    r = cli.invoke(main, ["calibrate", "fig-s12", "--grid", "2", "--json", "--set", "stroke_amplitude=10 deg",
+def test_calibrate_reports_the_search(cli, tmp_path):
+    r = cli.invoke(main, ["calibrate", "fig-s12", "--grid", "2", "--json", "--results", str(tmp_path),
+                          "--set", "stroke_amplitude=10 deg",
                           "--set", "stroke_amplitude_min=10 deg", "--set", "stroke_amplitude_max=20 deg",
                           "--set", "wing_span_max=12 mm"])
     assert r.exit_code == 0, r.output
@@ -60,6 +61,8 @@ def test_calibrate_reports_the_search(cli):
     assert s["torque_limited_ratio"] == pytest.approx(2.0, rel=0.03)
     assert set(s["sensitivity"]) == {"wing_span", "mean_chord", "stroke_amplitude"}
     assert 1.4 < s["stroke_exponent"] < 1.8
+    # written beside the overridden run in the given root (it once went to the checkout's results/)
+    assert list(tmp_path.glob("runs/fig-s12-*/calibration/summary.json"))
 
 
 def test_help_has_examples(cli):

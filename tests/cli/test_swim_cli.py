@@ -14,6 +14,8 @@ def cli():
     return CliRunner()
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_run_swim_writes_tables_and_figures(cli, tmp_path):
     r = cli.invoke(main, ["run", "swim", "--results", str(tmp_path)] + FAST)
     assert r.exit_code == 0, r.output
@@ -43,6 +45,7 @@ def test_bad_input_exit_2_nothing_written(cli, tmp_path, setting, frag):
     assert not (tmp_path / "swim").exists()
 
 
+@pytest.mark.slow
 def test_planform_that_does_not_close(cli, tmp_path):
     bad = tmp_path / "wing.csv"
     bad.write_text("span_fraction,chord_fraction\n0,1\n0.5,1.2\n1,0.4\n")

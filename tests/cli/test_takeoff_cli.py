@@ -29,6 +29,7 @@ def _good_trace(path):
                                                 decay=2.0, bubble_period=1e-3, tail_decay=1e-3))
 
 
+@pytest.mark.slow
 def test_fit_water_momentum_with_units_and_trajectory(cli, tmp_path):
     t = np.arange(0, 3e-3, 1 / 9500)
     traj = tmp_path / "traj.csv"
@@ -48,6 +49,8 @@ def test_fit_water_momentum_with_units_and_trajectory(cli, tmp_path):
     assert set(c.loc[c.claim_id == "s4-pw-openings-2", "basis"]) == {"user-data"}
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_fit_pressure_and_takeoff_speed(cli, tmp_path):
     res = tmp_path / "out"
     r = cli.invoke(main, ["fit", "pressure", "--data", str(_good_trace(tmp_path / "p.csv")), "--results", str(res)])
@@ -116,6 +119,7 @@ def test_bad_parameter_value(cli, tmp_path):
          "dimension")
 
 
+@pytest.mark.slow
 def test_errors_name_the_option_the_user_typed(cli, tmp_path):
     msg = _bad(cli, tmp_path, ["fit", "water-momentum", "--pressure", str(OPENINGS), "--velocity-profile",
                                "trajectory"], "needs a trajectory input")

@@ -147,6 +147,7 @@ def test_a_sweep_given_to_an_analysis_that_ignores_it_is_refused(tmp_path):
     assert beerepro.show("surface-tension").sweep  # an analysis that sweeps still takes one
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("results", ["/proc/beerepro-x", "/dev/null/x", "/sys/beerepro-x"])
 @pytest.mark.parametrize("command", ["run", "fit", "report"])
 def test_a_results_folder_that_cannot_be_written_is_one_line(tmp_path, results, command):
@@ -176,6 +177,7 @@ def test_a_read_only_results_folder_is_one_line(tmp_path, command):
         ro.chmod(0o755)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("command", ["run", "fit", "report"])
 def test_a_folder_this_process_may_not_write_is_one_line_for_root_too(tmp_path, command, monkeypatch):
     """The case above where chmod cannot make one (root writes into read-only folders, and CI runs as
@@ -279,6 +281,7 @@ def test_a_data_file_is_never_echoed(tmp_path):
     assert "the file has: plate, width_um, gap (µm)" in line
 
 
+@pytest.mark.slow
 def test_a_million_digit_value_gives_a_short_line(tmp_path):
     head = "component,quantity,mass_mg_low,mass_mg_high\n"
     for i, cell in enumerate(["1" * 1_000_000, "a" * 1_000_000]):

@@ -114,14 +114,14 @@ def test_nudge_stays_inside_bounds():
     assert depends.derive_basis("paper", set(), ["paper"]) == "paper"
 
 
-def test_user_table_s1_file_gives_discrepancy_with_its_own_sum(tmp_path):
+def test_user_table_s1_file_gives_discrepancy_with_its_own_sum(tmp_path, shipped_run):
     f = tmp_path / "mine.csv"
     f.write_text("component,quantity,mass_mg_low,mass_mg_high\nwing,2,10,10\nbody,1,87.5,87.5\n")
     out = beerepro.fit("table-s1", {"data": f}, write=False).claims.set_index("claim_id")
     row = out.loc["ts1-sum-175mg"]
     assert row["verdict"] == "discrepancy" and row["basis"] == "user-data"
     assert "107.5–107.5 mg" in row["note"] and "163.5" not in row["note"]
-    shipped = beerepro.run("table-s1", write=False).claims.set_index("claim_id").loc["ts1-sum-175mg"]
+    shipped = shipped_run("table-s1").claims.set_index("claim_id").loc["ts1-sum-175mg"]
     assert shipped["verdict"] == "erratum" and shipped["basis"] == "paper"  # the paper's own table
 
 
@@ -132,8 +132,8 @@ def test_no_shipped_spec_declares_kind_basis_or_dependencies():
             assert key not in text, (p.name, key)
 
 
-def test_pressure_on_synthetic_traces_is_synthetic_not_calibrated():
-    c = beerepro.run("pressure", write=False).claims
+def test_pressure_on_synthetic_traces_is_synthetic_not_calibrated(shipped_run):
+    c = shipped_run("pressure").claims
     assert set(c["basis"]) == {"synthetic"}
     assert all("input:data" in d for d in c["depends_on"])
 
@@ -185,13 +185,13 @@ def test_a_users_own_spec_and_data_never_give_erratum(tmp_path):
     assert "not the shipped spec's own run" in row["note"]
 
 
-def test_an_overridden_stated_parameter_is_not_the_papers_number():
+def test_an_overridden_stated_parameter_is_not_the_papers_number(shipped_run):
     # review F9: --set of a value the spec lists as stated
     c = beerepro.run("fig-s4", {"stated_max_radius": "2000 um"}, write=False).claims.set_index("claim_id")
     row = c.loc["s2-r500-possible"]
     assert row["basis"] != "paper" and "stated_max_radius" in row["depends_on"]
     assert row["verdict"] != "erratum"
-    shipped = beerepro.run("fig-s4", write=False).claims.set_index("claim_id").loc["s2-r500-possible"]
+    shipped = shipped_run("fig-s4").claims.set_index("claim_id").loc["s2-r500-possible"]
     assert "stated_max_radius" not in shipped["depends_on"]
 
 

@@ -31,6 +31,7 @@ def test_a_sample_is_the_run_with_those_values():
     assert job[1]["gas_temperature"] != p.resolved.params["gas_temperature"]  # it really was moved
 
 
+@pytest.mark.slow
 def test_sample_verdicts_do_not_depend_on_their_batch_mates():
     """fig-s12 solves its sweep in vectorised batches: a sample run alone, in a serial batch and on a
     process pool beside other samples gives the same verdicts and values, bit for bit."""
@@ -44,6 +45,7 @@ def test_sample_verdicts_do_not_depend_on_their_batch_mates():
     assert serial[3] == pool[0]
 
 
+@pytest.mark.slow
 def test_fragility_tables_and_robustness(results):
     out, = api.fragility("text-s1", samples=12, seed=2, results=results)
     d = results / "text-s1" / "fragility"
@@ -78,6 +80,7 @@ def test_fragility_tables_and_robustness(results):
     assert m["estimator"].startswith("Latin hypercube") and m["evaluations"] == 12 and m["seed"] == 2
 
 
+@pytest.mark.slow
 def test_same_inputs_same_bytes(results, tmp_path):
     other = tmp_path / "again"
     api.fragility("fig-s4", samples=6, seed=1, results=results)
@@ -87,6 +90,7 @@ def test_same_inputs_same_bytes(results, tmp_path):
         assert a == (other / "fig-s4" / "fragility" / "tables" / f"{name}.csv").read_bytes(), name
 
 
+@pytest.mark.slow
 def test_summary_names_the_fragile_verdicts_and_what_flips_them(results):
     assert api.fragility_summary(results, "text-s1") is None  # nothing run yet
     api.fragility("text-s1", samples=12, seed=2, results=results)
@@ -103,6 +107,7 @@ def test_summary_names_the_fragile_verdicts_and_what_flips_them(results):
             assert e["robustness"] == 1 and e["flipped_by"] is None
 
 
+@pytest.mark.slow
 def test_sobol_method(results):
     out, = api.fragility("text-s1", samples=8, method="sobol", results=results)
     m = out.manifest
@@ -119,6 +124,7 @@ def experiments(tmp_path, monkeypatch):
     return d
 
 
+@pytest.mark.slow
 def test_committed_samples_round_trip(experiments, results, tmp_path):
     live, = api.fragility("text-s1", samples=6, seed=4, results=results, commit=True)
     paths = fio.committed_paths("text-s1")
@@ -193,6 +199,7 @@ def test_summarise_hand_worked():
     assert s.loc[("c-still", "a"), "st"] == 0
 
 
+@pytest.mark.slow
 def test_summary_from_committed_samples_without_a_run(experiments, results, tmp_path):
     api.fragility("text-s1", samples=6, seed=4, results=results, commit=True)
     fresh = tmp_path / "fresh"
@@ -204,6 +211,7 @@ def test_summary_from_committed_samples_without_a_run(experiments, results, tmp_
     assert not list(fresh.glob("*"))  # and nothing written
 
 
+@pytest.mark.slow
 def test_stale_committed_samples_are_refused(experiments, results, tmp_path):
     api.fragility("text-s1", samples=6, seed=4, results=results, commit=True)
     path = fio.committed_paths("text-s1")["samples"]
@@ -221,6 +229,7 @@ def test_stale_committed_samples_are_refused(experiments, results, tmp_path):
     assert list(s["sampled"]["stale"]) == [df.loc[i, "claim_id"]]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("eid", ["text-s1", "fig-s4"])
 def test_samples_given_the_default_dependency_map_give_the_traced_verdicts(eid):
     """A sample that takes the default run's dependency map (no perturbation pass of its own) gets the
@@ -233,6 +242,7 @@ def test_samples_given_the_default_dependency_map_give_the_traced_verdicts(eid):
     assert r.result.dependency_pass == "given"
 
 
+@pytest.mark.slow
 def test_an_up_to_date_default_run_lends_its_stored_dependency_map(results, monkeypatch):
     """The default run's manifest keeps each value's traced dependencies, so fragility on an up-to-date
     run reruns nothing to trace them again, and its tables are those of a run that traced afresh."""

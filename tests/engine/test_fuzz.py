@@ -108,6 +108,7 @@ def _edited_spec(edit) -> bytes:
                            "params": a}).encode()
 
 
+@pytest.mark.slow
 @settings(FUZZ, max_examples=100)
 @given(edit=SPEC_EDITS)
 def test_fuzzed_specs_are_accepted_or_refused_in_one_line(edit):
@@ -120,6 +121,7 @@ def test_fuzzed_specs_are_accepted_or_refused_in_one_line(edit):
 # --------------------------------------------------------------------- --set values
 
 
+@pytest.mark.slow
 @settings(FUZZ, max_examples=80)
 @given(name=st.one_of(st.sampled_from(FIG_S4_NAMES + ["seed", "sweep.contact_angle", "sweep.bogus"]), TEXTS),
        value=VALUES)
@@ -183,6 +185,7 @@ def csv_files(draw):
     return name, fuzzed, others, raw
 
 
+@pytest.mark.slow
 @settings(FUZZ, max_examples=200)
 @given(case=csv_files())
 def test_fuzzed_csv_files_are_accepted_or_refused_in_one_line(case):

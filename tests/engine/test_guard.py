@@ -43,7 +43,8 @@ def _other_blas_env() -> dict:
     return env
 
 
-def test_the_guard_holds_under_another_blas_kernel_and_thread_count(tmp_path):
+@pytest.mark.slow
+def test_the_guard_holds_under_another_blas_kernel_and_thread_count(tmp_path, shipped_run):
     script = ("import json, sys, beerepro\n"
               "out = {}\n"
               "for e in sys.argv[1:]:\n"
@@ -57,7 +58,7 @@ def test_the_guard_holds_under_another_blas_kernel_and_thread_count(tmp_path):
     frames, spread = [], 0.0
     for exp in QUICK:
         df = pd.DataFrame(other[exp])
-        here = beerepro.run(exp, write=False, force=True).claims
+        here = shipped_run(exp).claims
         for a, b in zip(df["computed_value"], here["computed_value"].astype(str)):
             try:
                 fa, fb = float(a), float(b)
@@ -75,19 +76,20 @@ def test_the_guard_holds_under_another_blas_kernel_and_thread_count(tmp_path):
     assert spread < report_mod.PLATFORM_REL / 10, spread
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("exp, param, value", [
     ("takeoff-speed", "gravity", "{:.6g} m/s^2"),
     ("fig-s4", "gravity", "{:.6g} m/s^2"),
     ("water-momentum", "gravity", "{:.6g} m/s^2"),
     ("surface-tension", "gravity", "{:.6g} m/s^2"),
 ])
-def test_a_tenth_of_a_percent_change_of_a_constant_fails_the_guard(exp, param, value):
+def test_a_tenth_of_a_percent_change_of_a_constant_fails_the_guard(exp, param, value, shipped_run):
     g = 9.8 * (1 - 1e-3)
     run = beerepro.run(exp, {param: value.format(g)}, write=False, force=True)
     diffs = report_mod.compare(_baseline([exp]), _claims(run, exp))
     assert any(": value " in d or ": evidence " in d for d in diffs), diffs
     # and unchanged, the same experiment passes
-    assert report_mod.compare(_baseline([exp]), _claims(beerepro.run(exp, write=False, force=True), exp)) == []
+    assert report_mod.compare(_baseline([exp]), _claims(shipped_run(exp), exp)) == []
 
 
 def test_tolerance_is_the_resolution_or_the_platform_floor():

@@ -22,12 +22,14 @@ def _loaded(code: str) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
+@pytest.mark.slow
 def test_import_and_help_load_nothing_heavy():
     assert _loaded("import beerepro, beerepro.cli") == {"heavy": [], "analyses": []}
     code = ("from beerepro.cli import main\ntry:\n    main(['--help'])\nexcept SystemExit:\n    pass")
     assert _loaded(code)["heavy"] == []
 
 
+@pytest.mark.slow
 def test_up_to_date_run_skips_units_tables_and_analysis(tmp_path):
     beerepro.run("fig-s4", results=tmp_path)
     code = (f"from beerepro.cli import main\ntry:\n    main(['run', 'fig-s4', '--results', {str(tmp_path)!r}])\n"
@@ -36,11 +38,13 @@ def test_up_to_date_run_skips_units_tables_and_analysis(tmp_path):
     assert got["analyses"] == [] and not ({"pint", "pandas", "matplotlib", "scipy"} & set(got["heavy"]))
 
 
+@pytest.mark.slow
 def test_a_run_loads_only_its_own_analysis(tmp_path):
     code = f"import beerepro\nbeerepro.run('fig-s4', results={str(tmp_path)!r})"
     assert _loaded(code)["analyses"] == ["beerepro.analyses.text_s2_capillary"]
 
 
+@pytest.mark.slow
 def test_quick_key_follows_spec_bytes_overrides_and_inputs(tmp_path):
     spec = tmp_path / "s.yaml"
     shutil.copy(runner.default_results_root().parent / "experiments" / "fig-s4.yaml", spec)
@@ -56,6 +60,7 @@ def test_quick_key_follows_spec_bytes_overrides_and_inputs(tmp_path):
     assert beerepro.run(spec, results=res).status == "up-to-date"
 
 
+@pytest.mark.slow
 def test_quick_key_rechecks_input_bytes(tmp_path):
     src = runner.default_results_root().parent / "experiments"
     data = tmp_path / "plates.csv"

@@ -17,8 +17,8 @@ def _note(out, claim_id):
     return out.claims.set_index("claim_id").loc[claim_id, "note"]
 
 
-def test_note_fields_follow_the_computed_values():
-    a = beerepro.run("fig-s4", write=False)
+def test_note_fields_follow_the_computed_values(shipped_run):
+    a = shipped_run("fig-s4")
     b = beerepro.run("fig-s4", {"surface_tension": "30 mN/m"}, write=False)
     for out in (a, b):
         deg = out.values["backsolved_contact_angle_soapy"] * 180 / 3.141592653589793
@@ -36,8 +36,8 @@ def test_a_user_table_s1_gets_its_own_sum_and_no_shipped_sentences(tmp_path):
     assert f"sum to {lo:.1f}–{hi:.1f} mg" in _note(out, "ts1-sum-175mg")
 
 
-def test_sentences_about_shipped_synthetic_data_only_when_it_was_used():
-    shipped = beerepro.run("pose", write=False)
+def test_sentences_about_shipped_synthetic_data_only_when_it_was_used(shipped_run):
+    shipped = shipped_run("pose")
     assert "SYNTHETIC" in _note(shipped, "fig-s2b-pitch-below-5deg")
     labels = EXPERIMENTS / "data" / "pose_labels_synthetic.csv"
     mine = beerepro.fit("pose", {"labels": labels}, write=False)

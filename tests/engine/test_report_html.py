@@ -4,6 +4,7 @@ import io
 from html.parser import HTMLParser
 
 import pandas as pd
+import pytest
 
 import beerepro
 from beerepro.engine import report as report_mod
@@ -26,6 +27,8 @@ class _Page(HTMLParser):
         self.cells.append(data)
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_html_report_is_self_contained_and_complete(results, tmp_path, monkeypatch):
     sup = tmp_path / "supplement.txt"
     sup.write_text("Fig. S4. Surface tension influence on height of the gas collection chamber. (B) Height.\n")

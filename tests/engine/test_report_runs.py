@@ -46,6 +46,7 @@ def test_committed_baseline_holds_a_value_and_tolerance_for_every_claim():
     assert len(base) == n_claims
 
 
+@pytest.mark.slow
 def test_overridden_and_user_spec_runs_stay_out_of_the_paper_report(tmp_path, results):
     out = beerepro.run("fig-s4", {"contact_angle": "89 deg"}, results=results)
     assert out.outdir.parent == results / "runs" and out.outdir.name.startswith("fig-s4-")
@@ -68,6 +69,7 @@ def test_overridden_and_user_spec_runs_stay_out_of_the_paper_report(tmp_path, re
     assert "Skipped 2 result folder(s)" in rep.path.read_text()
 
 
+@pytest.mark.slow
 def test_fit_stays_under_user_even_with_a_results_root(tmp_path, results):
     f = tmp_path / "mine.csv"
     f.write_text("component,quantity,mass_mg_low,mass_mg_high\nwing,2,10,10\n")

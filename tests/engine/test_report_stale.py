@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import shutil
 
+import pytest
+
 import beerepro
 import beerepro.api as api
 
 from ..conftest import EXPERIMENTS
 
 
+@pytest.mark.slow
+@pytest.mark.figures
 def test_a_run_of_an_edited_spec_is_stale_and_leaves_the_report(tmp_path, monkeypatch, results):
     exp = tmp_path / "experiments"
     shutil.copytree(EXPERIMENTS, exp)

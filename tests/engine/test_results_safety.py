@@ -34,6 +34,7 @@ def test_ids_that_name_no_plain_folder_are_refused_before_anything_runs(tmp_path
     assert not res.exists()
 
 
+@pytest.mark.slow
 def test_a_spec_named_user_cannot_replace_the_fits(tmp_path):
     res = tmp_path / "res"
     beerepro.fit("table-s1", {"data": EXPERIMENTS / "data" / "table_s1_components.csv"}, results=res)
@@ -57,6 +58,7 @@ def test_a_folder_beerepro_did_not_write_is_never_replaced(tmp_path):
         beerepro.run("fig-s4", results=res, force=True)
 
 
+@pytest.mark.slow
 def test_a_symlinked_results_folder_is_followed_and_kept(tmp_path):
     res, real = tmp_path / "res", tmp_path / "real"
     beerepro.run("fig-s4", results=real)
@@ -67,12 +69,14 @@ def test_a_symlinked_results_folder_is_followed_and_kept(tmp_path):
     assert [p.name for p in res.iterdir() if ".old-" in p.name or ".tmp-" in p.name] == []
 
 
+@pytest.mark.slow
 def test_fit_never_writes_the_shipped_folder_even_with_a_results_root(tmp_path):
     res = tmp_path / "res"
     out = beerepro.fit("table-s1", {"data": EXPERIMENTS / "data" / "table_s1_components.csv"}, results=res)
     assert out.outdir == res / "user" / "table-s1" and not (res / "table-s1").exists()
 
 
+@pytest.mark.slow
 def test_leftovers_are_tidied_by_an_up_to_date_run(tmp_path):
     res = tmp_path / "res"
     beerepro.run("fig-s4", results=res)
@@ -91,6 +95,7 @@ def _writer(res, n):
                              env=dict(os.environ, MPLBACKEND="Agg")) for _ in range(n)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [4, 8])
 def test_concurrent_writers_all_succeed_and_leave_one_consistent_folder(tmp_path, n):
     res = tmp_path / "res"
@@ -133,6 +138,7 @@ main(sys.argv[1:])
 """
 
 
+@pytest.mark.slow
 def test_ctrl_c_keeps_previous_results_and_exits_130(tmp_path):
     spec = tmp_path / "sleeper.yaml"
     spec.write_text("id: sleeper\ntitle: t\nsource: {section: x}\nanalysis: test-sleeper\nparams: {nap: 0}\n")
@@ -167,6 +173,7 @@ if __name__ == "__main__":
 """
 
 
+@pytest.mark.slow
 def test_pool_workers_die_when_the_parent_is_killed(tmp_path):
     """Issue 11, item 4: a SIGKILL of the parent leaves no workers behind."""
     script = tmp_path / "pool.py"

@@ -45,6 +45,7 @@ def test_a_path_is_still_a_path(tmp_path, monkeypatch):
     assert locate.find_spec("plainfile") == locate.Path("plainfile")  # an existing file that is no id
 
 
+@pytest.mark.slow
 def test_run_by_id_from_inside_a_results_folder(tmp_path, monkeypatch):
     res = tmp_path / "R1"
     (res / "fig-s4").mkdir(parents=True)
@@ -72,6 +73,7 @@ def test_a_foreign_manifest_json_does_not_make_a_folder_replaceable(tmp_path, ma
     assert (res / "fig-s4" / "important.txt").read_text() == "precious\n"
 
 
+@pytest.mark.slow
 def test_beerepros_own_folder_is_still_replaced(tmp_path):
     res = tmp_path / "R"
     _ok(["run", "fig-s4", "--results", res])
@@ -136,6 +138,7 @@ def test_the_saltelli_row_count_is_bounded(tmp_path):
 
 # --- F18: report tidies leftovers under runs/ and user/ too ---------------------------------------------
 
+@pytest.mark.slow
 def test_report_tidies_leftovers_under_runs_and_user(tmp_path):
     res = tmp_path / "R"
     dead_tmp = res / "runs" / ".fig-s4-d88ba5861d.tmp-99999999-abcd"   # a pid that is not alive
@@ -200,6 +203,7 @@ def test_table_s1_refuses_rows_that_are_no_mass_budget(tmp_path, row, key):
     assert "u.csv:3" in line and key in line
 
 
+@pytest.mark.slow
 def test_table_s1_accepts_a_plain_budget(tmp_path):
     f = tmp_path / "u.csv"
     f.write_text(HEADER + "a,2,5,6\nb,0,1,1\n")
@@ -269,11 +273,9 @@ def test_a_note_naming_a_non_numeric_parameter_says_so(tmp_path, monkeypatch):
 
 # --- F21: diff on a damaged values.csv / claims.csv is one line naming the file -------------------------
 
-@pytest.fixture(scope="module")
-def fig_s4_results(tmp_path_factory):
-    res = tmp_path_factory.mktemp("diff") / "R"
-    beerepro.run("fig-s4", results=res)
-    return res / "fig-s4"
+@pytest.fixture
+def fig_s4_results(shipped_results):
+    return shipped_results("fig-s4")  # the shared shipped run, copied (tests/conftest.py)
 
 
 @pytest.mark.parametrize("name, content", [
@@ -334,6 +336,7 @@ def test_unreadable_manifests_are_one_line_errors_or_absent(tmp_path):
     assert fragility_io.fragility_summary(tmp_path / "r", "no-such-experiment") is None
 
 
+@pytest.mark.slow
 def test_manifest_shipped_default_follows_the_report_rule(tmp_path):
     """F20: shipped_default is true only for the shipped spec in its own folder with no override."""
     from beerepro.engine.report import is_default_run

@@ -46,6 +46,7 @@ def _explode_spec(tmp_path, where):
     return p
 
 
+@pytest.mark.slow
 def test_cache_hit_miss_and_force(results):
     a = beerepro.run("fig-s4", results=results)
     assert a.status == "ran"
@@ -58,6 +59,7 @@ def test_cache_hit_miss_and_force(results):
     assert beerepro.run("fig-s4", {"contact_angle": "10 deg"}, results=results, force=True).status == "ran"
 
 
+@pytest.mark.slow
 def test_cache_miss_when_input_bytes_change(results, tmp_path):
     exp = tmp_path / "exp"
     (exp / "data").mkdir(parents=True)
@@ -73,6 +75,7 @@ def test_cache_miss_when_input_bytes_change(results, tmp_path):
     assert out.values["total_mass_high"] == pytest.approx(171.5e-6)
 
 
+@pytest.mark.slow
 def test_byte_identical_csvs(tmp_path):
     r1, r2 = tmp_path / "a", tmp_path / "b"
     for root in (r1, r2):
@@ -84,6 +87,7 @@ def test_byte_identical_csvs(tmp_path):
             assert f.read_bytes() == (r2 / rel).read_bytes(), rel
 
 
+@pytest.mark.slow
 def test_simulator_csvs_hold_no_clock_time(tmp_path):
     """swim and swim-sweep once wrote wall times into sweep.csv (wall_s) and values.csv: the same inputs
     must give the same bytes, and the clock measurements live in the manifest's timings only."""
@@ -106,6 +110,7 @@ def test_simulator_csvs_hold_no_clock_time(tmp_path):
     assert any("sweep_wall_s" in t for t in timings)
 
 
+@pytest.mark.slow
 def test_manifest_contents(results):
     out = beerepro.run("text-s1", results=results)
     m = json.loads((out.outdir / "manifest.json").read_text())
@@ -119,6 +124,7 @@ def test_manifest_contents(results):
     assert "values.csv" in m["outputs"] and "claims.csv" in m["outputs"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("where", [0, 1])
 def test_failed_run_leaves_previous_results_untouched(tmp_path, results, where):
     beerepro.run("surface-tension", results=results)
@@ -140,6 +146,7 @@ def test_user_error_writes_nothing(results):
     assert list(results.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_executors_give_the_same_table():
     r = runner.prepare("surface-tension")
     a = runner.execute(r, executor=SerialExecutor(), write=False)
@@ -155,6 +162,7 @@ def test_get_executor_errors():
         get_executor("serial", scheduler="tcp://x:1")
 
 
+@pytest.mark.slow
 def test_user_fit_goes_to_user_folder_with_user_basis(tmp_path, monkeypatch):
     monkeypatch.setattr(runner, "default_results_root", lambda: tmp_path / "res")
     data = tmp_path / "mine.csv"  # the user's own file (not a byte copy of the shipped one: see F16)
@@ -168,6 +176,7 @@ def test_user_fit_goes_to_user_folder_with_user_basis(tmp_path, monkeypatch):
     assert not (tmp_path / "res" / "plate-resistance").exists()
 
 
+@pytest.mark.slow
 def test_leftovers_of_a_killed_run_are_tidied(results):
     import beerepro.engine.store as store
 

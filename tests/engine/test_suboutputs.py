@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import pandas as pd
+import pytest
 from click.testing import CliRunner
 
 import beerepro
@@ -16,6 +17,7 @@ def _claims(folder):
     return pd.read_csv(folder / "claims.csv", keep_default_na=False, dtype=str)
 
 
+@pytest.mark.slow
 def test_fragility_survives_a_forced_rerun_and_goes_when_stale(results):
     api.fragility("text-s1", samples=4, seed=1, results=results)
     d = results / "text-s1"
@@ -33,6 +35,7 @@ def test_fragility_survives_a_forced_rerun_and_goes_when_stale(results):
     assert "robustness" not in _claims(d).columns
 
 
+@pytest.mark.slow
 def test_calibrate_before_run_leaves_a_folder_run_can_replace(results):
     runner = CliRunner()
     r = runner.invoke(main, ["calibrate", "fig-s12", "--grid", "3", "--results", str(results)])

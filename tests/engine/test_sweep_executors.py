@@ -16,12 +16,14 @@ def _table(out) -> str:
     return out.tables["stability_map"].to_csv(**CSV_KW)   # the bytes the store writes
 
 
+@pytest.mark.slow
 def test_executors_keep_order():
     items = [9.0, 1.0, 4.0, 16.0, 25.0]
     for name in ("serial", "process"):
         assert get_executor(name, workers=2).map(math.sqrt, items) == [3.0, 1.0, 2.0, 4.0, 5.0]
 
 
+@pytest.mark.slow
 def test_serial_process_dask_and_batching_give_byte_identical_tables():
     distributed = pytest.importorskip("dask.distributed")
     serial = beerepro.run("stability-map", SMALL, write=False, executor="serial")

@@ -21,6 +21,7 @@ print(eq62.window_amplitude(eq62.stack([p.at(5.0)]), 0.5)[2][0])
 """
 
 
+@pytest.mark.slow
 def test_eq62_kernels_say_once_that_they_compile(tmp_path):
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"), MPLBACKEND="Agg")
     runs = [subprocess.run([sys.executable, "-c", SNIPPET], env=env, capture_output=True, text=True, timeout=600)

@@ -15,6 +15,7 @@ def _truth(sh):
     return np.array([sp._peak(sh["amplitude"], sh), sh["width"], impulse])
 
 
+@pytest.mark.slow
 def test_stated_errors_cover_the_known_truth():
     shapes = sp.calibrated_shapes()
     n = int(round((sp.T_END - sp.T_START) * sp.RATE)) + 1

@@ -128,6 +128,7 @@ def test_detector_on_forced_linear_oscillator():
     assert np.all(ss.iterations <= 2)
 
 
+@pytest.mark.slow
 def test_steady_state_orbit_is_a_fixed_point_for_an_independent_integrator():
     pts = [dict(NOMINAL, frequency=5.0), dict(NOMINAL, frequency=10.0)]
     ss = st.steady_state(_model(pts))
@@ -152,6 +153,7 @@ def test_steady_state_orbit_is_a_fixed_point_for_an_independent_integrator():
         assert np.mean(th[:-1]) == pytest.approx(ss.bias[i], abs=math.radians(2e-3))
 
 
+@pytest.mark.slow
 def test_vectorised_agrees_with_per_point_solve_ivp_reference():
     # stiffer buoyancy: the slow bias mode settles in tens of periods, so the reference loop is quick
     p = dict(NOMINAL, buoyancy_force=2e-3, frequency=6.0)
@@ -223,6 +225,7 @@ def test_fixed_point_bias_sign_follows_bias_torque():
 # ----------------------------------------------------------------- the split package: solves and routes
 
 
+@pytest.mark.slow
 def test_compiled_rk4_is_bit_identical_to_the_numpy_route():
     if not eq62.compiled_kernels().available():
         pytest.skip("numba not installed")
@@ -245,6 +248,7 @@ def test_compiled_rk4_is_bit_identical_to_the_numpy_route():
         assert np.array_equal(x, y, equal_nan=True)
 
 
+@pytest.mark.slow
 def test_freefall_solve_hand_values():
     p = freefall.FreefallParams(inertia=8e-9, drag_coefficient=1.2e-4, moment_arm=5e-3, rotational_damping=3e-10,
                                 descent_speed=4.8, gravity=9.8, initial_pitch=math.radians(10),
@@ -263,6 +267,7 @@ def test_freefall_solve_hand_values():
     assert not any(e.solves for e in r.eq58.elements)
 
 
+@pytest.mark.slow
 def test_eq57_check_ends_after_its_cycle_cap():
     """A weakly damped start (small c2 |θ̇0|) asks for many decay times 2/a of a chirp whose frequency
     grows with t; the check stops after eq57_max_cycles cycles (a fragility sample once ran 25 min)."""

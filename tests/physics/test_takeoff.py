@@ -301,6 +301,7 @@ def test_stated_balance_from_the_papers_numbers():
     assert mom.stated_balance(MOMENTUM.case(reference=True)).momentum_fraction == pytest.approx(0.17 / 7.17)
 
 
+@pytest.mark.slow
 def test_solve_case_balances_and_mass_rows():
     t = np.linspace(-0.2e-3, 3e-3, 32001)
     p = np.where(t >= 0, 2e5 * np.exp(-t / 0.3e-3), 0.0) - np.where(t > 2e-3, 1e3, 0.0)  # the pulse ends at 2 ms

@@ -120,6 +120,7 @@ def test_fixed_centroid_underestimates_error_when_centroid_is_noisy():
     assert zs["labelled"] > 1.5 and 0.8 < zs["fitted"] < 1.25
 
 
+@pytest.mark.slow
 def test_vectorised_agrees_with_per_frame_scipy_loop():
     rng = np.random.default_rng(5)
     A, img = _random_case(rng, 3, 5e-5)
@@ -261,6 +262,7 @@ def _synthetic_sequence(centroid):
     return S, img
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("centroid", ["labelled", "fitted"])
 def test_flagged_spread_starts_equal_the_full_multistart(centroid):
     S, img = _synthetic_sequence(centroid)

@@ -22,6 +22,7 @@ def test_compiled_loop_is_scipys_rk45():
     assert np.allclose(a.qd, b.qd, rtol=1e-9, atol=1e-9)
 
 
+@pytest.mark.slow
 def test_shipped_tolerance_keeps_the_final_state(reference):
     """rtol 1e-4 (the specs' value): the final height within 2 µm, body pitch and wing angles within 0.005°
     of a run at rtol 1e-9; a 100x looser tolerance does not, so the check can fail."""

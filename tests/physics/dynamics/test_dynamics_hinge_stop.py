@@ -32,6 +32,7 @@ def test_no_stop_is_the_papers_model_exactly():
     assert not np.allclose(hit.q[-1], runs[0].q[-1])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("f,drive", [(12.0, 28e-6), (16.0, 28e-6), (20.0, 28e-6), (15.0, 90e-6), (19.0, 90e-6)])
 def test_hinge_never_passes_its_stop_by_more_than_the_margin(f, drive):
     """Margin 3° at the shipped stop stiffness (4000 µN·m/rad), for the shipped drive and for a drive about

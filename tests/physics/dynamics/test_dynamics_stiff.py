@@ -87,6 +87,7 @@ def test_tables_are_consistent():
 MODELS = {"paper": 0.0, "added-mass": 1.0}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", MODELS)
 def test_final_state_agrees_with_a_tight_reference(model):
     """Both models at 9 Hz over 0.2 s: ROS34PW2 at rtol 1e-4 against compiled RK45 at rtol 1e-10: height within
@@ -104,6 +105,7 @@ def test_final_state_agrees_with_a_tight_reference(model):
     assert abs(loose.q[-1, 2] - ref.q[-1, 2]) > 5e-6 or np.degrees(np.abs(loose.q[-1, 3:] - ref.q[-1, 3:]).max()) > 1e-2
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("clamp", [False, True])
 def test_rate_is_the_time_derivative_of_the_right_hand_side(clamp):
     """rhs_and_rate: its first part is rhs to the bit, its second ∂f/∂t at fixed state (central difference)."""
@@ -124,6 +126,7 @@ def test_rate_is_the_time_derivative_of_the_right_hand_side(clamp):
         assert np.array_equal(rhs_and_rate(t, y, c, rs, chords, M6, False)[1], np.zeros(20))
 
 
+@pytest.mark.slow
 def test_the_drive_rate_keeps_the_stiff_hinge_from_limiting_the_step():
     """Without ∂f/∂t in the stages (a W-method with a zero time column, as before), the light hinge of the paper's
     model held ROS34PW2 to steps of ~0.2 ms at rtol 1e-2 (9,570 right-hand sides for 0.3 s at 9 Hz); with it the

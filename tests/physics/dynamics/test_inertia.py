@@ -71,6 +71,7 @@ def test_printed_eq12_breaks_skew_symmetry():
     assert np.abs(N + N.T).max() > 1e-3 * np.abs(Ddot).max()
 
 
+@pytest.mark.slow
 def test_symbolic_route_agrees():
     pytest.importorskip("sympy")
     from beerepro.physics.dynamics.symbolic import build_jacobians, mass_matrix_symbolic

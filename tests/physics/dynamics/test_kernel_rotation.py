@@ -8,6 +8,7 @@ from beerepro.physics.dynamics import kernels
 ROT = getattr(kernels._rot, "py_func", kernels._rot)  # the kernel's source, without paying numba's compile
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("axis,ref", [(0, rotations.rot_x), (1, rotations.rot_y), (2, rotations.rot_z)])
 @pytest.mark.parametrize("a", [0.0, 0.3, -1.2, np.pi, 2.5 + 1e-20j])
 def test_kernel_rotation_agrees_with_rotations(axis, ref, a):

@@ -29,6 +29,7 @@ def test_kernel_rhs_equals_reference_route(P, clamp):
         assert np.abs(a - b).max() < 1e-10 * np.abs(a).max()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("P,clamp", CASES[:2])
 def test_analytic_mass_matrix_coriolis_and_gravity(P, clamp):
     c, rs, chords, M6 = kernels.pack(P)

@@ -26,6 +26,7 @@ def test_energy_conserved_without_fluid_forces_damping_or_drive():
     assert np.sum(np.diff(np.sign(s.q[:, 7])) != 0) >= 8
 
 
+@pytest.mark.slow
 def test_energy_check_catches_a_wrong_coriolis_term():
     P = RobotParams(fluid_density=0.0, hinge_damping=0.0, transmission_damping=0.0, actuator_amplitude=0.0)
     q0 = np.zeros(10)
