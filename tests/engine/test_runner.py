@@ -125,6 +125,7 @@ def test_manifest_contents(results):
 
 
 @pytest.mark.slow
+@pytest.mark.figures  # where=1 fails in drawing a figure
 @pytest.mark.parametrize("where", [0, 1])
 def test_failed_run_leaves_previous_results_untouched(tmp_path, results, where):
     beerepro.run("surface-tension", results=results)
