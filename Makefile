@@ -22,7 +22,9 @@ $(STAMP): $(BIN)/python pyproject.toml $(LOCK)
 
 install: $(STAMP)
 
-# the whole suite on two workers (pytest-xdist; each test file stays on one worker: see tests/conftest.py)
+# the whole suite on two workers (pytest-xdist). loadfile keeps a test file on one worker, so a module
+# fixture runs once: with --dist load, test_identify.py's search ran on both (69 s CPU against 37 s)
+# (XDIST="-n auto --dist loadfile" on a machine with more cores; XDIST= runs serially)
 XDIST ?= -n 2 --dist loadfile
 test: $(STAMP)
 	$(BIN)/python -m pytest $(XDIST)
