@@ -15,9 +15,14 @@ $(BIN)/python:
 
 # the exact versions of requirements-lock.txt: CI builds what was tested (make test-latest for the newest)
 LOCK := requirements-lock.txt
+# numba's kernels compiled (or loaded from numba's cache) in one process: part of the build, and before the
+# tests, so that neither the first test to use them nor each of two test workers compiles them
+WARM_KERNELS := $(BIN)/python -c "from beerepro.physics.dynamics import kernels; kernels.warm(); \
+	from beerepro.physics.stability import eq62; eq62.compiled_kernels()"
 $(STAMP): $(BIN)/python pyproject.toml $(LOCK)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -c $(LOCK) -e '.[dev]'
+	$(WARM_KERNELS)
 	@touch $(STAMP)
 
 install: $(STAMP)
@@ -27,10 +32,12 @@ install: $(STAMP)
 # (XDIST="-n auto --dist loadfile" on a machine with more cores; XDIST= runs serially)
 XDIST ?= -n 2 --dist loadfile
 test: $(STAMP)
+	@$(WARM_KERNELS)
 	$(BIN)/python -m pytest $(XDIST)
 
 # the inner loop: everything but the tests marked slow (engine runs, subprocesses, numba compiles, Dask)
 test-fast: $(STAMP)
+	@$(WARM_KERNELS)
 	$(BIN)/python -m pytest -m "not slow"
 
 # the suite against the lowest versions pyproject.toml allows (requirements-min.txt), in its own venv
