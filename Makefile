@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 export MPLBACKEND := Agg
 
-.PHONY: install test test-min test-latest lock all-figures report check-claims mutations bench clean distclean
+.PHONY: install test test-fast test-min test-latest lock all-figures report check-claims mutations bench clean distclean
 
 $(BIN)/python:
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found (set PYTHON=...)" >&2; exit 2; }
@@ -15,15 +15,30 @@ $(BIN)/python:
 
 # the exact versions of requirements-lock.txt: CI builds what was tested (make test-latest for the newest)
 LOCK := requirements-lock.txt
+# numba's kernels compiled (or loaded from numba's cache) in one process: part of the build, and before the
+# tests, so that neither the first test to use them nor each of two test workers compiles them
+WARM_KERNELS := $(BIN)/python -c "from beerepro.physics.dynamics import kernels; kernels.warm(); \
+	from beerepro.physics.stability import eq62; eq62.compiled_kernels()"
 $(STAMP): $(BIN)/python pyproject.toml $(LOCK)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -c $(LOCK) -e '.[dev]'
+	$(WARM_KERNELS)
 	@touch $(STAMP)
 
 install: $(STAMP)
 
+# the whole suite on two workers (pytest-xdist). loadfile keeps a test file on one worker, so a module
+# fixture runs once: with --dist load, test_identify.py's search ran on both (69 s CPU against 37 s)
+# (XDIST="-n auto --dist loadfile" on a machine with more cores; XDIST= runs serially)
+XDIST ?= -n 2 --dist loadfile
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	@$(WARM_KERNELS)
+	$(BIN)/python -m pytest $(XDIST)
+
+# the inner loop: everything but the tests marked slow (engine runs, subprocesses, numba compiles, Dask)
+test-fast: $(STAMP)
+	@$(WARM_KERNELS)
+	$(BIN)/python -m pytest -m "not slow"
 
 # the suite against the lowest versions pyproject.toml allows (requirements-min.txt), in its own venv
 VENV_MIN ?= .venv-min

@@ -172,7 +172,7 @@ def test_bad_overrides(tmp_path, ov, frag):
 
 
 def test_parse_assignment():
-    from beerepro.cli import parse_assignment
+    from beerepro.cli_options import parse_assignment
 
     assert parse_assignment("a=1") == ("a", 1)
     assert parse_assignment("a=72.8 mN/m") == ("a", "72.8 mN/m")

@@ -10,6 +10,7 @@ def test_the_kernels_compile_the_one_rotation():
     assert getattr(kernel_core._fill_rotation, "py_func", kernel_core._fill_rotation) is rotations.fill_rotation
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("axis,ref", [(0, rotations.rot_x), (1, rotations.rot_y), (2, rotations.rot_z)])
 @pytest.mark.parametrize("a", [0.0, 0.3, -1.2, np.pi])
 def test_kernel_rotation_agrees_with_rotations(axis, ref, a):
