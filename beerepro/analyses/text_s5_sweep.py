@@ -9,7 +9,7 @@ import pandas as pd
 from beerepro.engine.spec.registry import analysis
 from beerepro.engine.store.result import Result
 from ..params import flag, quantity
-from ..physics.identify.observations import ASCENT
+from ..physics.identify.observations import fitted_to_ascent
 from ..physics.dynamics import runs
 from ..plots import text_s5_sweep as _figures  # noqa: F401  (registers the figures)
 from . import resolution as rz
@@ -191,7 +191,7 @@ CAL_UNITS = {"resonant_ascent_speed": "m/s", "resonant_pitch_amplitude": "rad"}
 
 def _no_calibration(res: Result, why: str) -> None:
     for k in CAL_VALUES:
-        res.add_value(f"cal_{k}", float("nan"), CAL_UNITS.get(k, "1"), basis="calibrated", fitted_to=(ASCENT,))
+        res.add_value(f"cal_{k}", float("nan"), CAL_UNITS.get(k, "1"), basis="calibrated")
     for cid in ("fig-s2-speed-calibrated", "fig-s2-pitch-under-5deg-calibrated", "movie-s5-5hz-plunges-calibrated",
                 "movie-s5-11hz-rises-calibrated", "fig-s12f-amplitude-falls-calibrated"):
         res.note_claim(cid, f"Not evaluated: {why}.")
@@ -204,7 +204,8 @@ def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
     res.add_table("calibration", pd.DataFrame(cal.tried, columns=["actuator_amplitude_unm", "mean_ascent_speed_mps"])
                   .assign(actuator_amplitude_unm=lambda d: d["actuator_amplitude_unm"] * 1e6))
     # the drive is fitted to the Fig. S2 A ascent speed: a claim of that speed under it is a round trip
-    res.add_value("calibrated_actuator_amplitude", A, "N*m", basis="calibrated", fitted_to=(ASCENT,))
+    fits = fitted_to_ascent(target)
+    res.add_value("calibrated_actuator_amplitude", A, "N*m", basis="calibrated", fitted_to=fits)
     if not np.isfinite(A):
         why = (f"no actuator amplitude up to 8x {p.actuator_amplitude * 1e6:g} µN·m gives "
                f"{target * 100:g} cm/s at {p.resonant_frequency:g} Hz")
@@ -217,7 +218,7 @@ def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
     trends, notes = _trends(t, p, _fine_rows(ctx, t, jobs, p))
     for k in CAL_VALUES:
         value, unit, r = trends[k]
-        res.add_value(f"cal_{k}", value, unit, basis="calibrated", resolution=r, fitted_to=(ASCENT,),
+        res.add_value(f"cal_{k}", value, unit, basis="calibrated", resolution=r, fitted_to=fits,
                       description=f"resolution: {rz.HOW}" if r is not None else "")
         _note_value(ctx, res, f"cal_{k}", notes.get(k, ""))
     fr = _nearest(t, p.resonant_frequency)

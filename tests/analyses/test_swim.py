@@ -108,7 +108,9 @@ def test_sweep_calibrated_path_runs():
     assert "sweep_calibrated" in out.tables and len(out.tables["calibration"]) >= 1
     assert out.values["calibrated_actuator_amplitude"] == pytest.approx(28e-6)
     c = out.claims.set_index("claim_id")
-    assert c.loc["fig-s2-speed-calibrated", "verdict"] == "not-checkable"
+    # fitted to 0.001 cm/s, not to Fig. S2 A's 2 cm/s: the claim of 2 cm/s is a prediction here, and misses
+    assert c.loc["fig-s2-speed-calibrated", "fitted_to"] == ""
+    assert c.loc["fig-s2-speed-calibrated", "verdict"] == "discrepancy"
     assert c.loc["fig-s2-pitch-under-5deg-calibrated", "basis"] == "calibrated"
 
 

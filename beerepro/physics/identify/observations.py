@@ -82,8 +82,15 @@ def observation_ids() -> tuple[str, ...]:
     return tuple(o.id for o in observations(ObservationSettings()))
 
 
-#: the observation a drive calibrated to the ascent target is fitted to
+#: the observation a drive calibrated to the ascent target is fitted to, when the target is the paper's
 ASCENT = "fig-s2a-ascent-2cm-s"
+
+
+def fitted_to_ascent(target_speed: float) -> tuple[str, ...]:
+    """The observations a drive calibrated to ``target_speed`` (m/s) is fitted to: Fig. S2 A's when the
+    target is its speed, none when a user aims elsewhere (then a claim of Fig. S2 A is a prediction)."""
+    paper = ObservationSettings().target_ascent_speed
+    return (ASCENT,) if abs(target_speed - paper) <= 1e-9 * paper else ()
 
 
 FAILED = 10.0  # residual of an observation whose run failed or could not be built
