@@ -1,4 +1,4 @@
-"""Shared fixtures, and what keeps the suite quick and safe to run on several workers (issue 22, item 5).
+"""Shared fixtures, and what keeps the suite quick and safe to run on several workers.
 
 - ``@pytest.mark.slow`` (registered in pyproject.toml) marks a test that runs experiments through the engine
   writing results, or a simulator, sweep or search, starts subprocesses or process pools, compiles numba

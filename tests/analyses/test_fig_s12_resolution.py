@@ -1,4 +1,4 @@
-"""fig-s12 direction and monotonicity claims judged against resolution (issue 10, item 3)."""
+"""fig-s12 direction and monotonicity claims judged against resolution."""
 import math
 
 import numpy as np

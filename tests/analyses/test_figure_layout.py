@@ -1,4 +1,4 @@
-"""Figure layout (issue 11, item 21), checked on the drawn figures rather than by eye: titles clear of
+"""Figure layout, checked on the drawn figures rather than by eye: titles clear of
 panel letters, colour scales that neither clip the data nor run far past it, legends off the data, and
 a legend entry for every curve of Fig. S12 F."""
 from __future__ import annotations

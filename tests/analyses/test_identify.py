@@ -77,7 +77,7 @@ def test_figures_name_units_as_a_reader_writes_them_and_keep_keys_off_the_points
 
 
 @pytest.mark.slow
-def test_tables_have_the_columns_the_issue_names(searched):
+def test_tables_have_the_columns_users_read(searched):
     _, out, _ = searched
     best, obs, smp = out.tables["best"], out.tables["observations"], out.tables["samples"]
     assert list(best.columns) == ["model", "parameter", "value", "unit", "range_low", "range_high"]

@@ -1,4 +1,4 @@
-"""The scale experiment's labelled-image figure (issue 11, item 21) and the table it is drawn from."""
+"""The scale experiment's labelled-image figure and the table it is drawn from."""
 import numpy as np
 import pandas as pd
 import pytest

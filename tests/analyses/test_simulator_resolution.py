@@ -1,4 +1,4 @@
-"""Numerical resolution of the simulator and free-fall solver outputs (issue 10, item 3): every
+"""Numerical resolution of the simulator and free-fall solver outputs: every
 solver value carries an error estimate from a tighter rerun, and a check whose margin is within it
 is flat (supports neither side), never decided by the sign of noise."""
 import math

@@ -1,4 +1,4 @@
-"""What a new user met on the command line (issue 11, items 10, 13, 14, 16 and 18)."""
+"""What a new user met on the command line."""
 import json
 import os
 import shutil

@@ -1,4 +1,4 @@
-"""`fit plate-resistance` on malformed or unusual sweeps (issue 11, items 7, 9 and 15).
+"""`fit plate-resistance` on malformed or unusual sweeps.
 
 Bad sweeps give one line naming the file, the line and the column, exit 2, and nothing written;
 plate ids are labels, accepted as text and kept as written.

@@ -1,4 +1,4 @@
-"""Values that used to pass and give wrong successes or tracebacks (issue 11, items 7 and 9, part)."""
+"""Values that used to pass and give wrong successes or tracebacks."""
 from __future__ import annotations
 
 import pytest

@@ -1,4 +1,4 @@
-"""Error kinds and bases computed by the engine from what each value was recorded to read (issue 10, items 1-2)."""
+"""Error kinds and bases computed by the engine from what each value was recorded to read."""
 import pickle
 from dataclasses import dataclass, replace
 

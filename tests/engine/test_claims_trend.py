@@ -1,6 +1,6 @@
 """A claim of direction marked ``trend`` holds only if it holds across the plausible assumptions too:
-the engine reads the committed fragility samples (issue 10, item 3, for the simulators whose spread is
-too costly to compute in the run).  The samples here are written by the test: fixtures, not data."""
+the engine reads the committed fragility samples, for the simulators whose spread is too costly to
+compute in the run.  The samples here are written by the test: fixtures, not data."""
 from __future__ import annotations
 
 import json

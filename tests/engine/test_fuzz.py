@@ -1,4 +1,4 @@
-"""Fuzzing the three ways input arrives (issue 11, "Done when"): spec YAML, ``--set`` values and the CSV readers.
+"""Fuzzing the three ways input arrives: spec YAML, ``--set`` values and the CSV readers.
 
 Whatever is given, beerepro either accepts it or refuses it with one line (exit 2, no traceback, a short
 line, nothing written); it never crashes.  Hypothesis runs derandomized (the same examples on every

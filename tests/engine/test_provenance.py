@@ -1,4 +1,4 @@
-"""The manifest names the versions of every library a result can depend on (issue 11, item 24)."""
+"""The manifest names the versions of every library a result can depend on."""
 import json
 from importlib import metadata
 

@@ -1,4 +1,4 @@
-"""results/report.html: self-contained, every computed claim present, every image decodes (issue 10, item 8)."""
+"""results/report.html: self-contained, every computed claim present, every image decodes."""
 import base64
 import io
 from html.parser import HTMLParser

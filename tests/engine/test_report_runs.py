@@ -1,4 +1,4 @@
-"""Values guarded by the baseline (issue 10, item 5) and the paper's report holding only shipped runs (item 7)."""
+"""Values guarded by the baseline, and the paper's report holding only shipped runs."""
 import pandas as pd
 import pytest
 

@@ -1,4 +1,4 @@
-"""Nothing lost (issue 11, items 1-3, 5, 12): ids checked up front, foreign folders never replaced,
+"""Nothing lost: ids checked up front, foreign folders never replaced,
 fits kept under user/, concurrent writers, leftovers tidied, Ctrl-C."""
 from __future__ import annotations
 
@@ -175,7 +175,7 @@ if __name__ == "__main__":
 
 @pytest.mark.slow
 def test_pool_workers_die_when_the_parent_is_killed(tmp_path):
-    """Issue 11, item 4: a SIGKILL of the parent leaves no workers behind."""
+    """a SIGKILL of the parent leaves no workers behind."""
     script = tmp_path / "pool.py"
     script.write_text(POOL)
     marks = tmp_path / "started"

@@ -1,5 +1,4 @@
-"""One line on stderr when numba compiles kernels on first use, none once they are cached (issue 11,
-item 17: a cold run used to show nothing while it compiled)."""
+"""One line on stderr when numba compiles kernels on first use, none once they are cached."""
 from __future__ import annotations
 
 import os

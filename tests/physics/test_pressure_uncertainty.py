@@ -1,4 +1,4 @@
-"""Standard errors of the pressure pulse (issue 11, item 23): on synthetic traces of known truth,
+"""Standard errors of the pressure pulse: on synthetic traces of known truth,
 the stated uncertainty covers the truth at the rate a standard error should."""
 import numpy as np
 import pytest

@@ -1,4 +1,5 @@
-"""Regression tests for the review's findings (notes/review.md): F2, F7, F11-F14, F17-F19, F21, F6 (generate)."""
+"""Where things are found and written (ids against paths, foreign manifests, leftovers, unwritable places), and
+odd inputs met one line at a time (long rows, mass budgets, note formats, damaged CSVs, bounded designs)."""
 from __future__ import annotations
 
 import json
