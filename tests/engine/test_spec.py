@@ -189,3 +189,43 @@ def test_unknown_experiment_lists_known():
 def test_param_and_assumption_share_namespace(tmp_path):
     msg = _error(tmp_path, GOOD + "  gravity: {value: 9.8, source: x}\n")
     assert "either a param or an assumption" in msg and "assumptions.gravity" in msg
+
+
+@pytest.mark.parametrize("edit, line_key", [
+    (("seed: 0", "seed: true"), "seed"),
+    (("contact_angle: {value: 10 deg, range: [0 deg, 80 deg], source: test}",
+      "contact_angle: {value: 10 deg, range: [0 deg, 80 deg], alternatives: [], source: test}"),
+     "assumptions.contact_angle.alternatives"),
+    (("contact_angle: {value: 10 deg, range: [0 deg, 80 deg], source: test}",
+      "contact_angle: {value: 85 deg, range: [0 deg, 80 deg], source: test}"), "assumptions.contact_angle.value"),
+])
+def test_a_value_the_spec_contradicts_is_refused_where_it_stands(tmp_path, edit, line_key):
+    text = GOOD if "seed" not in edit[0] else GOOD + "seed: 0\n"
+    msg = _error(tmp_path, text.replace(*edit))
+    assert line_key in msg and "s.yaml:" in msg
+
+
+@pytest.mark.parametrize("tol", ["{abs: .inf}", "{rel: .inf}", "{abs: -0.1}", "{abs: .nan}"])
+def test_a_tolerance_that_would_accept_anything_is_refused(tmp_path, tol):
+    claims = ("claims:\n  - {id: c, claim: x, where: y, paper_value: 500, unit: um, computed: max_radius, "
+              f"tolerance: {tol}}}\n")
+    msg = _error(tmp_path, GOOD + claims)
+    assert "claims.0.tolerance" in msg
+
+
+def test_a_ratio_is_no_angle_and_an_angle_no_ratio(tmp_path):
+    p = _spec(tmp_path, GOOD)
+    with pytest.raises(SpecError) as e:
+        runner.prepare(p, {"contact_angle": "5 %"})
+    assert "contact_angle" in e.value.one_line() and "ratio" in e.value.one_line()
+    from beerepro.engine.spec.units import UnitError, to_si
+
+    with pytest.raises(UnitError):
+        to_si("30 deg", "1")
+    assert to_si("5 %", "1") == pytest.approx(0.05) and to_si("4 uN*m/rad", "uN*m/rad") == pytest.approx(4e-6)
+
+
+def test_a_mistyped_override_gets_a_did_you_mean(tmp_path):
+    with pytest.raises(SpecError) as e:
+        runner.prepare(_spec(tmp_path, GOOD), {"surfce_tension": "72 mN/m"})
+    assert "did you mean 'surface_tension'?" in e.value.one_line()

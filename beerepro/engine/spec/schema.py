@@ -39,7 +39,7 @@ class ParamEntry(_Strict):
 class AssumptionEntry(_Strict):
     value: Any
     range: list[Any] | None = Field(default=None, min_length=2, max_length=2)
-    alternatives: list[Any] | None = None
+    alternatives: list[Any] | None = Field(default=None, min_length=1)
     source: str
     symbol: str | None = None
     description: str | None = None
@@ -57,8 +57,9 @@ class InputEntry(_Strict):
 
 
 class Tolerance(_Strict):
-    rel: float | None = Field(default=None, ge=0)
-    abs: float | None = Field(default=None, ge=0)
+    # finite and not negative: an infinite tolerance would make any value agree
+    rel: float | None = Field(default=None, ge=0, allow_inf_nan=False)
+    abs: float | None = Field(default=None, ge=0, allow_inf_nan=False)
     rounding: bool = False
 
     def describe(self) -> str:
@@ -146,7 +147,7 @@ class Spec(_Strict):
     assumptions: dict[str, AssumptionEntry] = Field(default_factory=dict)
     inputs: dict[str, InputEntry] = Field(default_factory=dict)
     sweep: dict[str, Union[list[Any], SweepRange]] = Field(default_factory=dict)
-    seed: int = Field(default=0, ge=0)
+    seed: int = Field(default=0, ge=0, strict=True)  # true is no seed
     claims: list[ClaimEntry] = Field(default_factory=list)
     fit: bool = False
 

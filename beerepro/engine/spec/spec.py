@@ -7,6 +7,8 @@ name and dimension against the analysis's declaration, and converts to SI.
 """
 from __future__ import annotations
 
+import difflib
+
 import copy
 import hashlib
 import itertools
@@ -247,6 +249,7 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
         raise SpecError(f"unknown analysis {spec.analysis!r}; known: {', '.join(registry.names())}",
                         where=_where(path, lines, ("analysis",)), key="analysis") from None
     raw: dict[str, tuple[Any, str, str]] = {}
+    ranges: dict[str, tuple[float, float]] = {}
     for name, entry in spec.params.items():
         value = entry["value"] if isinstance(entry, dict) else entry
         raw[name] = (value, _where(path, lines, ("params", name)), f"params.{name}")
@@ -261,6 +264,8 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
             if lo > hi:
                 raise SpecError("range must be [low, high]", where=_where(path, lines, ("assumptions", name)),
                                 key=f"assumptions.{name}.range")
+            if decl.kind == "quantity":
+                ranges[name] = (lo, hi)
     sweep_raw: dict[str, tuple[Any, str, str]] = {
         k: (v, _where(path, lines, ("sweep", k)), f"sweep.{k}") for k, v in spec.sweep.items()}
     seed = spec.seed
@@ -286,7 +291,9 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
         raise override_error(msg, key) if where is None else SpecError(msg, where=where, key=key)
     for name, (_, where, key) in list(raw.items()) + list(sweep_raw.items()):
         if name not in adef.params:
-            msg = f"unknown parameter for analysis {adef.name!r}; known: {', '.join(sorted(adef.params))}"
+            close = difflib.get_close_matches(name, list(adef.params), n=1)
+            hint = f"did you mean {close[0]!r}? " if close else ""
+            msg = f"unknown parameter for analysis {adef.name!r}; {hint}known: {', '.join(sorted(adef.params))}"
             raise override_error(msg, key) if where is None else SpecError(msg, where=where, key=key)
     missing = [n for n in adef.params if n not in raw]
     if missing:
@@ -294,6 +301,15 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
                         where=str(path), key="params")
     params = {n: _convert(n, v, adef.params[n], w, k) for n, (v, w, k) in raw.items()}
     params = {n: params[n] for n in adef.params}  # declaration order
+    for name, (lo, hi) in ranges.items():  # the spec's own value must lie in the range it declares
+        own = _convert(name, spec.assumptions[name].value, adef.params[name],
+                       _where(path, lines, ("assumptions", name, "value")), f"assumptions.{name}.value")
+        if not lo <= own <= hi:
+            decl = adef.params[name]
+            raise SpecError(f"value {clip(spec.assumptions[name].value)} lies outside its own range "
+                            f"[{from_si(lo, decl.unit):g}, {from_si(hi, decl.unit):g}] {decl.unit}",
+                            where=_where(path, lines, ("assumptions", name, "value")),
+                            key=f"assumptions.{name}.value")
     sweep = {n: _expand_sweep(n, v, adef.params[n], w, k) for n, (v, w, k) in sweep_raw.items()}
     n_points = 1
     for n in sweep:

@@ -88,6 +88,21 @@ def parse_quantity(value: Any):
     raise UnitError(f"expected a number or a quantity string, got {type(value).__name__} {value!r}")
 
 
+_ANGLES = ("radian", "degree", "arcminute", "arcsecond", "revolution", "turn", "gradian")
+_RATIOS = ("percent", "permille", "ppm", "ppb", "ppt")
+
+
+def _refuse_angle_for_ratio(value, given, declared) -> None:
+    """Angles and ratios are both dimensionless to pint, but a percentage is no angle and an angle no
+    fraction: '5 %' for a contact angle is a mistake, not 0.05 rad."""
+    g = " ".join(getattr(given, "_units", {}))  # the units' full names (str() gives their symbols)
+    d = " ".join(getattr(declared, "_units", {}))
+    if any(a in d for a in _ANGLES) and any(r in g for r in _RATIOS):
+        raise UnitError(f"{value!r} is a ratio, but an angle is needed")
+    if any(a in g for a in _ANGLES) and not any(a in d for a in _ANGLES) and Q_(1.0, declared).dimensionless:
+        raise UnitError(f"{value!r} is an angle, but a plain number or ratio is needed")
+
+
 def to_si(value: Any, unit: str) -> float:
     """Convert ``value`` to an SI float, checking it has the dimension of ``unit``.
 
@@ -100,6 +115,7 @@ def to_si(value: Any, unit: str) -> float:
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return float(value)
     q = parse_quantity(value)
+    _refuse_angle_for_ratio(value, q.units, declared)
     if q.dimensionality != Q_(1.0, declared).dimensionality:
         want = _pretty_si(target)
         raise UnitError(
