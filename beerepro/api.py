@@ -22,7 +22,7 @@ from .api_base import ExperimentInfo, _engine, _executor, experiments  # noqa: F
 from .errors import SpecError
 
 __all__ = ["SpecError", "run", "run_many", "fit", "fit_options", "show", "report", "experiments", "generate",
-           "calibrate", "figures", "results_root", "require_units", "describe", "diff", "identify", "fragility",
+           "calibrate", "generators", "figures", "results_root", "require_units", "describe", "diff", "identify", "fragility",
            "fragility_summary", "parse_value"]
 
 
@@ -245,8 +245,12 @@ def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None 
     Results go to ``ROOT/user/NAME/`` (ROOT: ``results`` if given, else the default root), never to
     the shipped reproduction's ``ROOT/NAME/``; claims carry basis ``user-data``.
     """
+    ins, _ = fit_options(name)
+    if not ins:
+        fits = sorted(e.id for e in experiments() if e.takes_data)
+        raise SpecError(f"{name} is not a fit experiment (it reads no data file, only the paper's numbers); "
+                        f"the fit experiments are {', '.join(fits)}", where="fit")
     if not inputs:
-        ins, _ = fit_options(name)
         raise SpecError(f"give your data file(s): {', '.join(ins) or 'this experiment takes no data'}",
                         param=next(iter(ins), "data"), origin="input")
     runner = _engine()
@@ -272,6 +276,13 @@ def generate(name: str, out: str | Path | None = None, seed: int | None = None) 
     from . import synthetic  # start-up time
 
     return synthetic.generate(name, out=Path(out) if out is not None else None, seed=seed)
+
+
+def generators() -> list[tuple[str, str, int]]:
+    """(name, the file under experiments/ it writes, default seed) of every synthetic-data generator."""
+    from . import synthetic  # start-up time
+
+    return synthetic.generators()
 
 
 CALIBRATABLE = ("fig-s12",)

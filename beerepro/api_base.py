@@ -33,7 +33,7 @@ class ExperimentInfo:
     title: str
     source: str
     analysis: str
-    takes_data: bool
+    takes_data: bool  # a fit experiment (fit: true): it runs on a user's own data files
     path: Path
 
 
@@ -44,7 +44,7 @@ def experiments() -> list[ExperimentInfo]:
     out = []
     for path in spec_mod.all_spec_paths():
         s, _, _ = spec_mod.load(path)
-        out.append(ExperimentInfo(s.id, s.title, s.source.text(), s.analysis, bool(s.inputs), path))
+        out.append(ExperimentInfo(s.id, s.title, s.source.text(), s.analysis, bool(s.fit), path))
     return out
 
 

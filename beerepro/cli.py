@@ -7,6 +7,7 @@ value given at run time as the flag the user typed (``--set NAME`` or
 from __future__ import annotations
 
 import sys
+import textwrap
 from pathlib import Path
 
 import click
@@ -70,9 +71,15 @@ def list_cmd(as_json):
         _echo_json([{"id": e.id, "title": e.title, "source": e.source, "analysis": e.analysis,
                      "takes_data": e.takes_data, "spec": str(e.path)} for e in api.experiments()])
         return
-    for e in api.experiments():
+    exps = api.experiments()
+    w_id = max(len(e.id) for e in exps) + 2
+    width = 46  # the source column: longer sources wrap onto continuation lines, keeping the columns aligned
+    for e in exps:
         fit = "  [fit]" if e.takes_data else ""
-        click.echo(f"{e.id:<20} {e.source:<45} {e.title}{fit}")
+        parts = textwrap.wrap(e.source, width) or [""]
+        click.echo(f"{e.id:<{w_id}}{parts[0]:<{width}}  {e.title}{fit}")
+        for more in parts[1:]:
+            click.echo(f"{'':<{w_id}}{more}")
 
 
 @main.command()

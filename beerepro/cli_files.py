@@ -66,18 +66,24 @@ def diff_cmd(dir_a, dir_b, rtol, atol, show_all, as_json):
 
 
 @click.command()
-@click.argument("name")
+@click.argument("name", required=False)
 @click.option("--out", "out", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Where to write the CSV (default: the shipped file in experiments/data/).")
 @click.option("--seed", type=int, default=None, help="Random seed (default: the generator's documented seed).")
 @user_errors
 def generate(name, out, seed):
-    """Write a synthetic data set with its seeded, documented generator.
+    """Write a synthetic data set with its seeded, documented generator; with no NAME, list the generators
+    (each named by the experiment whose data it writes).
 
     \b
-    Example:
+    Examples:
+      beerepro generate
+      beerepro generate takeoff-speed
       beerepro generate plate-resistance --out /tmp/plates.csv --seed 7
     """
+    if name is None:
+        click.echo(cli_text.columns(("generator", "writes", "seed"), api.generators()))
+        return
     click.echo(f"wrote {api.generate(name, out=out, seed=seed)}")
 
 

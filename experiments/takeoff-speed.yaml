@@ -32,7 +32,7 @@ inputs:
   data:
     path: data/takeoff_fig_s6_synthetic.csv
     synthetic: true
-    generator: beerepro generate takeoff --seed 9500
+    generator: beerepro generate takeoff-speed --seed 9500
     description: 16 synthetic tracked trials (4 groups) generated to the paper's summary numbers
 seed: 20170906
 claims:

@@ -35,10 +35,32 @@ def _load():
             importlib.import_module(f"{__name__}.{m}")
 
 
-def generate(name: str, out: Path | None = None, seed: int | None = None) -> Path:
+#: earlier names of generators, still accepted
+ALIASES = {"takeoff": "takeoff-speed"}
+
+
+def generators() -> list[tuple[str, str, int]]:
+    """(name, file it writes under experiments/, default seed) of every generator, by name.  A generator
+    is named by the experiment whose data it writes; one writing several files adds what it writes
+    (pressure-sealed, pose-geometry)."""
     _load()
-    if name not in GENERATORS:
-        raise SpecError(f"no generator {name!r}; known: {', '.join(sorted(GENERATORS))}", where="generate")
+    return [(n, GENERATORS[n][1], GENERATORS[n][2]) for n in sorted(GENERATORS)]
+
+
+def _resolve(name: str) -> str:
+    _load()
+    name = ALIASES.get(name, name)
+    if name in GENERATORS:
+        return name
+    several = sorted(n for n in GENERATORS if n.startswith(name + "-"))
+    if several:
+        raise SpecError(f"{name} has several generators, one per file: {', '.join(several)}; name one",
+                        where="generate")
+    raise SpecError(f"no generator {name!r}; known: {', '.join(sorted(GENERATORS))}", where="generate")
+
+
+def generate(name: str, out: Path | None = None, seed: int | None = None) -> Path:
+    name = _resolve(name)
     fn, default_path, default_seed = GENERATORS[name]
 
     import os

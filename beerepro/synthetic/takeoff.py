@@ -122,12 +122,12 @@ def make(seed: int = SEED) -> tuple[pd.DataFrame, pd.DataFrame]:
     return pts, pd.DataFrame(truth, columns=["trial", "group", "vx_mps", "vz_mps", "exit_time_s"])
 
 
-@generator("takeoff", "data/takeoff_fig_s6_synthetic.csv", SEED)
+@generator("takeoff-speed", "data/takeoff_fig_s6_synthetic.csv", SEED)
 def write(path: Path, seed: int = SEED) -> None:
     pts, truth = make(seed)
     header = [
         "SYNTHETIC DATA - not measurements. The paper's tracked take-off trials (Fig. S6 D/E) are not published.",
-        f"Generator: beerepro.synthetic.takeoff (beerepro generate takeoff --seed {seed}); seed {seed}.",
+        f"Generator: beerepro.synthetic.takeoff (beerepro generate takeoff-speed --seed {seed}); seed {seed}.",
         "Anchored to Text S4 (targets): example vertical speeds 2.0 and 1.4 m/s (first trial of each chamber group);",
         "chamber horizontal speed 1/6 of vertical (pooled means); chamber mean vertical speed 57 % lower with openings;",
         "robot mean horizontal and vertical speeds 83 % and 37 % lower with openings (robot-sealed: 1 trial).",

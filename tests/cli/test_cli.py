@@ -160,7 +160,7 @@ def test_report_counts_and_strict_baseline(cli, results, private_experiments):
     assert "Assumptions" in text and "contact_angle" in text
     # move one verdict: a different contact angle in the shipped spec flips s2-34um-ok
     spec = private_experiments / "fig-s4.yaml"
-    spec.write_text(spec.read_text().replace("value: 0 deg", "value: 89 deg"))
+    spec.write_text(spec.read_text().replace("value: 0 deg\n    range: [0 deg, 80 deg]", "value: 89 deg\n    range: [0 deg, 90 deg]"))
     r = cli.invoke(main, ["run", "fig-s4", "--results", str(results)])
     assert r.exit_code == 0
     r = cli.invoke(main, ["report", "--results", str(results), "--strict"])
