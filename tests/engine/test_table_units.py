@@ -59,6 +59,7 @@ def test_bad_declaration_is_one_line(units, row_units, match):
     assert "\n" not in str(exc.value)
 
 
+@pytest.mark.figures  # it draws one: the suite skips figures elsewhere
 def test_a_figure_reads_the_stored_unit_and_si(tmp_path):
     seen = {}
 
