@@ -3,6 +3,7 @@
 """
 from __future__ import annotations
 
+import errno
 import functools
 import sys
 from pathlib import Path
@@ -42,10 +43,21 @@ def user_errors(fn):
     @functools.wraps(fn)
     def wrapper(*a, **kw):
         try:
+            empty = [k for k, v in kw.items() if isinstance(v, _EmptyPath)]
+            if empty:  # click reads "" as the current folder; a user who typed nothing meant no folder
+                raise SpecError("an empty path names no folder (give one, or leave the option out)",
+                                where=f"--{empty[0].replace('_', '-')}")
             return fn(*a, **kw)
         except SpecError as exc:
             for line in exc.lines(_face, CLI_HINTS):
                 click.echo(f"error: {line}", err=True)
+            sys.exit(2)
+        except OSError as exc:
+            if exc.errno != errno.ENAMETOOLONG:
+                raise
+            name = str(exc.filename or "")
+            shown = name if len(name) <= 60 else f"{name[:30]}…{name[-20:]} ({len(name)} characters)"
+            click.echo(f"error: {shown}: a file name too long for this system", err=True)
             sys.exit(2)
         except KeyboardInterrupt:
             which = f" of {_RUNNING[-1]}" if _RUNNING else ""
@@ -83,7 +95,18 @@ def _overrides(pairs) -> dict:
 set_option = click.option("--set", "sets", multiple=True, metavar="KEY=VALUE",
                           help="Override a parameter or assumption (VALUE is YAML; units allowed), "
                                "or a sweep: 'sweep.NAME=[1, 2]'. Repeatable.")
-results_option = click.option("--results", "results", type=click.Path(file_okay=False, path_type=Path),
+class _EmptyPath:
+    """What an option given as an empty string becomes, so that the command refuses it in one line."""
+
+
+def _path_or_empty(ctx, param, value):
+    if value is None:
+        return None
+    return _EmptyPath() if str(value) == "" else Path(value)
+
+
+results_option = click.option("--results", "results", type=click.Path(file_okay=False, path_type=str),
+                              callback=_path_or_empty,
                               default=None, help="Results root; outputs go to DIR/ID/ (default: results/ of the project you are in, "
                                    "i.e. the nearest folder upwards holding experiments/*.yaml, else ./results).")
 force_option = click.option("--force", is_flag=True, help="Rerun even if the results are up to date.")
