@@ -273,14 +273,14 @@ def report(results: str | Path | None = None, *, strict: bool = False, update_ba
 
 def generate(name: str, out: str | Path | None = None, seed: int | None = None) -> Path:
     """Rewrite a shipped synthetic data set with its seeded generator; return the file written."""
-    from . import synthetic  # start-up time
+    import beerepro.synthetic as synthetic  # start-up time
 
     return synthetic.generate(name, out=Path(out) if out is not None else None, seed=seed)
 
 
 def generators() -> list[tuple[str, str, int]]:
     """(name, the file under experiments/ it writes, default seed) of every synthetic-data generator."""
-    from . import synthetic  # start-up time
+    import beerepro.synthetic as synthetic  # start-up time
 
     return synthetic.generators()
 

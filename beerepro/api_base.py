@@ -13,7 +13,7 @@ def _wire() -> None:
     """Hand the engine its loader: built-in analyses from the catalogue, plug-ins from entry points."""
     from beerepro.engine.spec import registry  # start-up time
 
-    from . import analyses  # start-up time
+    import beerepro.analyses as analyses  # start-up time
 
     registry.set_loader(analyses.load, analyses.names)
 

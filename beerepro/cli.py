@@ -7,7 +7,6 @@ value given at run time as the flag the user typed (``--set NAME`` or
 from __future__ import annotations
 
 import sys
-import textwrap
 from pathlib import Path
 
 import click
@@ -71,6 +70,8 @@ def list_cmd(as_json):
         _echo_json([{"id": e.id, "title": e.title, "source": e.source, "analysis": e.analysis,
                      "takes_data": e.takes_data, "spec": str(e.path)} for e in api.experiments()])
         return
+    import textwrap  # start-up time: only `list` wraps
+
     exps = api.experiments()
     w_id = max(len(e.id) for e in exps) + 2
     width = 46  # the source column: longer sources wrap onto continuation lines, keeping the columns aligned

@@ -1,7 +1,6 @@
 """Text the command line prints: pure formatting of plain data (no beerepro imports, no I/O)."""
 from __future__ import annotations
 
-import json
 
 
 def _allowed(p: dict) -> str:
@@ -43,6 +42,8 @@ def _claims_records(claims) -> list[dict]:
     """Claims as JSON-safe records (NaN -> null)."""
     if claims is None or not len(claims):
         return []
+    import json  # start-up time: only the JSON output needs it
+
     return json.loads(claims.to_json(orient="records"))
 
 

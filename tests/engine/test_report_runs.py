@@ -41,8 +41,9 @@ def test_committed_baseline_holds_a_value_and_tolerance_for_every_claim():
     assert list(base.columns) == report_mod.BASELINE_COLUMNS
     assert (base["computed_value"] != "").all()
     assert base["value_tolerance"].str.match(r"^(exact|rel 1e-07|abs [0-9.e+-]+)$").all()
-    n_claims = sum(len(s.claims) for s in (beerepro.engine.spec.spec.load(p)[0]
-                                           for p in beerepro.engine.spec.spec.all_spec_paths()))
+    from beerepro.engine.spec import spec as spec_mod
+
+    n_claims = sum(len(s.claims) for s in (spec_mod.load(p)[0] for p in spec_mod.all_spec_paths()))
     assert len(base) == n_claims
 
 

@@ -62,24 +62,29 @@ def value_moved(old: str, new: str, tol: str) -> bool:
 def compare(base: pd.DataFrame, claims: pd.DataFrame) -> list[str]:
     """Every claim whose verdict changed or whose value moved beyond its tolerance: claim, old, new."""
     diffs = []
-    b = {(r["experiment"], r["claim_id"]): r for r in base.to_dict("records")}
-    c = {(r["experiment"], r["claim_id"]): r for r in claims.to_dict("records")}
-    for k in sorted(set(b) | set(c)):
-        name = f"{k[0]}/{k[1]}"
-        if k not in c:
-            diffs.append(f"{name}: in the baseline ({b[k]['verdict']}) but not computed")
-        elif k not in b:
-            diffs.append(f"{name}: new claim ({c[k]['verdict']}), not in the baseline")
+    for name, was, now in _paired(base, claims, "claim_id"):
+        if now is None:
+            diffs.append(f"{name}: in the baseline ({was['verdict']}) but not computed")
+        elif was is None:
+            diffs.append(f"{name}: new claim ({now['verdict']}), not in the baseline")
         else:
-            if b[k]["verdict"] != c[k]["verdict"]:
-                diffs.append(f"{name}: verdict {c[k]['verdict']}, baseline {b[k]['verdict']}")
-            old, new = str(b[k].get("computed_value", "")), str(c[k].get("computed_value", ""))
-            if "computed_value" in b[k] and value_moved(old, new, str(b[k].get("value_tolerance", "exact"))):
-                diffs.append(f"{name}: value {new}, baseline {old} {b[k].get('unit', '')} "
-                             f"(tolerance {b[k].get('value_tolerance')})".replace("  ", " "))
-            if "evidence" in b[k]:
-                diffs += compare_evidence(name, b[k]["evidence"], c[k].get("evidence", ""))
+            if was["verdict"] != now["verdict"]:
+                diffs.append(f"{name}: verdict {now['verdict']}, baseline {was['verdict']}")
+            old, new = str(was.get("computed_value", "")), str(now.get("computed_value", ""))
+            if "computed_value" in was and value_moved(old, new, str(was.get("value_tolerance", "exact"))):
+                diffs.append(f"{name}: value {new}, baseline {old} {was.get('unit', '')} "
+                             f"(tolerance {was.get('value_tolerance')})".replace("  ", " "))
+            if "evidence" in was:
+                diffs += compare_evidence(name, was["evidence"], now.get("evidence", ""))
     return diffs
+
+
+def _paired(base: pd.DataFrame, now: pd.DataFrame, key: str):
+    """``(experiment/key, baseline row or None, current row or None)`` for every row of either, in order."""
+    b = {(r["experiment"], r[key]): r for r in base.to_dict("records")}
+    c = {(r["experiment"], r[key]): r for r in now.to_dict("records")}
+    for k in sorted(set(b) | set(c)):
+        yield f"{k[0]}/{k[1]}", b.get(k), c.get(k)
 
 
 def _evidence(text: str) -> dict[str, tuple[str, str]]:
@@ -128,15 +133,12 @@ def compare_values(base: pd.DataFrame, now: pd.DataFrame) -> list[str]:
     """Every computed value (a fit's parameters and standard errors, an R², what a note prints) that moved
     beyond its tolerance, appeared or went, against the values baseline."""
     diffs = []
-    b = {(r["experiment"], r["name"]): r for r in base.to_dict("records")}
-    c = {(r["experiment"], r["name"]): r for r in now.to_dict("records")}
-    for k in sorted(set(b) | set(c)):
-        name = f"{k[0]}/{k[1]}"
-        if k not in c:
+    for name, was, now_ in _paired(base, now, "name"):
+        if now_ is None:
             diffs.append(f"{name}: value in the baseline but not computed")
-        elif k not in b:
-            diffs.append(f"{name}: new value {c[k]['value']} {c[k]['unit']}, not in the baseline")
-        elif value_moved(str(b[k]["value"]), str(c[k]["value"]), str(b[k]["tolerance"])):
-            diffs.append(f"{name}: value {c[k]['value']}, baseline {b[k]['value']} {b[k]['unit']} "
-                         f"(tolerance {b[k]['tolerance']})")
+        elif was is None:
+            diffs.append(f"{name}: new value {now_['value']} {now_['unit']}, not in the baseline")
+        elif value_moved(str(was["value"]), str(now_["value"]), str(was["tolerance"])):
+            diffs.append(f"{name}: value {now_['value']}, baseline {was['value']} {was['unit']} "
+                         f"(tolerance {was['tolerance']})")
     return diffs

@@ -18,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import njit
-from . import kernel_rk45 as rk45
-from . import kernel_rosw as rosw
+import beerepro.physics.dynamics.kernel_rk45 as rk45
+import beerepro.physics.dynamics.kernel_rosw as rosw
 from .kernel_loads import rhs, rhs_and_rate
 
 RK45 = 0

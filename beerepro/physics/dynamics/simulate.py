@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from . import kernels
+import beerepro.physics.dynamics.kernels as kernels
 from .packing import packed
 from .inertia import coriolis_vector, gravity_vector, mass_matrix_and_coriolis, mass_matrix_and_derivatives
 from .kinematics import IAL, IAR, IBL, IBR, IPHI, IPSI, ITHETA, NQ

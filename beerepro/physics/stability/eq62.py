@@ -17,7 +17,8 @@ from typing import Sequence
 import numpy as np
 
 from ...params import integer, quantity
-from . import memo, shooting
+import beerepro.physics.stability.memo as memo
+import beerepro.physics.stability.shooting as shooting
 from .shooting import SteadyState
 
 
@@ -131,7 +132,7 @@ def compiled_kernels():
     if not _KERNELS:
         import sys
 
-        from .. import _numba  # start-up time
+        import beerepro.physics._numba as _numba  # start-up time
 
         cache = _numba.cache_dir(__file__, ("_eq62_rk4.py",))
         if _numba.available() and not (_numba.cached(cache, "_eq62_rk4.integrate-")
@@ -139,7 +140,7 @@ def compiled_kernels():
             print("compiling eq. 62 kernels (first use on this machine; cached for later runs)…", file=sys.stderr,
                   flush=True)
         with _numba.caching_in(cache):
-            from . import _eq62_rk4  # start-up time
+            import beerepro.physics.stability._eq62_rk4 as _eq62_rk4  # start-up time
         if _numba.available():  # compile (or load) both now, in this process, before any worker forks
             one = np.ones(1)
             table = shooting.drive_table(20)

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...params import integer, quantity
-from . import eq57 as e57
+import beerepro.physics.stability.eq57 as e57
 
 
 def linear_coefficients(c1: float, zdot: float, r: float, c2: float, thetadot0: float) -> tuple[float, float]:
