@@ -13,7 +13,7 @@ from .errors import SpecError
 IDENTIFY = {"swim": "swim-identify"}  # model -> the experiment that identifies it
 
 
-def identify(model: str, *, samples: int | None = None, seed: int | None = None, results: str | Path | None = None,
+def identify(model: str, *, starts: int | None = None, seed: int | None = None, results: str | Path | None = None,
              executor: str = "serial", workers: int | None = None, scheduler: str | None = None,
              data_dir: str | Path | None = None, params: dict[str, Any] | None = None):
     """Search ``model``'s unstated constants (experiment ``swim-identify`` with ``search`` on).
@@ -32,7 +32,7 @@ def identify(model: str, *, samples: int | None = None, seed: int | None = None,
         raise SpecError(f"nothing to identify called {model!r}; known: {', '.join(IDENTIFY)}", param="model",
                         origin="option")
     ov: dict[str, Any] = {**(params or {}), "search": True}
-    ov.update({k: v for k, v in (("samples", samples), ("seed", seed)) if v is not None})
+    ov.update({k: v for k, v in (("starts", starts), ("seed", seed)) if v is not None})
     runner = _engine()
     resolved = runner.prepare(IDENTIFY[model], ov)
     root = Path(results) if results is not None else runner.default_results_root()
@@ -42,8 +42,11 @@ def identify(model: str, *, samples: int | None = None, seed: int | None = None,
     where = Path(data_dir) if data_dir is not None else resolved.path.parent / "data"
     where.mkdir(parents=True, exist_ok=True)
     stem = f"{model}_identified"
-    write_csv(out.tables["best"], where / f"{stem}.csv")
-    write_csv(out.tables["samples"], where / f"{stem}_samples.csv")
+    files = {"best": f"{stem}.csv", "samples": f"{stem}_samples.csv", "stops": f"{stem}_starts.csv",
+             "front": f"{stem}_front.csv", "sensitivity": f"{stem}_pilot.csv"}
+    for table, name in files.items():
+        write_csv(out.tables[table] if table != "stops" else out.tables["starts"][
+            ["model", "start", "stop", "generations", "converged"]], where / name)
 
     def ver(pkg):
         try:
@@ -52,17 +55,15 @@ def identify(model: str, *, samples: int | None = None, seed: int | None = None,
             return None
 
     p = resolved.params
-    meta = {"experiment": resolved.id, "seed": resolved.seed, "samples": p["samples"],
-            "refine_starts": p["refine_starts"], "refine_evaluations": p["refine_evaluations"],
-            "refine_dimensions": p["refine_dimensions"], "duration_s": p["duration"],
-            "flight_duration_s": p["flight_duration"], "screen_rtol": p["screen_rtol"],
-            "screen_paper_solver": p["screen_paper_solver"], "rtol": p["rtol"], "solver": p["solver"],
-            "paper_solver": p["paper_solver"], "paper_rtol": p["paper_rtol"], "confirm_samples": p["confirm_samples"],
-            "accuracy_samples": p["accuracy_samples"], "flight_solver": p["flight_solver"],
-            "flight_rtol": p["flight_rtol"], "files": [f"{stem}.csv", f"{stem}_samples.csv"],
-            "versions": {k: ver(k) for k in ("beerepro", "numpy", "scipy", "SALib", "numba")}}
+    keys = ("starts", "start_evaluations", "popsize", "sigma0", "corner_dimensions", "pilot_samples",
+            "feasible_margin", "speed_tolerance", "drive_cap", "duration", "flight_duration", "screen_rtol",
+            "screen_paper_solver", "rtol", "solver", "paper_solver", "paper_rtol", "confirm_samples", "flight_solver",
+            "flight_rtol")
+    meta = {"experiment": resolved.id, "seed": resolved.seed, **{k: p[k] for k in keys},
+            "files": sorted(files.values()), "versions": {k: ver(k) for k in ("beerepro", "numpy", "scipy", "SALib",
+                                                                               "numba", "cma")}}
     (where / f"{stem}.json").write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    return out, [where / f"{stem}.csv", where / f"{stem}_samples.csv", where / f"{stem}.json"]
+    return out, [where / name for name in files.values()] + [where / f"{stem}.json"]
 
 
 # experiments too slow to sample on every run (the Text S5 simulators, and freefall: its 64 samples took over

@@ -5,19 +5,36 @@ source: {section: "Text S5; Text S7.2", figure: "Fig. S2 A-B; Fig. S8; Movies S1
 analysis: swim-identify
 description: >
   The model of experiments/swim.yaml leaves most constants unstated. Every assumption
-  below with a range is an unknown; `beerepro identify swim` searches that box (a
-  seeded Latin hypercube through the sweep executor, then least-squares refinement
-  from the best samples, then RBD-FAST sensitivity of each observation to each
-  unknown) for sets meeting every observation, for the paper's model (no wing added
-  mass) and for the shipped one (strip-theory wing added mass), and writes the
-  identified sets to experiments/data/swim_identified*.  This spec, as `run` runs it,
-  reads that committed set, runs it again at every observation and checks the claims.
+  below with a range is an unknown; `beerepro identify swim` searches that box as a
+  constrained optimisation: at every point the drive is solved for the 9 Hz ascent target
+  (a 1-D root find), the 9 Hz pitch amplitude over its bound is the objective, and the
+  other observations are constraints; CMA-ES (the cma package) runs from many starts,
+  the first on the corners and faces of the unknowns the 9 Hz pitch is most sensitive to.
+  It does so for the paper's model (no wing added mass) and for the shipped one
+  (strip-theory wing added mass), reruns each start's best set at the reference
+  settings, and writes what it found to experiments/data/swim_identified*.  This spec,
+  as `run` runs it, reads those files, runs the identified sets again at every
+  observation and checks the claims.
 params:
   search: {value: false, description: "false: check the committed identified set; `beerepro identify swim` sets true"}
-  samples: {value: 1000, description: "Latin-hypercube samples per model (beerepro identify swim --samples N)"}
-  refine_starts: {value: 3, description: "best samples refined locally (least_squares) when none is feasible"}
-  refine_evaluations: {value: 60, description: "model evaluations allowed per refinement"}
-  refine_dimensions: {value: 8, description: "most sensitive unknowns (largest S1) a refinement moves; 0: all"}
+  starts: {value: 50, description: "CMA-ES starts per model (beerepro identify swim --starts N)"}
+  start_evaluations: {value: 40, description: "model evaluations allowed per start (5 generations of 8)"}
+  popsize: {value: 8, description: "CMA-ES population per generation"}
+  sigma0: {value: 0.15, description: "CMA-ES initial step, a fraction of every range"}
+  corner_dimensions: {value: 5, description: "the first starts take the corners (32) and faces (10) of the 5 unknowns the 9 Hz pitch amplitude is most sensitive to in the pilot"}
+  pilot_samples: {value: 96, description: "Latin-hypercube runs at 9 Hz that rank the unknowns"}
+  feasible_margin: {value: 0.9, description: "a start stops once it meets every observation with the 9 Hz pitch amplitude at most 0.9 of its bound"}
+  drive_target_speed: {value: 1.25 cm/s, description: "the 9 Hz ascent speed the drive is solved for at every point: the pitch amplitude grows with the drive, so the low end of the Fig. S2 A band (1-3 cm/s) is where the pitch bound is easiest to meet; a quarter of the tolerance above the edge leaves room for the screening error. The front covers the whole band"}
+  speed_tolerance: {value: 0.05 cm/s, description: "how close the drive solve brings the 9 Hz ascent speed to its target"}
+  drive_cap: {value: 0 uN*m, description: "largest drive solved for (0: the actuator_amplitude range's high end); 28 uN*m holds the drive to the quoted actuator"}
+  rated_torque: {value: 28 uN*m, source: "blocked force 75 mN / transmission ratio 2666 rad/m (robobee-parameters sheet B), as actuator_amplitude's value"}
+  front_low: {value: 1 cm/s, description: "the 9 Hz front from the lower edge of the ascent band"}
+  front_high: {value: 3 cm/s, description: "to its upper edge"}
+  front_points: {value: 5}
+  front_sets: {value: 6, description: "best sets (one per start) the front re-solves at each ascent speed"}
+  lift_runs: {value: 9, description: "runs in air per reported set, the drive changed by up to lift_perturbation"}
+  lift_perturbation: {value: 1e-9, description: "largest relative drive change: the lift in air is judged on the median over these runs (the hinge beats on its stop, so one run's ratio is not a periodic state)"}
+  pinned_fraction: {value: 0.1, description: "an unknown is pinned when the feasible points span under a tenth of its range"}
   swim_frequency: {value: 9 Hz, source: "Fig. S2 B (flapping at 9 Hz); Movie S5 part 2 (new design at its resonant frequency)"}
   target_ascent_speed: {value: 2 cm/s, source: "Fig. S2 A legend: the robot swims toward the water surface at 2 cm/s"}
   ascent_tolerance: {value: 1 cm/s, description: "a single reported speed read as 'about 2 cm/s': 1-3 cm/s (swim-sweep uses 1-4)"}
@@ -53,8 +70,7 @@ params:
   paper_rtol: {value: 1e-4, description: "relative tolerance of paper_solver (the reference settings: the identified set and every reference rerun)"}
   screen_rtol: {value: 1e-2, description: "relative tolerance of the screening and refinement runs of both models; the reference reruns measure its error on every observation (tables/accuracy.csv)"}
   screen_paper_solver: {value: ROS34PW2, description: "screening solver of the paper's model: at screen_rtol the stiff Rosenbrock-W method takes about half the right-hand sides of RK45, which is stability-limited there"}
-  confirm_samples: {value: 10, description: "best screened sets per model rerun at the reference settings; the identified set is the best of them"}
-  accuracy_samples: {value: 8, description: "Latin-hypercube samples per model, drawn at random, also rerun at the reference settings"}
+  confirm_samples: {value: 12, description: "best starts per model whose best point is rerun at the reference settings; the identified set is the best of them"}
   samples_per_period: {value: 40, description: "output samples per flapping period"}
   strips: {value: 20, symbol: N, description: "blade elements per wing; 40 changes the 11 Hz summary by < 1 %"}
 assumptions:
@@ -148,7 +164,7 @@ assumptions:
     symbol: C_T
     source: "chosen so that 1/2 C_T ρ r S_w^2 = 4.9e-8 kg·m^2 matches A_2 = 5e-8 of eq. 62 (with r = 3 mm)"
   moment_arm: {value: 3 mm, range: [2 mm, 6 mm], symbol: r, source: "estimate, with C_T above"}
-  added_mass_length: {value: 5 mm, range: [0 mm, 10 mm], symbol: l, source: "Text S5.3.1 sets l to the robot width; width of the airframe ~5 mm (estimate)"}
+  added_mass_length: {value: 5 mm, range: [5 mm, 8 mm], symbol: l, source: "Text S5.3.1 sets l to the robot width: 5 mm for the airframe (estimate) to 8 mm for the gas chamber (an 8 x 8 x 5 mm box, robobee-parameters sheet E)"}
   pivot_offset: {value: 1 mm, range: [0 mm, 3 mm], source: "lateral stroke-axis offset, estimate (public RoboBee models: 3 mm)"}
   pivot_height: {value: 10 mm, range: [7 mm, 12 mm], source: "COM to wing stroke axes: 9 mm for the RoboBee, the hybrid's chamber lowers the COM ~3 mm (robobee-parameters sheet C)"}
   cop_gamma: {value: 5.0, range: [1, 10], symbol: γ, source: "eq. 41's fitting parameter; 5 in public RoboBee models citing Chen IROS 2016"}
@@ -162,7 +178,16 @@ inputs:
     description: "the identified set of each model, written by `beerepro identify swim` (manifest: swim_identified.json)"
   samples:
     path: data/swim_identified_samples.csv
-    description: "every sample and refinement point of that search, and the reference reruns (stage reference, of_sample: the screened row rerun)"
+    description: "every point of that search (stage search, start: which start) and the reference reruns (stage reference, of_sample: the point rerun)"
+  starts:
+    path: data/swim_identified_starts.csv
+    description: "how each start stopped: on CMA-ES's own criteria (converged), on its budget, or feasible"
+  front:
+    path: data/swim_identified_front.csv
+    description: "the 9 Hz front: the best sets with the drive solved for each ascent speed of the band"
+  pilot:
+    path: data/swim_identified_pilot.csv
+    description: "the pilot's first-order sensitivity of the 9 Hz pitch amplitude to each unknown"
 seed: 12
 claims:
   - id: identify-feasible-paper
@@ -171,7 +196,7 @@ claims:
     where: "Fig. S2 A-B; Movies S1, S5, S6"
     paper_value: true
     computed: feasible_paper
-    note: "Over {samples_paper:.0f} samples per model; feasible fraction {feasible_fraction_paper:.3g}; sum of squared residuals of the identified set {best_total_residual_paper:.3g}."
+    note: "{starts_paper:.0f} starts ({starts_converged_paper:.0f} converged), {search_points_paper:.0f} points; {feasible_sets_paper:.0f} feasible sets confirmed at the reference settings; smallest 9 Hz pitch amplitude over its bound {min_objective_paper:.3g}."
   - id: identify-paper-fig-s2a-ascent-2cm-s
     observes: [fig-s2a-ascent-2cm-s]
     claim: "With its identified set, the paper's model as printed swims toward the surface at about 2 cm/s at 9 Hz."
@@ -186,13 +211,13 @@ claims:
     computed: best_meets_fig_s2b_pitch_under_5deg_paper
   - id: identify-paper-movie-s5-low-frequency-plunges
     observes: [movie-s5-low-frequency-plunges]
-    claim: "With its identified set, the paper's model as printed is unstable and plunges at 5 Hz."
+    claim: "With its identified set, the paper's model as printed is unstable (tips over) and plunges (ends lower than it started) at 5 Hz."
     where: "Movie S5 legend"
     paper_value: true
     computed: best_meets_movie_s5_low_frequency_plunges_paper
   - id: identify-paper-movie-s6-high-frequency-upright
     observes: [movie-s6-high-frequency-upright]
-    claim: "With its identified set, the paper's model as printed stays upright (|pitch|, |roll| < 90°) at 11 Hz."
+    claim: "With its identified set, the paper's model as printed stays upright (does not tip over: |pitch|, |roll| < 90°, Text S7.2) at 11 Hz."
     where: "Movies S5, S6 legends"
     paper_value: true
     computed: best_meets_movie_s6_high_frequency_upright_paper
@@ -204,7 +229,7 @@ claims:
     computed: best_meets_movie_s6_high_frequency_ascends_paper
   - id: identify-paper-movie-s1-lift-carries-weight
     observes: [movie-s1-lift-carries-weight]
-    claim: "With its identified set, the paper's model as printed makes lift at least its weight in air at 265 Hz."
+    claim: "With its identified set, the paper's model as printed makes lift at least its weight in air at 265 Hz (median over tiny changes of the drive)."
     where: "Movie S1 legend; Fig. S8"
     paper_value: true
     computed: best_meets_movie_s1_lift_carries_weight_paper
@@ -214,7 +239,7 @@ claims:
     where: "Fig. S2 A-B; Movies S1, S5, S6"
     paper_value: true
     computed: feasible_added_mass
-    note: "Over {samples_added_mass:.0f} samples per model; feasible fraction {feasible_fraction_added_mass:.3g}; sum of squared residuals of the identified set {best_total_residual_added_mass:.3g}."
+    note: "{starts_added_mass:.0f} starts ({starts_converged_added_mass:.0f} converged), {search_points_added_mass:.0f} points; {feasible_sets_added_mass:.0f} feasible sets confirmed at the reference settings; smallest 9 Hz pitch amplitude over its bound {min_objective_added_mass:.3g}."
   - id: identify-added-mass-fig-s2a-ascent-2cm-s
     observes: [fig-s2a-ascent-2cm-s]
     claim: "With its identified set, the shipped model swims toward the surface at about 2 cm/s at 9 Hz."
@@ -229,13 +254,13 @@ claims:
     computed: best_meets_fig_s2b_pitch_under_5deg_added_mass
   - id: identify-added-mass-movie-s5-low-frequency-plunges
     observes: [movie-s5-low-frequency-plunges]
-    claim: "With its identified set, the shipped model is unstable and plunges at 5 Hz."
+    claim: "With its identified set, the shipped model is unstable (tips over) and plunges (ends lower than it started) at 5 Hz."
     where: "Movie S5 legend"
     paper_value: true
     computed: best_meets_movie_s5_low_frequency_plunges_added_mass
   - id: identify-added-mass-movie-s6-high-frequency-upright
     observes: [movie-s6-high-frequency-upright]
-    claim: "With its identified set, the shipped model stays upright (|pitch|, |roll| < 90°) at 11 Hz."
+    claim: "With its identified set, the shipped model stays upright (does not tip over: |pitch|, |roll| < 90°, Text S7.2) at 11 Hz."
     where: "Movies S5, S6 legends"
     paper_value: true
     computed: best_meets_movie_s6_high_frequency_upright_added_mass
@@ -247,7 +272,7 @@ claims:
     computed: best_meets_movie_s6_high_frequency_ascends_added_mass
   - id: identify-added-mass-movie-s1-lift-carries-weight
     observes: [movie-s1-lift-carries-weight]
-    claim: "With its identified set, the shipped model makes lift at least its weight in air at 265 Hz."
+    claim: "With its identified set, the shipped model makes lift at least its weight in air at 265 Hz (median over tiny changes of the drive)."
     where: "Movie S1 legend; Fig. S8"
     paper_value: true
     computed: best_meets_movie_s1_lift_carries_weight_added_mass

@@ -22,7 +22,7 @@ from beerepro.engine.spec.units import from_si, to_si
 from ..params import choice, flag, integer, quantity
 from ..physics.dynamics import runs
 from ..physics.dynamics.kinematics import ITHETA
-from ..physics.identify import observations as obs_mod, search
+from ..physics.identify import constrained as cs, observations as obs_mod, search
 from ..physics.identify.observations import ObservationSettings
 from ..plots import text_s5_identify as _figures  # noqa: F401  (registers the figures)
 from .text_s5_sweep import SweepParams, swim_sweep
@@ -33,17 +33,56 @@ SET_COLUMNS = ("model", "parameter", "value", "unit", "range_low", "range_high")
 INPUTS = {
     "identified": Input(SET_COLUMNS, doc="the identified set of each model (beerepro identify swim)",
                         text=("model", "parameter", "unit"), optional=True),
-    "samples": Input(("model", "stage", "feasible"), doc="every sample of that search", numeric=(), optional=True),
+    "samples": Input(("model", "stage", "start", "objective", "feasible"), doc="every point of that search and the "
+                     "reference reruns", numeric=(), optional=True),
+    "starts": Input(("model", "start", "stop", "generations", "converged"), doc="how each start of that search "
+                    "stopped", text=("model", "stop"), numeric=("start", "generations"), optional=True),
+    "front": Input(("model", "target_ascent_speed_cm_s", "pitch_amplitude_deg"), doc="the 9 Hz front of that "
+                   "search", numeric=(), optional=True),
+    "pilot": Input(("model", "parameter", "S1_pitch_9hz"), doc="the pilot's sensitivity of the 9 Hz pitch",
+                   numeric=(), optional=True),
 }
 
 
 @dataclass(frozen=True, kw_only=True)
 class IdentifyParams(SwimParams, ObservationSettings):
     search: bool = flag("run the search (beerepro identify swim); false: check the committed identified set")
-    samples: int = integer("Latin-hypercube samples per model", min=2, max=1_000_000)
-    refine_starts: int = integer("best samples refined locally (least_squares)", min=0, max=1000)
-    refine_evaluations: int = integer("model evaluations allowed per refinement", min=0, max=1_000_000)
-    refine_dimensions: int = integer("most sensitive unknowns a refinement moves (0: all)", min=0, max=1000)
+    starts: int = integer("starts of CMA-ES per model (corners and faces of the most sensitive unknowns, then a "
+                          "Sobol' set over all)", min=1, max=100_000)
+    start_evaluations: int = integer("model evaluations allowed per start", min=1, max=1_000_000)
+    popsize: int = integer("CMA-ES population per generation", min=2, max=1000, default=8)
+    sigma0: float = quantity("1", "CMA-ES initial step, as a fraction of every range", positive=True, max=1.0,
+                             default=0.15)
+    corner_dimensions: int = integer("unknowns (largest pilot sensitivity of the 9 Hz pitch) whose corners and "
+                                     "faces the first starts take", min=0, max=20, default=5)
+    pilot_samples: int = integer("Latin-hypercube runs at 9 Hz that rank the unknowns' sensitivity", min=8,
+                                 max=100_000, default=96)
+    feasible_margin: float = quantity("1", "a start stops once it meets every observation with the 9 Hz pitch "
+                                      "amplitude at most this fraction of its bound", positive=True, max=1.0, default=0.9)
+    drive_target_speed: float = quantity("cm/s", "the 9 Hz ascent speed the drive is solved for at every point",
+                                         positive=True, default=0.0125)
+    speed_tolerance: float = quantity("cm/s", "how close the drive solve brings the 9 Hz ascent speed to its target",
+                                      positive=True, default=0.001)
+    drive_cap: float = quantity("uN*m", "largest drive a search may solve for (0: the range's high end)", min=0.0,
+                                default=0.0)
+    rated_torque: float = quantity("uN*m", "the quoted actuator's torque at the wing (blocked force / transmission "
+                                   "ratio), against which every drive is reported", min=0.0, default=28e-6)
+    front_low: float = quantity("cm/s", "lowest ascent speed of the 9 Hz front", positive=True, default=0.01)
+    front_high: float = quantity("cm/s", "highest ascent speed of the 9 Hz front", positive=True, default=0.03)
+    front_points: int = integer("ascent speeds of the front", min=1, max=1000, default=5)
+    front_sets: int = integer("best sets (one per start) the front re-solves at each ascent speed", min=0,
+                              max=10_000, default=6)
+    lift_runs: int = integer("runs in air per reported set, the drive changed by up to lift_perturbation",
+                             min=1, max=10_000, default=9)
+    lift_perturbation: float = quantity("1", "largest relative drive change of those runs", min=0.0, max=1e-3,
+                                        default=1e-9)
+    pinned_fraction: float = quantity("1", "an unknown is pinned when the feasible points span less than this "
+                                      "fraction of its range", positive=True, max=1.0, default=0.1)
+
+    @property
+    def front_speeds(self):
+        return np.linspace(self.front_low, self.front_high, self.front_points)
+
     paper_solver: str = choice(*runs.METHODS, doc="solver of the paper's model (no wing added mass); the shipped "
                                "model uses `solver`", default="RK45")
     paper_rtol: float = quantity("1", "relative tolerance of paper_solver", positive=True, max=1e-2, default=1e-4)
@@ -53,8 +92,7 @@ class IdentifyParams(SwimParams, ObservationSettings):
                                       "refinement runs (the shipped model keeps `solver`)", default="ROS34PW2")
     confirm_samples: int = integer("best screened sets per model rerun at the reference settings; the identified "
                                    "set is the best of those", min=1, max=10_000, default=10)
-    accuracy_samples: int = integer("further Latin-hypercube samples per model, drawn at random, rerun at the "
-                                    "reference settings to measure the screening error", min=0, max=10_000, default=8)
+
 
 
 def slug(unit: str) -> str:
@@ -123,101 +161,258 @@ def _sensitivity(model, df, names, unk, obs, seed):
     return pd.DataFrame(rows)
 
 
-def _search(ctx, p, names, unk, obs):
-    """Screening (Latin hypercube), refinement, then reference reruns of the best and of a random subset.
-
-    The screening and refinement run at ``screen_rtol``; rows of stage ``reference`` rerun a screened
-    row (``of_sample``) at the reference settings (``rtol``, ``paper_solver``/``paper_rtol``): the best
-    ``confirm_samples`` screened sets and ``accuracy_samples`` random ones.  Only reference rows are
-    eligible as the identified set; the pairs give the screening error (:func:`accuracy`).
-    """
-    ranges = _ranges(names, unk)
-    X = smp.latin_hypercube(ranges, p.samples, ctx.seed)
-    meas = _run(ctx, p, [(w, dict(zip(names, x))) for _, w in MODELS for x in X], screen=True)
-    frames, sens = [], []
-    for i, (model, w) in enumerate(MODELS):
-        df = _frame(model, "lhs", names, unk, X, meas[i * len(X):(i + 1) * len(X)], obs)
-        s = _sensitivity(model, df, names, unk, obs, ctx.seed)
-        sens.append(s)
-        score = s.groupby("parameter")["S1"].max().reindex(names).fillna(0).to_numpy()
-        dims = list(np.argsort(-score, kind="stable")[:p.refine_dimensions or len(names)])
-        R = df[[c for c in df if c.startswith("residual_")]].to_numpy()
-        order = np.argsort(search.total(R), kind="stable")
-        for k in [k for k in order[:p.refine_starts] if search.total(R[k:k + 1])[0] > 0]:
-            seen: list[tuple[np.ndarray, dict]] = []
-
-            def evaluate(us, w=w, seen=seen):
-                xs = [smp.from_unit(u, ranges) for u in us]
-                m = _run(ctx, p, [(w, dict(zip(names, x))) for x in xs], screen=True)
-                seen.extend(zip(xs, m))
-                return [obs_mod.residuals(obs, mm) for mm in m]
-            search.refine(evaluate, smp.to_unit(X[k], ranges), dims=dims, max_evaluations=p.refine_evaluations)
-            if seen:
-                df = pd.concat([df, _frame(model, f"refine-{k}", names, unk, np.array([x for x, _ in seen]),
-                                           [m for _, m in seen], obs)], ignore_index=True)
-        df = df.assign(sample=np.arange(len(df)), of_sample=-1)
-        frames.append(pd.concat([df, _reference(ctx, p, model, w, df, names, unk, obs)], ignore_index=True))
-    return pd.concat(frames, ignore_index=True), pd.concat(sens, ignore_index=True)
+def physical_values(u: np.ndarray, names, unk, wing_mass: float) -> dict[str, float]:
+    """The unknowns at unit point ``u`` in SI, every set physical: a wing's inertia about its pivot runs
+    from the larger of its range's low end and the parallel-axis minimum m r^2 (of the point's own centre
+    of mass) to its high end, so the unit cube holds no set the model must refuse."""
+    d = {n: unk[n][0] + float(ui) * (unk[n][1] - unk[n][0]) for n, ui in zip(names, u)}
+    for inertia, arm in (("wing_inertia_stroke", "wing_cm_span"), ("wing_inertia_pitch", "wing_cm_chord")):
+        if inertia in d and arm in d:
+            lo, hi = unk[inertia][0], unk[inertia][1]
+            low = min(hi, max(lo, wing_mass * d[arm] ** 2 * (1 + 1e-6)))
+            d[inertia] = low + float(u[names.index(inertia)]) * (hi - low)
+    return d
 
 
-def _reference(ctx, p, model, w, df, names, unk, obs):
-    """The ``reference`` rows of one model: its best screened rows and a seeded random subset of its
-    Latin-hypercube rows, rerun at the reference settings."""
-    ok = df[df["status"] == "ok"]
-    R = ok[["residual_" + o.id for o in obs]].to_numpy(float)
-    near = obs[0]
-    dev = np.abs(ok[near.quantity + slug(near.unit)].to_numpy(float) - near.target * from_si(1.0, near.unit))
-    best = list(ok["sample"].to_numpy()[np.lexsort((np.nan_to_num(dev, nan=np.inf), search.total(R)))]
-                [:p.confirm_samples])
-    rest = [k for k in ok.loc[ok["stage"] == "lhs", "sample"] if k not in best]
-    rng = np.random.default_rng([ctx.seed, int(w * 1000), 7])
-    picks = best + sorted(rng.choice(rest, size=min(p.accuracy_samples, len(rest)), replace=False).tolist())
-    if not picks:
-        return df.iloc[:0]
-    X = _si(df.set_index("sample").loc[picks], names, unk)
-    m = _run(ctx, p, [(w, dict(zip(names, x))) for x in X])
-    ref = _frame(model, "reference", names, unk, X, m, obs)
-    return ref.assign(sample=len(df) + np.arange(len(ref)), of_sample=picks)
+def _pilot(ctx, p, names, unk, w):
+    """A seeded Latin hypercube at the swim frequency alone (the drive sampled too): the sensitivity of the
+    9 Hz pitch amplitude to each unknown, which picks the unknowns whose corners the starts visit."""
+    d = len(names)
+    U = smp.latin_hypercube([smp.Range(n, 0.0, 1.0, 0.0) for n in names], p.pilot_samples, [ctx.seed, 3])
+    spec = model_settings(p, w, screen=True)
+    jobs = []
+    for u in U:
+        vals = physical_values(u, names, unk, p.wing_mass)
+        q = replace(spec, **vals, frequency=p.swim_frequency)
+        jobs.append((q.robot_params(), q))
+    rows = ctx.map(runs.run_point, jobs, stage="identify pilot")
+    y = np.array([r["pitch_amplitude_deg"] if r["status"] == "ok" else np.nan for r in rows], float)
+    y = np.where(np.isfinite(y), y, np.nanmax(y) if np.isfinite(y).any() else 0.0)
+    X = np.column_stack([U[:, j] for j in range(d)])
+    s1 = smp.rbd_fast_indices([smp.Range(n, 0.0, 1.0, 0.0) for n in names], X, y, ctx.seed)["S1"]
+    return U, rows, np.nan_to_num(np.asarray(s1, float))
 
 
-def accuracy(samples: pd.DataFrame, obs) -> pd.DataFrame:
-    """The screening error of each observation, from the ``reference`` rows and the screened rows they rerun.
+def _point_rows(model, stage, names, unk, U, measured, p, sp, starts=None):
+    """One row per evaluated point: its unknowns (display units), drive, objective, violations, feasibility."""
+    rows = []
+    for k, (u, m) in enumerate(zip(U, measured)):
+        vals = physical_values(u, names, unk, p.wing_mass)
+        row = {"model": model, "stage": stage, "start": -1 if starts is None else int(starts[k])}
+        for n in names:
+            row[n + slug(unk[n][2])] = vals[n] * from_si(1.0, unk[n][2])
+        if m.get("status", "").startswith("invalid"):
+            f, v = 10.0, {o: 1.0 for o in obs_mod.SEARCH_CONSTRAINTS + obs_mod.PREVIOUS_DESIGN}
+        else:
+            f, v = obs_mod.search_judgement(p, m, sp, p.duration)
+        row["actuator_amplitude" + slug("uN*m")] = m.get("drive_used", np.nan) * from_si(1.0, "uN*m")
+        row["drive_solved"] = bool(np.isfinite(m.get("drive", np.nan)))
+        row["drive_runs"] = m.get("drive_runs", 0)
+        row["objective"] = f
+        row["pitch_amplitude_9hz_deg"] = m.get("pitch_amplitude_swim", np.nan) * from_si(1.0, "deg")
+        row["ascent_speed_9hz_cm_s"] = m.get("ascent_speed_swim", np.nan) * from_si(1.0, "cm/s")
+        for o in obs_mod.SEARCH_CONSTRAINTS + obs_mod.PREVIOUS_DESIGN:
+            row["violation_" + o] = v[o]
+        new = [v[o] for o in obs_mod.SEARCH_CONSTRAINTS]
+        row["feasible"] = bool(np.all(np.isfinite(new)) and cs.feasible(f, np.nan_to_num(new, nan=1.0)))
+        row["feasible_with_previous_design"] = bool(row["feasible"] and v[obs_mod.PREVIOUS_DESIGN[0]] == 0)
+        row["status"] = m.get("status", "").split(":")[0]
+        rows.append(row)
+    return rows
 
-    Columns: model, observation, pairs, max_abs_error, median_abs_error, unit, scale (the residual's unit:
-    the tolerance of the observation), max_error_over_scale, verdict_flips (pairs whose met/unmet differs).
+
+def _constrained(ctx, p, model, w, names, unk):
+    """Every step of the constrained search of one model: the pilot, CMA-ES from every start with the drive
+    solved per point, the reference reruns of what it found, and the front at 9 Hz."""
+    drive = unk["actuator_amplitude"]
+    free = [n for n in names if n != "actuator_amplitude"]
+    cap = min(drive[1], p.drive_cap) if p.drive_cap > 0 else drive[1]
+    sp = obs_mod.SolvedPoint(p.drive_target_speed, p.speed_tolerance, drive[0], cap)
+    spec = model_settings(p, w, screen=True)
+    U0, pilot_rows, s1 = _pilot(ctx, p, free, unk, w)
+    corner = [int(j) for j in np.argsort(-s1, kind="stable")[:p.corner_dimensions]]
+    starts = cs.corner_starts(p.starts, len(free), corner, ctx.seed)
+    log: list = []
+
+    def evaluate(us, hints):
+        jobs = [(spec, physical_values(u, free, unk, p.wing_mass), p, replace(sp, guess=h)) for u, h in zip(us, hints)]
+        out = ctx.map(obs_mod.measure_solved, jobs, stage="identify search")
+        res = []
+        for u, m in zip(us, out):
+            log.append((u, m))
+            if m.get("status", "").startswith("invalid"):
+                res.append((10.0, np.ones(len(obs_mod.SEARCH_CONSTRAINTS)), None))
+                continue
+            f, v = obs_mod.search_judgement(p, m, sp, p.duration)
+            res.append((f, np.array([0.0 if not np.isfinite(v[o]) else v[o] for o in obs_mod.SEARCH_CONSTRAINTS]),
+                        m.get("drive_used")))
+        return res
+
+    outcome = cs.search(evaluate, starts, sigma0=p.sigma0, popsize=p.popsize, max_evaluations=p.start_evaluations,
+                        seed=ctx.seed, stop_when_feasible=p.feasible_margin)
+    pts = _point_rows(model, "search", free, unk, [u for u, _ in log], [m for _, m in log], p, sp,
+                      starts=outcome.start_of)
+    df = pd.DataFrame(pts)
+    # the reference reruns: each start's best point at the reference settings, its drive as solved
+    ref_spec = model_settings(p, w)
+    fixed = replace(sp, solve=False, lazy_bound=np.inf)
+    best_idx = []
+    for i, r in enumerate(outcome.runs):
+        cand = [k for k, s_ in enumerate(outcome.start_of) if s_ == i]
+        best_idx.append(min(cand, key=lambda k: (cs.merit(*evaluate_cached(df, k)), k)) if cand else -1)
+    order = sorted([k for k in best_idx if k >= 0], key=lambda k: (cs.merit(*evaluate_cached(df, k)), k))
+    picks = order[:p.confirm_samples]
+    jobs = []
+    for k in picks:
+        vals = physical_values(log[k][0], free, unk, p.wing_mass)
+        vals["actuator_amplitude"] = log[k][1].get("drive_used", np.nan)
+        jobs.append((ref_spec, vals, p, fixed))
+    picks = [k for k, j in zip(picks, jobs) if np.isfinite(j[1]["actuator_amplitude"])]
+    jobs = [j for j in jobs if np.isfinite(j[1]["actuator_amplitude"])]
+    refm = ctx.map(obs_mod.measure_solved, jobs, stage="identify reference") if jobs else []
+    ref = pd.DataFrame(_point_rows(model, "reference", free, unk, [log[k][0] for k in picks], refm, p, fixed,
+                                   starts=[outcome.start_of[k] for k in picks]))
+    if len(ref):
+        ref["of_sample"] = picks
+    # the front at 9 Hz: the smallest pitch amplitude at each ascent speed, over the best sets
+    front_rows = []
+    fsp = [replace(sp, target_speed=float(v), lazy_bound=0.0) for v in p.front_speeds]
+    fjobs = [(spec, physical_values(log[k][0], free, unk, p.wing_mass), p, q) for k in order[:p.front_sets]
+             for q in fsp]
+    fm = ctx.map(obs_mod.measure_solved, fjobs, stage="identify front") if fjobs else []
+    for (job, m) in zip(fjobs, fm):
+        k = order[:p.front_sets][fjobs.index(job) // len(fsp)]
+        front_rows.append({"model": model, "set_of_sample": k, "target_ascent_speed_cm_s": job[3].target_speed * from_si(1.0, "cm/s"),
+                           "ascent_speed_cm_s": m.get("ascent_speed_swim", np.nan) * from_si(1.0, "cm/s"),
+                           "actuator_amplitude" + slug("uN*m"): m.get("drive", np.nan) * from_si(1.0, "uN*m"),
+                           "pitch_amplitude_deg": m.get("pitch_amplitude_swim", np.nan) * from_si(1.0, "deg"),
+                           "drive_converged": bool(m.get("drive_converged", False))})
+    pilot = pd.DataFrame({"model": model, "parameter": free, "S1_pitch_9hz": s1,
+                          "corner_start": [j in corner for j in range(len(free))]})
+    return {"outcome": outcome, "samples": df.assign(sample=np.arange(len(df)), of_sample=-1), "reference": ref,
+            "front": pd.DataFrame(front_rows), "pilot": pilot, "free": free, "solved": sp,
+            "pilot_points": len(pilot_rows)}
+
+
+def evaluate_cached(df: pd.DataFrame, k: int) -> tuple[float, np.ndarray]:
+    """(objective, violations of the search constraints) of row ``k`` of a search frame (NaN: 0)."""
+    r = df.iloc[k]
+    return float(r["objective"]), np.nan_to_num(np.array([r["violation_" + o] for o in obs_mod.SEARCH_CONSTRAINTS],
+                                                         float), nan=0.0)
+
+
+#: what each observation's row of tables/observations.csv shows of a set: (quantity of measure_solved, unit)
+SHOWN = {"fig-s2a-ascent-2cm-s": ("ascent_speed_swim", "cm/s"), "fig-s2b-pitch-under-5deg": ("pitch_amplitude_swim", "deg"),
+         "movie-s5-low-frequency-plunges": ("max_tilt_low", "deg"), "movie-s6-high-frequency-upright": ("max_tilt_high", "deg"),
+         "movie-s6-high-frequency-ascends": ("ascent_speed_high", "cm/s"), "movie-s1-lift-carries-weight": ("lift_to_weight_air", "1")}
+VIOLATIONS = obs_mod.SEARCH_CONSTRAINTS + obs_mod.PREVIOUS_DESIGN
+
+
+def accuracy(samples: pd.DataFrame) -> pd.DataFrame:
+    """The screening error, from each ``reference`` row and the screened row it reruns (``of_sample``).
+
+    Columns: model, quantity, pairs, max_abs_error, median_abs_error, unit, verdict_flips (pairs whose
+    feasibility differs).
     """
     rows = []
+    cols = (("pitch_amplitude_9hz_deg", "deg"), ("ascent_speed_9hz_cm_s", "cm/s"), ("objective", "1"))
     for model, _ in MODELS:
         d = samples[samples["model"] == model]
         ref = d[d["stage"] == "reference"]
         scr = d.set_index("sample").loc[ref["of_sample"]] if len(ref) else d.iloc[:0]
-        for o in obs:
-            col, f = o.quantity + slug(o.unit), from_si(1.0, o.unit)
-            a, b = ref[col].to_numpy(float), scr[col].to_numpy(float)
-            e = np.abs(a - b)
+        for col, unit in cols:
+            e = np.abs(ref[col].to_numpy(float) - scr[col].to_numpy(float))
             e = e[np.isfinite(e)]
-            flips = int(np.sum((ref["residual_" + o.id].to_numpy() == 0) != (scr["residual_" + o.id].to_numpy() == 0)))
-            mx = float(e.max()) if e.size else float("nan")
-            rows.append({"model": model, "observation": o.id, "pairs": int(len(ref)), "max_abs_error": mx,
-                         "median_abs_error": float(np.median(e)) if e.size else float("nan"), "unit": o.unit,
-                         "scale": o.scale * f, "max_error_over_scale": mx / (o.scale * f), "verdict_flips": flips})
+            flips = int(np.sum(ref["feasible"].to_numpy(bool) != scr["feasible"].to_numpy(bool)))
+            rows.append({"model": model, "quantity": col, "pairs": int(len(ref)),
+                         "max_abs_error": float(e.max()) if e.size else float("nan"),
+                         "median_abs_error": float(np.median(e)) if e.size else float("nan"), "unit": unit,
+                         "verdict_flips": flips})
     return pd.DataFrame(rows)
 
 
-def _best_rows(df, names, unk, obs):
-    """The identified set of each model: fewest residual, ties to the ascent speed nearest its target."""
+def _merit_of(df: pd.DataFrame) -> np.ndarray:
+    V = np.nan_to_num(df[["violation_" + o for o in obs_mod.SEARCH_CONSTRAINTS]].to_numpy(float), nan=0.0)
+    return df["objective"].to_numpy(float) + cs.PENALTY * V.sum(axis=1)
+
+
+def _best_rows(samples, names, unk):
+    """The identified set of each model: the reference rerun that is feasible with the largest margin (else
+    the smallest merit), with the drive it was solved for."""
     rows = []
-    near = obs[0]
     for model, w in MODELS:
-        d = df[df["model"] == model]
-        R = d[["residual_" + o.id for o in obs]].to_numpy(float)
-        k = search.best_index(R, d[near.quantity + slug(near.unit)].to_numpy(float), near.target * from_si(1.0, near.unit))
-        for n in names:
+        d = samples[(samples["model"] == model) & (samples["stage"] == "reference")]
+        if d.empty:
+            continue
+        k = int(np.lexsort((_merit_of(d), ~d["feasible"].to_numpy(bool)))[0])
+        r = d.iloc[k]
+        for n in ["actuator_amplitude"] + [n for n in names if n != "actuator_amplitude"]:
             f = from_si(1.0, unk[n][2])
-            rows.append((model, n, float(f"{d.iloc[k][n + slug(unk[n][2])]:.10g}"), unk[n][2], unk[n][0] * f,
-                         unk[n][1] * f))
+            rows.append((model, n, float(f"{r[n + slug(unk[n][2])]:.10g}"), unk[n][2], unk[n][0] * f, unk[n][1] * f))
         rows.append((model, "wing_added_mass", w, "1", w, w))
     return pd.DataFrame(rows, columns=list(SET_COLUMNS))
+
+
+def distinct_feasible(samples: pd.DataFrame, names, unk, min_distance: float = 0.05) -> pd.DataFrame:
+    """The feasible reference reruns, one per distinct set: a set closer than ``min_distance`` (RMS over the
+    unknowns of the unit cube) to one already listed is the same set."""
+    out = []
+    for model, _ in MODELS:
+        d = samples[(samples["model"] == model) & (samples["stage"] == "reference") & samples["feasible"].astype(bool)]
+        d = d.iloc[np.argsort(d["objective"].to_numpy(float), kind="stable")]
+        kept: list[np.ndarray] = []
+        for _, r in d.iterrows():
+            u = np.array([(r[n + slug(unk[n][2])] * 1 / from_si(1.0, unk[n][2]) - unk[n][0]) /
+                          (unk[n][1] - unk[n][0]) if unk[n][1] > unk[n][0] else 0.0 for n in names])
+            if all(np.sqrt(np.mean((u - k) ** 2)) >= min_distance for k in kept):
+                kept.append(u)
+                out.append(r)
+    cols = ["model", "start", "objective", "pitch_amplitude_9hz_deg", "ascent_speed_9hz_cm_s",
+            "actuator_amplitude" + slug("uN*m"), "feasible_with_previous_design"]
+    if not out:
+        return pd.DataFrame(columns=cols + [n + slug(unk[n][2]) for n in names if n != "actuator_amplitude"])
+    f = pd.DataFrame(out).reset_index(drop=True)
+    rest = [n + slug(unk[n][2]) for n in names if n != "actuator_amplitude"]
+    return f[cols + rest]
+
+
+def extent(samples: pd.DataFrame, names, unk, pinned_fraction: float) -> pd.DataFrame:
+    """Per model and unknown: its range and the span of the feasible points the search evaluated (a lower
+    bound on the feasible region's extent); ``pinned`` when that span is under ``pinned_fraction`` of the
+    range while other unknowns span more."""
+    rows = []
+    for model, _ in MODELS:
+        d = samples[(samples["model"] == model) & (samples["stage"] == "search") & samples["feasible"].astype(bool)]
+        for n in names:
+            if n == "actuator_amplitude":
+                col, unit = "actuator_amplitude" + slug("uN*m"), unk[n][2]
+            else:
+                col, unit = n + slug(unk[n][2]), unk[n][2]
+            f = from_si(1.0, unit)
+            lo, hi = unk[n][0] * f, unk[n][1] * f
+            x = d[col].to_numpy(float)
+            mn, mx = (float(x.min()), float(x.max())) if x.size else (float("nan"), float("nan"))
+            span = (mx - mn) / (hi - lo) if x.size and hi > lo else float("nan")
+            rows.append({"model": model, "parameter": n, "unit": unit, "range_low": lo, "range_high": hi,
+                         "feasible_min": mn, "feasible_max": mx, "feasible_points": int(x.size),
+                         "span_fraction": span, "pinned": bool(x.size > 1 and span < pinned_fraction)})
+    return pd.DataFrame(rows)
+
+
+def starts_table(samples: pd.DataFrame, stops: pd.DataFrame | None) -> pd.DataFrame:
+    """One row per start and model: its best point (every unknown), the converged objective, every
+    constraint's violation there, feasible, and how the start stopped (from the committed stops)."""
+    d = samples[samples["stage"] == "search"]
+    rows = []
+    for (model, start), g in d.groupby(["model", "start"], sort=True):
+        k = int(np.lexsort((_merit_of(g), ~g["feasible"].to_numpy(bool)))[0])
+        r = g.iloc[k].to_dict()
+        r.update({"evaluations": int(len(g)), "merit": float(_merit_of(g)[k])})
+        rows.append(r)
+    t = pd.DataFrame(rows)
+    if stops is not None and len(t):
+        t = t.merge(stops, on=["model", "start"], how="left")
+    return t.drop(columns=[c for c in ("stage", "sample", "of_sample") if c in t.columns])
 
 
 def _committed(ctx):
@@ -233,34 +428,51 @@ def swim_identify(ctx) -> Result:
     p: IdentifyParams = ctx.params
     unk = unknowns(ctx)
     names = list(unk)
-    obs = obs_mod.observations(p)
+    res = Result()
     if p.search:
-        samples, sens = _search(ctx, p, names, unk, obs)
-        best = _best_rows(samples[samples["stage"] == "reference"], names, unk, obs)
+        parts = [_constrained(ctx, p, model, w, names, unk) for model, w in MODELS]
+        samples = pd.concat([pd.concat([q["samples"], q["reference"].assign(
+            sample=len(q["samples"]) + np.arange(len(q["reference"])))], ignore_index=True)
+            for q in parts], ignore_index=True)
+        n = 0
+        fixed = []  # sample numbers unique over both models
+        for q, (model, _) in zip(parts, MODELS):
+            d = samples[samples["model"] == model]
+            fixed.append(d.assign(sample=d["sample"] + n, of_sample=np.where(d["of_sample"] >= 0, d["of_sample"] + n, -1)))
+            n += len(d)
+        samples = pd.concat(fixed, ignore_index=True)
+        stops = pd.DataFrame([{"model": model, "start": i, "stop": r.stop, "generations": r.generations,
+                               "converged": r.converged} for q, (model, _) in zip(parts, MODELS)
+                              for i, r in enumerate(q["outcome"].runs)])
+        front = pd.concat([q["front"] for q in parts], ignore_index=True)
+        sens = pd.concat([q["pilot"] for q in parts], ignore_index=True)
+        best = _best_rows(samples, names, unk)
     else:
         best, samples = _committed(ctx)
-        missing = [n for n in names if n + slug(unk[n][2]) not in samples.columns]
+        missing = [n for n in names if n != "actuator_amplitude" and n + slug(unk[n][2]) not in samples.columns]
         if missing:
             raise ctx.data_error("samples", f"the committed identification has no column for {', '.join(missing)}, "
                                  "an unknown of this spec: rerun `beerepro identify swim`", key=missing[0])
-        sens = pd.concat([_sensitivity(m, samples[(samples["model"] == m) & (samples["stage"] == "lhs")], names, unk,
-                                       obs, ctx.seed) for m, _ in MODELS], ignore_index=True)
-    sets = [(w, identified_values(best, model)) for model, w in MODELS]
-    again = _run(ctx, p, sets, keep=True)  # the identified sets run again at every observation
-    res = Result()
+        stops = ctx.data.get("starts")
+        front = ctx.data.get("front", pd.DataFrame())
+        sens = ctx.data.get("pilot", pd.DataFrame())
+    sets = [(model, w, identified_values(best, model)) for model, w in MODELS if (best["model"] == model).any()]
+    fixed_point = obs_mod.SolvedPoint(p.target_ascent_speed, p.speed_tolerance, 0.0, np.inf, lazy_bound=np.inf,
+                                      solve=False)
+    again = ctx.map(obs_mod.measure_solved, [(model_settings(p, w), v, p, fixed_point, True) for _, w, v in sets],
+                    stage="identified sets")
+    spread = ctx.map(obs_mod.lift_spread, [(model_settings(p, w), v, p,
+                                            tuple(p.lift_perturbation * np.linspace(-1, 1, p.lift_runs)))
+                                           for _, w, v in sets], stage="lift spread")
     res.add_table("samples", samples)
     res.add_table("best", best)
-    cover = {m: smp.largest_gap(smp.to_unit(_si(samples[(samples["model"] == m) & (samples["stage"] == "lhs")],
-                                                  names, unk), _ranges(names, unk))) for m, _ in MODELS}
-    _report(res, p, samples, again, obs, cover)
+    res.add_table("starts", starts_table(samples, stops))
+    res.add_table("feasible", distinct_feasible(samples, names, unk))
+    res.add_table("extent", extent(samples, names, unk, p.pinned_fraction))
+    res.add_table("front", front)
     res.add_table("sensitivity", sens)
-    if "of_sample" in samples.columns:
-        acc = accuracy(samples, obs)
-        res.add_table("accuracy", acc)
-        for r in acc.itertuples():
-            res.add_value(f"screen_error_{r.observation.replace('-', '_')}_{r.model.replace('-', '_')}",
-                          r.max_error_over_scale, description="largest screening error of this observation over "
-                          "the reference reruns, in units of its tolerance")
+    res.add_table("accuracy", accuracy(samples))
+    _report(res, p, samples, sets, again, spread, front)
     return _calibrated(res)
 
 
@@ -269,52 +481,84 @@ def _si(df, names, unk) -> np.ndarray:
     return np.column_stack([df[n + slug(unk[n][2])].to_numpy(float) / from_si(1.0, unk[n][2]) for n in names])
 
 
-def _report(res: Result, p, samples, again, obs, cover) -> None:
+def _report(res: Result, p, samples, sets, again, spread, front) -> None:
     rows, traj = [], []
-    for (model, _), m in zip(MODELS, again):
-        r = obs_mod.residuals(obs, m)
-        for o, ri in zip(obs, r):
-            f = from_si(1.0, o.unit)
-            rows.append({"model": model, "observation": o.id, "target": o.target * f, "tolerance": o.tolerance * f,
-                         "best_value": m.get(o.quantity, np.nan) * f, "unit": o.unit, "satisfied": bool(ri == 0)})
-        for tag, f in (("swim", p.swim_frequency), ("high", p.high_frequency)):
+    sp = obs_mod.SolvedPoint(p.target_ascent_speed, p.speed_tolerance, 0.0, np.inf, lazy_bound=np.inf, solve=False)
+    have = {model: (m, ls) for (model, _, _), m, ls in zip(sets, again, spread)}
+    none = {"median": np.nan, "p05": np.nan, "p95": np.nan, "runs": 0}
+    for model, _ in MODELS:
+        m, ls = have.get(model, ({"status": "no set"}, none))
+        key = model.replace("-", "_")
+        m = dict(m)
+        m["lift_to_weight_air_single"] = m.get("lift_to_weight_air", np.nan)
+        m["lift_to_weight_air"] = ls["median"]  # judged on the median over tiny drive changes
+        f, v = obs_mod.search_judgement(p, m, sp, p.duration)
+        v["fig-s2b-pitch-under-5deg"] = max(0.0, f - 1.0)
+        for o, (q, unit) in SHOWN.items():
+            rows.append({"model": model, "observation": o, "value": m.get(q, np.nan) * from_si(1.0, unit),
+                         "unit": unit, "violation": v[o], "satisfied": bool(v[o] == 0)})
+            res.add_value(f"best_meets_{o.replace('-', '_')}_{key}", float(v[o] == 0), basis="calibrated")
+        res.add_value(f"lift_median_{key}", ls["median"], description="lift/weight in air, median over tiny drive changes")
+        res.add_value(f"lift_p05_{key}", ls["p05"])
+        res.add_value(f"lift_p95_{key}", ls["p95"])
+        for tag, fq in (("swim", p.swim_frequency), ("low", p.low_frequency), ("high", p.high_frequency)):
             sim = m.get("sims", {}).get(tag)
             if sim is not None:
-                traj.append(pd.DataFrame({"model": model, "frequency_hz": f, "t_s": sim.t, "z_mm": sim.q[:, 2] * 1e3,
-                                          "pitch_deg": np.degrees(sim.q[:, ITHETA])}))
-        key = model.replace("-", "_")
+                traj.append(pd.DataFrame({"model": model, "frequency_hz": fq, "t_s": sim.t,
+                                          "z_mm": sim.q[:, 2] * from_si(1.0, "mm"),
+                                          "pitch_deg": sim.q[:, ITHETA] * from_si(1.0, "deg")}))
         d = samples[samples["model"] == model]
-        R = d[["residual_" + o.id for o in obs]].to_numpy(float)
-        sat = R == 0
-        lhs = d[d["stage"] == "lhs"]
+        search_rows = d[d["stage"] == "search"]
         ref = d[d["stage"] == "reference"]
-        checked = ref if len(ref) else d  # sets run at the reference settings (all rows in older searches)
-        res.add_value(f"feasible_{key}", float(checked["feasible"].astype(bool).any()), basis="calibrated",
-                      description="1 if some sample of the box meets every observation at the reference settings")
-        res.add_value(f"best_feasible_{key}", float(np.all(r == 0)), basis="calibrated")
-        res.add_value(f"best_total_residual_{key}", float(np.sum(r ** 2)), basis="calibrated")
-        res.add_value(f"samples_{key}", float(len(lhs)))
-        res.add_value(f"box_largest_gap_{key}", cover[model], description="widest stretch of any unknown's range "
-                      "(fraction of it) holding no Latin-hypercube sample")
-        res.add_value(f"feasible_fraction_{key}", float(lhs["feasible"].astype(bool).mean()), basis="calibrated")
-        for o, ri in zip(obs, r):
-            res.add_value(f"best_meets_{o.id.replace('-', '_')}_{key}", float(ri == 0), basis="calibrated")
-        pairs = search.conflicts(sat)
-        never = [o.id for k, o in enumerate(obs) if not sat[:, k].any()]
-        best_r = ", ".join(f"{o.id} {ri:.3g}" for o, ri in zip(obs, r))
-        screened = d[d["stage"] != "reference"]
-        evidence = (f"{len(lhs)} Latin-hypercube samples ({int((lhs['status'] == 'ok').sum())} ran) and "
-                    f"{len(screened) - len(lhs)} refinement points (no range has an empty stretch wider than "
-                    f"{100 * cover[model]:.2g} % of it); {int(screened['feasible'].astype(bool).sum())} meet every "
-                    f"observation as screened")
-        if len(ref):
-            evidence += (f", and {int(ref['feasible'].astype(bool).sum())} of the {len(ref)} sets rerun at the "
-                         f"reference settings")
-        evidence += f". Residuals of the identified set (0 = met): {best_r}."
-        if pairs:
-            evidence += " No sample meets both of: " + "; ".join(f"{obs[i].id} and {obs[j].id}" for i, j in pairs) + "."
-        if never:
-            evidence += " No sample meets: " + ", ".join(never) + "."
+        nstarts = int(search_rows["start"].nunique())
+        n_feas = int(ref["feasible"].astype(bool).sum())
+        n_prev = int(ref["feasible_with_previous_design"].astype(bool).sum())
+        st = res.tables["starts"]
+        st = st[st["model"] == model]
+        conv = int(st["converged"].astype(bool).sum()) if "converged" in st else 0
+        min_obj = float(st["objective"].min()) if len(st) else float("nan")
+        # feasible: a set found and confirmed at the reference settings.  Infeasible only on converged evidence:
+        # every start converged (CMA-ES's own criteria) and none reached the bound.  Otherwise undecided (NaN).
+        decided = 1.0 if n_feas else (0.0 if nstarts and conv == nstarts and min_obj > 1.0 else float("nan"))
+        decided_prev = 1.0 if n_prev else (0.0 if decided == 0.0 else float("nan"))
+        res.add_value(f"feasible_{key}", decided, basis="calibrated",
+                      description="1: a set meeting every observation of the new design (Fig. S2, Movie S6, Movie "
+                      "S1), confirmed at the reference settings; 0: every start converged above the bound; NaN: none "
+                      "found, which shows nothing")
+        res.add_value(f"feasible_with_previous_design_{key}", decided_prev, basis="calibrated",
+                      description="as feasible_, with Movie S5 part 1 (5 Hz plunge, previous design) too")
+        res.add_value(f"starts_{key}", float(nstarts))
+        res.add_value(f"starts_converged_{key}", float(conv))
+        res.add_value(f"search_points_{key}", float(len(search_rows)))
+        res.add_value(f"feasible_sets_{key}", float(n_feas))
+        res.add_value(f"min_objective_{key}", min_obj, description="smallest 9 Hz pitch amplitude over its bound "
+                      "at any start's best point")
+        drive = m.get("drive", np.nan)
+        res.add_value(f"drive_over_rated_{key}", drive / p.rated_torque if p.rated_torque > 0 else float("nan"),
+                      description="the identified set's drive as a multiple of the quoted actuator's torque")
+        ff = front[front["model"] == model] if len(front) else front
+        if len(ff):
+            fr = ff.groupby("target_ascent_speed_cm_s")["pitch_amplitude_deg"].min()
+            at = fr.iloc[int(np.argmin(np.abs(fr.index.to_numpy(float) - p.target_ascent_speed * from_si(1.0, "cm/s"))))]
+            res.add_value(f"front_pitch_at_target_{key}", float(at), "deg",
+                          description="smallest 9 Hz pitch amplitude of the front's sets at the drive solved for the "
+                          "target ascent speed")
+        if n_feas:
+            verdict = (f"{n_feas} of {len(ref)} sets rerun at the reference settings meet every observation of the "
+                       f"new design ({n_prev} also Movie S5's 5 Hz plunge)")
+        elif decided == 0.0:
+            verdict = (f"no set found; every one of the {nstarts} starts converged, the smallest 9 Hz pitch amplitude "
+                       f"over its bound is {min_obj:.3g}")
+        else:
+            verdict = (f"no set found, and {nstarts - conv} of {nstarts} starts stopped on their budget, so this "
+                       f"shows nothing about whether one exists")
+        evidence = (f"{nstarts} starts of CMA-ES ({len(search_rows)} points, the drive solved for "
+                    f"{p.drive_target_speed * from_si(1.0, 'cm/s'):.3g} cm/s at each): {verdict}. Identified set: 9 Hz pitch amplitude "
+                    f"{m.get('pitch_amplitude_swim', np.nan) * from_si(1.0, 'deg'):.3g} deg at "
+                    f"{m.get('ascent_speed_swim', np.nan) * from_si(1.0, 'cm/s'):.3g} cm/s with a drive "
+                    f"{drive / p.rated_torque:.2g} times the quoted actuator torque; lift/weight in air "
+                    f"{ls['median']:.3g} (5-95 % {ls['p05']:.3g}-{ls['p95']:.3g} over {ls['runs']} drives within "
+                    f"{p.lift_perturbation:.0e} of it).")
         res.note_claim(f"identify-feasible-{model}", evidence)
         res.notes.append(f"Model {model}: {evidence}")
     res.add_table("observations", pd.DataFrame(rows))

@@ -4,26 +4,12 @@ from __future__ import annotations
 import numpy as np
 
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.spec.units import from_si
 from beerepro.engine.store import figures as figs
 
-from ..params import declarations
-from ..physics.identify.search import pareto_mask
 from .text_s5_sweep import swim_sweep
 
 MODELS = ("paper", "added-mass")
-
-
-def _unknown_columns(samples, sens, model, k):
-    """The ``k`` unknowns to which the observations are most sensitive (largest S1): (name, sample column)."""
-    s = sens[sens["model"] == model].groupby("parameter")["S1"].max().fillna(0).sort_values(ascending=False)
-    cols = []
-    for name in s.index:
-        c = [c for c in samples.columns if c == name or c.startswith(name + "_")]
-        if c:
-            cols.append((name, min(c, key=len)))
-        if len(cols) == k:
-            break
-    return cols
 
 
 def _unit_text(unit: str) -> str:
@@ -32,91 +18,87 @@ def _unit_text(unit: str) -> str:
     return "µ" + u[1:] if u.startswith("u") and len(u) > 1 and u[1].isalpha() else u
 
 
-def _axis_label(name: str, params, width: int = 18) -> str:
-    """An unknown's name and its declared unit (the sample column holds values in that unit), wrapped."""
-    import textwrap
-
-
-    decl = declarations(type(params)).get(name) if params is not None and not isinstance(params, dict) else None
-    unit = "" if decl is None or decl.unit == "1" else f" ({_unit_text(decl.unit)})"
-    return "\n".join(textwrap.wrap(name.replace("_", " ") + unit, width))
-
-
-def _residual_columns(t):
-    return [c for c in t.columns if c.startswith("residual_")]
+def _param(s, name):
+    return s.params[name] if isinstance(s.params, dict) else getattr(s.params, name)
 
 
 @figure("swim-identify")
-def identify_pairs(s):
-    """Pairwise scatter of the feasible samples over the most influential unknowns (best 10 % if none is);
-    each unknown's distribution over all runs (grey) and the shown ones on the diagonal."""
-    t, sens = s.tables["samples"], s.tables["sensitivity"]
-    k = 4
-    fg, axes = figs.new(k, 2 * k, width=figs.DOUBLE, height=3.9)
-    for m, model in enumerate(MODELS):
-        d = t[t["model"] == model]
-        cols = _unknown_columns(d, sens, model, k)
-        feas = d["feasible"].astype(bool).to_numpy()
-        tot = (d[_residual_columns(d)].to_numpy(float) ** 2).sum(axis=1)
-        shown = feas if feas.any() else tot <= np.nanquantile(tot, 0.1)
-        what = "feasible" if feas.any() else "best 10 % of runs (none feasible)"
-        colour = "C2" if feas.any() else "C1"
-        for i in range(k):
-            for j in range(k):
-                ax = axes[i, m * k + j]
-                ax.tick_params(labelsize=4)
-                if i >= len(cols) or j >= len(cols):
-                    ax.axis("off")
-                    continue
-                x, y = d[cols[j][1]].to_numpy(float), d[cols[i][1]].to_numpy(float)
-                if i == j:
-                    edges = np.histogram_bin_edges(x[np.isfinite(x)], bins=15)
-                    ax.hist(x, bins=edges, color="0.85")
-                    ax.hist(x[shown], bins=edges, color=colour)
-                    ax.set_yticks([])
-                else:
-                    ax.plot(x, y, ".", color="0.85", ms=1.5)
-                    ax.plot(x[shown], y[shown], ".", color=colour, ms=2.5)
-                if i == k - 1:
-                    ax.set_xlabel(_axis_label(cols[j][0], s.params), fontsize=4)
-                if j == 0:
-                    ax.set_ylabel(_axis_label(cols[i][0], s.params) if i else "runs", fontsize=4)
-        axes[0, m * k].set_title(f"{model} model: {what}", fontsize=6, loc="left")
+def identify_front(s):
+    """At 9 Hz: the pitch amplitude against the ascent speed of every search point (grey), each start's best
+    (black), the front of the best sets re-solved across the Fig. S2 A band (red), and the paper's
+    observation (the shaded box: 1-3 cm/s, under 5°)."""
+    t, front = s.tables["samples"], s.tables["front"]
+    fg, axes = figs.new(1, 2, width=figs.DOUBLE, height=2.8, sharey=True)
+    lo = _param(s, "target_ascent_speed") - _param(s, "ascent_tolerance")
+    hi = _param(s, "target_ascent_speed") + _param(s, "ascent_tolerance")
+    lo, hi, lim = lo * from_si(1.0, "cm/s"), hi * from_si(1.0, "cm/s"), _param(s, "pitch_limit") * from_si(1.0, "deg")
+    for ax, model in zip(axes, MODELS):
+        d = t[(t["model"] == model) & (t["stage"] == "search")]
+        ax.fill_between([lo, hi], 0, lim, color="C2", alpha=0.15, lw=0)
+        ax.plot(d["ascent_speed_9hz_cm_s"], d["pitch_amplitude_9hz_deg"], ".", color="0.75", ms=2)
+        if len(d):
+            best = d.loc[d.groupby("start")["objective"].idxmin()]
+            ax.plot(best["ascent_speed_9hz_cm_s"], best["pitch_amplitude_9hz_deg"], ".", color="k", ms=3)
+        f = front[front["model"] == model] if len(front) else front
+        if len(f):
+            fr = f.groupby("target_ascent_speed_cm_s")["pitch_amplitude_deg"].min()
+            ax.plot(fr.index, fr.to_numpy(), "-o", color="C3", ms=3, lw=1)
+        ax.plot([_param(s, "target_ascent_speed") * from_si(1.0, "cm/s")], [lim], "*", color="C2", ms=9, mec="k",
+                mew=0.5)
+        ax.set_xlabel("ascent speed at 9 Hz (cm/s)")
+        ax.set_title(f"{model} model (grey: every point; black: each start's best; red: the front; green: Fig. S2)",
+                     fontsize=6, loc="left")
+        ax.set_xlim(-2, 6)
+    axes[0].set_ylabel("pitch amplitude at 9 Hz (°)")
+    axes[0].set_ylim(0, max(4 * lim, 1.0))
+    for ax, letter in zip(axes, "AB"):
+        figs.panel_label(ax, letter)
     return fg
 
 
 @figure("swim-identify")
-def identify_pareto(s):
-    """Residual of each observation against the ascent residual; the Pareto front of all samples marked."""
-    t = s.tables["samples"]
-    rcols = _residual_columns(t)
-    others = rcols[1:]
-    fg, axes = figs.new(2, len(others), width=figs.DOUBLE, height=3.2)
-    for m, model in enumerate(MODELS):
-        d = t[t["model"] == model]
-        front = pareto_mask(d[rcols].to_numpy(float))
-        for j, c in enumerate(others):
-            ax = axes[m, j]
-            ax.tick_params(labelsize=5)
-            ax.plot(d[rcols[0]], d[c], ".", color="0.7", ms=2)
-            ax.plot(d[rcols[0]][front], d[c][front], "o", color="C3", ms=3, mfc="none")
-            ax.set_xlabel("residual: " + rcols[0].removeprefix("residual_"), fontsize=5)
-            ax.set_ylabel("residual:\n" + c.removeprefix("residual_"), fontsize=5)
-            if j == 0:
-                # the key in the title line rather than a legend, which would sit on a panel's points
-                ax.set_title(f"{model} model (open red circles: the Pareto front of all its runs)", fontsize=6,
-                             loc="left")
+def identify_extents(s):
+    """Each unknown's range (grey), the span of the feasible points the search found (green) and each start's
+    best point (dots; black where feasible), in fractions of the range."""
+    e, st = s.tables["extent"], s.tables["starts"]
+    fg, axes = figs.new(1, 2, width=figs.DOUBLE, height=4.6, sharey=True)
+    for ax, model in zip(axes, MODELS):
+        d = e[e["model"] == model].reset_index(drop=True)
+        b = st[st["model"] == model] if len(st) else st
+        for i, r in d.iterrows():
+            ax.plot([0, 1], [i, i], color="0.85", lw=3, solid_capstyle="butt")
+            span = r["range_high"] - r["range_low"]
+            if span > 0 and np.isfinite(r["feasible_min"]):
+                a, z = (r["feasible_min"] - r["range_low"]) / span, (r["feasible_max"] - r["range_low"]) / span
+                ax.plot([a, max(z, a + 0.005)], [i, i], color="C2", lw=3, solid_capstyle="butt")
+            col = [c for c in b.columns if c == r["parameter"] or c.startswith(r["parameter"] + "_")]
+            if span > 0 and col and len(b):
+                x = (b[min(col, key=len)].to_numpy(float) - r["range_low"]) / span
+                feas = b["feasible"].astype(bool).to_numpy()
+                ax.plot(x[~feas], np.full((~feas).sum(), i), "|", color="0.5", ms=4)
+                ax.plot(x[feas], np.full(feas.sum(), i), "|", color="k", ms=5)
+        ax.set_yticks(range(len(d)))
+        ax.set_yticklabels([f"{p.replace('_', ' ')} ({_unit_text(u)})" if u != "1" else p.replace("_", " ")
+                            for p, u in zip(d["parameter"], d["unit"])], fontsize=5)
+        ax.set_xlim(-0.03, 1.03)
+        ax.set_xlabel("fraction of the range")
+        n = int(d["feasible_points"].max()) if len(d) else 0
+        ax.set_title(f"{model} model: {n} feasible points" if n else f"{model} model: no feasible point found",
+                     fontsize=7, loc="left")
+        ax.invert_yaxis()
+    for ax, letter in zip(axes, "AB"):
+        figs.panel_label(ax, letter)
     return fg
 
 
 @figure("swim-identify")
 def identify_trajectories(s):
-    """Height and body pitch of each model's identified set at the swimming and high frequency, from rest."""
+    """Height and body pitch of each model's identified set at the low, swimming and high frequency, from rest."""
     t = s.tables["trajectories"]
     fg, axes = figs.new(2, 2, width=figs.DOUBLE, height=3.4, sharex=True)
     for m, model in enumerate(MODELS):
         d = t[t["model"] == model]
-        for f, style in zip(sorted(d["frequency_hz"].unique()), ("-", "--")):
+        for f, style in zip(sorted(d["frequency_hz"].unique()), (":", "-", "--")):
             dd = d[d["frequency_hz"] == f]
             axes[0, m].plot(dd["t_s"], dd["z_mm"], style, color="k", lw=0.8, label=f"{f:g} Hz")
             axes[1, m].plot(dd["t_s"], dd["pitch_deg"], style, color="C3", lw=0.8, label=f"{f:g} Hz")

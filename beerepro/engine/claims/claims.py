@@ -97,6 +97,13 @@ def _fmt_paper(pv) -> str:
     return f"{pv:g}"
 
 
+def _undecided(c: ClaimEntry) -> str:
+    """Why a claim whose value is not a number gets no verdict: a quantity not computed from these inputs, or a
+    yes/no the analysis left undecided (NaN: e.g. a search that found nothing, which shows nothing)."""
+    return ("undecided: the analysis could neither confirm nor rule it out" if isinstance(c.paper_value, bool)
+            else "not computed from these inputs")
+
+
 def check_one(c: ClaimEntry, computed: float) -> tuple[bool, str]:
     """Whether ``computed`` (in the claim's unit) agrees with the paper's value."""
     pv = c.paper_value
@@ -236,9 +243,9 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
             why = (f"the value was fitted to {', '.join(fitted)}" if fitted else
                    "the paper's value was an input to this result (a generator's target, a calibration or a "
                    "back-solve)")
-            if not isinstance(c.paper_value, bool) and not math.isfinite(computed):
+            if not math.isfinite(computed):
                 verdict = "not-checkable"
-                notes.insert(0, f"not computed from these inputs ({why}).")
+                notes.insert(0, f"{_undecided(c)} ({why}).")
             elif ok:
                 verdict = "not-checkable"
                 notes.insert(0, f"round trip holds: {why}, so agreement is not evidence.")
@@ -247,9 +254,9 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
                 notes.insert(0, f"round trip FAILS: {why}, and even so the model misses it.")
         elif c.verdict == "not-checkable":
             verdict = "not-checkable"
-        elif not isinstance(c.paper_value, bool) and not math.isfinite(computed):
+        elif not math.isfinite(computed):
             verdict = "not-checkable"
-            notes.insert(0, "not computed from these inputs.")
+            notes.insert(0, _undecided(c) + ".")
         elif ok:
             verdict = "reproduced"
         elif flat:  # the tolerance's bound lies within the value's resolution: neither agrees nor disagrees

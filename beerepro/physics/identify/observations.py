@@ -1,15 +1,20 @@
 """The observations of the swimming and flying robot that the supplement reports, as model targets.
 
-Each :class:`Observation` names one measured quantity of the Text S5 model (:func:`measure`), what
-the paper shows for it and a dimensionless residual that is 0 when the model agrees:
+Each :class:`Observation` names one observation of the Text S5 model, what the paper shows for it and
+where; :func:`measure_solved` measures a parameter set for all of them, with the drive solved for the
+9 Hz ascent target, and :func:`search_judgement` turns that into the constrained search's objective and
+one violation per observation (0 when met):
 
-- Fig. S2 A: the new design at 9 Hz swims toward the surface at 2 cm/s;
-- Fig. S2 B: flapping at 9 Hz its pitch amplitude is smaller than 5°;
-- Movie S5: the (previous) design at 5 Hz is unstable and plunges downward;
-- Movies S5, S6: at 11 Hz it is upright and swims upward (ascends);
-- Movie S1, Fig. S8: in air at 265 wingbeats per second the robot hovers (lift >= weight).
+- Fig. S2 A: the new design at 9 Hz swims toward the surface at about 2 cm/s (1-3 cm/s);
+- Fig. S2 B: flapping at 9 Hz its pitch amplitude is smaller than 5° (the objective, over its bound);
+- Movie S5 part 1: the previous design at 5 Hz is unstable and plunges downward: it tips over and ends lower
+  than it started;
+- Movies S5, S6: at 11 Hz it stays upright (does not tip over) and swims upward (ascends);
+- Movie S1, Fig. S8: in air at 265 wingbeats per second the robot hovers: lift at least its weight, read
+  as the median over tiny changes of the drive (:func:`lift_spread`), since the hinge beats on its stop.
 
-The paper gives no parameters for the previous design, so the one modelled design stands in for both.
+The paper gives no parameters for the previous design, so the one modelled design stands in for both, and
+the search judges Movie S5 part 1 beside the others (:data:`PREVIOUS_DESIGN`) rather than in its merit.
 """
 from __future__ import annotations
 
@@ -93,29 +98,7 @@ def fitted_to_ascent(target_speed: float) -> tuple[str, ...]:
     return (ASCENT,) if abs(target_speed - paper) <= 1e-9 * paper else ()
 
 
-FAILED = 10.0  # residual of an observation whose run failed or could not be built
-
-
-def residual(obs: Observation, x: float, measured: dict | None = None) -> float:
-    """0 when ``x`` agrees with the observation, else the shortfall in units of ``obs.scale``.
-
-    The plunge at low frequency also holds when the robot tips over (not upright) there.
-    """
-    if not np.isfinite(x):
-        return FAILED
-    if obs.sense == "near":
-        r = abs(x - obs.target) - obs.tolerance
-    elif obs.sense == "below":
-        r = x - obs.target
-        if obs.quantity == "ascent_speed_low" and measured is not None and measured.get("max_tilt_low", 0) >= np.pi / 2:
-            r = 0.0
-    else:
-        r = obs.target - x
-    return max(0.0, float(r)) / obs.scale
-
-
-def residuals(obs: tuple[Observation, ...], measured: dict) -> np.ndarray:
-    return np.array([residual(o, measured.get(o.quantity, np.nan), measured) for o in obs])
+FAILED = 10.0  # objective of a point whose 9 Hz run failed or could not be built
 
 
 def _swim(P, s, f: float, keep: bool) -> tuple[dict, object]:
@@ -129,31 +112,159 @@ def _swim(P, s, f: float, keep: bool) -> tuple[dict, object]:
     return out, (sim if keep else None)
 
 
-def measure(job: tuple) -> dict:
-    """Every observed quantity of one parameter set: ``job = (spec, values, settings[, keep])``.
+# ----------------------------------------------------------------------------- the constrained search's point
 
-    ``spec`` is a :class:`~..dynamics.params.RobotSpec` that is also a :class:`~..dynamics.runs.RunSettings`
-    (the swim experiment's parameters), ``values`` replaces some of its fields (SI), ``settings`` is an
-    :class:`ObservationSettings`.  The result depends on the job alone (module level, so every sweep executor
-    can ship it).  With ``keep`` the swimming runs' trajectories come back under ``"sims"``.
+
+@dataclass(frozen=True)
+class SolvedPoint:
+    """How a point of the constrained search is measured (SI): the drive is solved for the ascent target."""
+
+    target_speed: float      # the 9 Hz ascent speed the drive is solved for
+    speed_tol: float         # how close the solved speed must come to it
+    drive_low: float         # the drive's range (actuator amplitude, N m)
+    drive_high: float
+    lazy_bound: float = 2.0  # the other observations are run only where pitch / limit is at most this
+    max_runs: int = 10       # runs of the 1-D drive solve
+    solve: bool = True       # False: the drive is the point's own actuator_amplitude (a rerun of a found set)
+    guess: float | None = None  # first drive the solve tries (None: the spec's actuator_amplitude, if in range)
+
+
+#: the observations a constrained search's merit holds (the 9 Hz ascent is met by the drive solve, and the
+#: 9 Hz pitch amplitude is the objective); Movie S5 part 1's 5 Hz run, of the previous design, is measured
+#: at every point the others are, and judged beside
+SEARCH_CONSTRAINTS = ("fig-s2a-ascent-2cm-s", "movie-s6-high-frequency-upright", "movie-s6-high-frequency-ascends",
+                      "movie-s1-lift-carries-weight")
+PREVIOUS_DESIGN = ("movie-s5-low-frequency-plunges",)
+
+
+def measure_solved(job: tuple) -> dict:
+    """One point of the constrained search: ``job = (spec, values, settings, solved)``.
+
+    ``values`` replaces fields of ``spec`` (SI) but not the drive: the actuator amplitude is solved in
+    [drive_low, drive_high] so that the mean ascent speed at the swim frequency is ``target_speed``
+    (:func:`~.constrained.solve_drive`).  At that drive, the pitch amplitude is measured, and where it is at
+    most ``lazy_bound`` times its limit, the runs at low and high frequency and in air too (elsewhere the
+    point is far from feasible and those stay NaN).  Module level, so every executor can ship it.
     """
-    spec, values, o = job[:3]
-    keep = len(job) > 3 and job[3]
+    from .constrained import solve_drive  # the search's root find; observations stays importable without cma
+
+    spec, values, o, sp = job[:4]
+    keep = len(job) > 4 and job[4]
+    if sp.solve:
+        values = {k: v for k, v in values.items() if k != "actuator_amplitude"}
     s = replace(spec, **values)
     try:
         P = s.robot_params()
     except ValueError as exc:
         return {"status": f"invalid: {exc}"}
-    out: dict = {"status": "ok"}
+    seen: dict[float, tuple[dict, object]] = {}
+
+    def speed(a: float) -> float:
+        m, _ = _swim(replace(P, actuator_amplitude=a), s, o.swim_frequency, False)
+        seen[a] = (m, None)
+        return m["ascent_speed"]
+
+    if sp.solve:
+        guess = sp.guess if sp.guess is not None else P.actuator_amplitude
+        guess = guess if sp.drive_low <= guess <= sp.drive_high else None
+        sol = solve_drive(speed, sp.target_speed, sp.drive_low, sp.drive_high, guess=guess, tol=sp.speed_tol,
+                          max_runs=sp.max_runs)
+        out: dict = {"status": "ok", "drive": sol.drive, "drive_runs": len(sol.tried),
+                     "drive_converged": sol.converged}
+        a = sol.drive if np.isfinite(sol.drive) else (sp.drive_high if sol.value < sp.target_speed else sp.drive_low)
+        out["drive_used"] = a  # where the point was measured: the solved drive, or the end of the range it stopped at
+    else:
+        a = P.actuator_amplitude
+        out = {"status": "ok", "drive": a, "drive_used": a, "drive_runs": 0, "drive_converged": True}
     sims = {}
-    for tag, f in (("swim", o.swim_frequency), ("low", o.low_frequency), ("high", o.high_frequency)):
-        m, sim = _swim(P, s, f, keep)
-        out.update({f"{k}_{tag}": v for k, v in m.items()})
-        sims[tag] = sim
-    air = replace(P, frequency=o.flight_frequency, fluid_density=o.air_density)
-    h = runs.hover(air, replace(s, duration=o.flight_duration, solver=o.flight_solver, rtol=o.flight_rtol),
-                   clamp_body=True)
-    out["lift_to_weight_air"] = h.lift_to_weight if h.complete else np.nan
+    if keep:
+        m, sims["swim"] = _swim(replace(P, actuator_amplitude=a), s, o.swim_frequency, True)
+    else:
+        if a not in seen:
+            speed(a)
+        m = seen[a][0]
+    out.update({f"{k}_swim": v for k, v in m.items()})
+    nan = float("nan")
+    out.update({"ascent_speed_low": nan, "max_tilt_low": nan, "final_rise_low": nan, "ascent_speed_high": nan,
+                "max_tilt_high": nan, "lift_to_weight_air": nan, "others_run": False})
+    pitch = m["pitch_amplitude"]
+    if np.isfinite(pitch) and pitch <= sp.lazy_bound * o.pitch_limit:
+        Pa = replace(P, actuator_amplitude=a)
+        for tag, f in (("low", o.low_frequency), ("high", o.high_frequency)):
+            mm, sim = _swim(Pa, s, f, True)
+            sims[tag] = sim
+            out.update({f"{k}_{tag}": v for k, v in mm.items()})
+            if tag == "low":
+                out["final_rise_low"] = float(sim.q[-1, 2] - sim.q[0, 2]) if sim.q.size else nan
+        air = replace(Pa, frequency=o.flight_frequency, fluid_density=o.air_density)
+        h = runs.hover(air, replace(s, duration=o.flight_duration, solver=o.flight_solver, rtol=o.flight_rtol),
+                       clamp_body=True)
+        out["lift_to_weight_air"] = h.lift_to_weight if h.complete else nan
+        out["others_run"] = True
     if keep:
         out["sims"] = sims
     return out
+
+
+def lift_spread(job: tuple) -> dict:
+    """The lift-to-weight ratio in air under tiny changes of the drive: ``job = (spec, values, settings,
+    relative changes)``.  Where the hinge beats on its stop, no periodic state exists and one run's ratio
+    depends on the last digit of the drive; the median and the 5-95 % range over the changes are the
+    reading that does not.  Module level, so every executor can ship it."""
+    spec, values, o, changes = job
+    s = replace(spec, **values)
+    P = s.robot_params()
+    flight = replace(s, duration=o.flight_duration, solver=o.flight_solver, rtol=o.flight_rtol)
+    ratios = []
+    for c in changes:
+        air = replace(P, frequency=o.flight_frequency, fluid_density=o.air_density,
+                      actuator_amplitude=P.actuator_amplitude * (1.0 + float(c)))
+        h = runs.hover(air, flight, clamp_body=True)
+        ratios.append(h.lift_to_weight if h.complete else float("nan"))
+    r = np.asarray(ratios, float)
+    f = r[np.isfinite(r)]
+    if not f.size:
+        return {"median": float("nan"), "p05": float("nan"), "p95": float("nan"), "runs": len(r), "failed": len(r)}
+    return {"median": float(np.median(f)), "p05": float(np.percentile(f, 5)), "p95": float(np.percentile(f, 95)),
+            "runs": len(r), "failed": int(len(r) - f.size)}
+
+
+def search_judgement(o: ObservationSettings, m: dict, sp: SolvedPoint, duration: float) -> tuple[float, dict]:
+    """The objective and the violation of every observation at one point of :func:`measure_solved`.
+
+    objective: the 9 Hz pitch amplitude over its limit (feasible at most 1; 10 when the run failed).
+    Violations (0 when met, else the shortfall in units of the observation's tolerance; 1 for a run that
+    tipped over or failed where the observation needs a complete run):
+
+    - fig-s2a-ascent-2cm-s: the solved 9 Hz ascent speed outside target ± tolerance;
+    - movie-s6-high-frequency-upright: the robot tips over at 11 Hz (the model stops a run when |pitch|
+      reaches 85°; Text S7.2's stability bound is 90°), or its tilt exceeds 90°;
+    - movie-s6-high-frequency-ascends: the 11 Hz mean ascent speed is not positive;
+    - movie-s1-lift-carries-weight: the cycle-mean lift in air falls short of the weight;
+    - movie-s5-low-frequency-plunges: unstable *and* downward at 5 Hz: the robot must tip over (tilt
+      short of 90°, in units of 90°) and end lower than it started (any rise, in units of the ascent
+      tolerance times the run's duration).
+
+    NaN for the runs :func:`measure_solved` skipped (the point is far from feasible there).
+    """
+    v = o.ascent_tolerance
+    nan = float("nan")
+    pitch = m.get("pitch_amplitude_swim", nan)
+    objective = pitch / o.pitch_limit if np.isfinite(pitch) else FAILED
+    speed = m.get("ascent_speed_swim", nan)
+    out = {"fig-s2a-ascent-2cm-s": max(0.0, abs(speed - o.target_ascent_speed) - v) / v if np.isfinite(speed) else 1.0}
+    if not m.get("others_run", False):
+        out.update({k: nan for k in SEARCH_CONSTRAINTS[1:] + PREVIOUS_DESIGN})
+        return float(objective), out
+    half = np.pi / 2
+    tilt_h = m.get("max_tilt_high", nan)
+    out["movie-s6-high-frequency-upright"] = (max(0.0, tilt_h - half) / half + (1.0 if tilt_h >= half else 0.0)
+                                              if np.isfinite(tilt_h) else 1.0)
+    vh = m.get("ascent_speed_high", nan)
+    out["movie-s6-high-frequency-ascends"] = max(0.0, -vh) / v if np.isfinite(vh) else 1.0
+    lw = m.get("lift_to_weight_air", nan)
+    out["movie-s1-lift-carries-weight"] = max(0.0, 1.0 - lw) if np.isfinite(lw) else 1.0
+    tilt_l, rise = m.get("max_tilt_low", nan), m.get("final_rise_low", nan)
+    out["movie-s5-low-frequency-plunges"] = ((max(0.0, half - tilt_l) / half if np.isfinite(tilt_l) else 1.0)
+                                             + (max(0.0, rise) / (v * duration) if np.isfinite(rise) else 1.0))
+    return float(objective), out

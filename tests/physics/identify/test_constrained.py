@@ -1,0 +1,158 @@
+"""beerepro.physics.identify.constrained: the drive solve, the starts, and CMA-ES from many starts on planted sets."""
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from beerepro.physics.identify import constrained as cs
+
+from . import toy_model as tm
+
+
+# ----------------------------------------------------------------------------- the drive solve
+
+
+def test_solve_drive_meets_a_linear_target_within_its_tolerance():
+    runs = []
+
+    def f(a):
+        runs.append(a)
+        return 3.0 * a - 1.0
+
+    sol = cs.solve_drive(f, 0.5, 0.0, 2.0, tol=1e-6)
+    assert sol.converged and sol.drive == pytest.approx(0.5, abs=1e-6)
+    assert len(runs) <= 6  # a straight line: the secant lands on it
+
+
+@pytest.mark.parametrize("guess", [0.0, 0.3, 1.0, 1.9, None])
+def test_solve_drive_from_any_guess_on_a_curved_speed(guess):
+    sol = cs.solve_drive(lambda a: a ** 3 - 0.2, 0.4, 0.0, 2.0, guess=guess, tol=1e-8)
+    assert sol.converged and sol.drive == pytest.approx(0.6 ** (1 / 3), abs=1e-6)
+
+
+def test_solve_drive_says_when_the_target_is_out_of_reach():
+    sol = cs.solve_drive(lambda a: a, 5.0, 0.0, 2.0, tol=1e-6)
+    assert math.isnan(sol.drive) and not sol.converged and sol.value == pytest.approx(2.0)
+    sol = cs.solve_drive(lambda a: a + 10, 5.0, 0.0, 2.0, tol=1e-6)
+    assert math.isnan(sol.drive) and sol.value == pytest.approx(10.0)
+
+
+def test_a_failed_run_counts_as_below_the_target():
+    # runs below a = 1 fail (NaN): the solve still brackets and closes on the root at a = 1.5
+    sol = cs.solve_drive(lambda a: float("nan") if a < 1.0 else a - 1.0, 0.5, 0.0, 2.0, guess=0.2, tol=1e-8)
+    assert sol.converged and sol.drive == pytest.approx(1.5, abs=1e-6)
+
+
+def test_solve_drive_keeps_to_its_run_budget():
+    sol = cs.solve_drive(lambda a: math.tanh(50 * (a - 1.234)), 0.0, 0.0, 2.0, tol=1e-14, max_runs=7)
+    assert len(sol.tried) <= 7 and not sol.converged and 1.0 < sol.drive < 1.5
+
+
+# ----------------------------------------------------------------------------- starts and merit
+
+
+def test_corner_starts_visit_every_corner_and_face_of_the_sensitive_unknowns():
+    X = cs.corner_starts(50, 7, [1, 4, 6], seed=3)
+    assert X.shape == (50, 7) and np.all((X >= 0) & (X <= 1))
+    corners = {tuple(r) for r in X[:8, [1, 4, 6]]}
+    assert corners == {(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)}
+    faces = X[8:14][:, [1, 4, 6]]
+    assert sorted(map(tuple, faces)) == sorted([(s, .5, .5) for s in (0., 1.)] + [(.5, s, .5) for s in (0., 1.)]
+                                               + [(.5, .5, s) for s in (0., 1.)])
+    # the free coordinates differ from start to start (a Sobol' set), so no two starts coincide
+    assert len({tuple(r) for r in X}) == 50
+    assert np.array_equal(X, cs.corner_starts(50, 7, [1, 4, 6], seed=3))
+
+
+def test_corner_starts_refuse_bad_dimensions():
+    with pytest.raises(ValueError):
+        cs.corner_starts(4, 3, [3], seed=0)
+    with pytest.raises(ValueError):
+        cs.corner_starts(0, 3, [], seed=0)
+
+
+def test_merit_ranks_every_infeasible_point_below_every_feasible_one():
+    assert cs.merit(0.9, [0, 0]) < cs.merit(0.01, [0.11, 0])
+    assert cs.feasible(0.99, [0, 0]) and not cs.feasible(1.01, [0, 0]) and not cs.feasible(0.5, [0, 1e-9])
+    assert cs.merit(float("nan"), [0]) == math.inf
+
+
+# ----------------------------------------------------------------------------- planted truth
+
+
+@pytest.mark.parametrize("k,near_bound", [(0, True), (3, False)])
+def test_the_search_recovers_a_planted_set_in_a_thin_sliver(k, near_bound):
+    """A planted set's own measurements are the targets: the search must find a set meeting them.  The
+    feasible region is a curved valley 0.02 wide in one unknown, next to a basin that never meets them."""
+    rng = np.random.default_rng([7, k])
+    x, target, limit, upright = tm.plant(rng, near_bound=near_bound)
+    ev = tm.evaluator(target, limit, upright)
+    out = cs.search(ev, cs.corner_starts(50, tm.D, [0, 4, 5], seed=k), sigma0=0.15, popsize=8, max_evaluations=200,
+                    seed=k, stop_when_feasible=1.0)
+    found = [r for r in out.runs if r.feasible]
+    assert found, [r.best_objective for r in out.runs]
+    best = min(found, key=lambda r: r.best_objective)
+    assert best.best_objective <= 1.0
+    # a found set is feasible when evaluated again on its own
+    f, v, _ = ev([best.best])[0]
+    assert cs.feasible(f, v)
+    assert all(len(r.history) == r.generations for r in out.runs)
+
+
+def test_a_search_without_its_restarts_misses_the_planted_set():
+    """The mutation the planted test must catch: one start from the centre, with the whole budget of the
+    fifty, converges in the broad basin and never reaches the sliver."""
+    rng = np.random.default_rng([7, 0])
+    x, target, limit, upright = tm.plant(rng, near_bound=True)
+    out = cs.search(tm.evaluator(target, limit, upright), np.full((1, tm.D), 0.5), sigma0=0.15, popsize=8,
+                    max_evaluations=200 * 50, seed=0, stop_when_feasible=1.0)
+    assert not out.runs[0].feasible and out.runs[0].converged
+
+
+def test_the_search_keeps_to_the_box_and_the_budget():
+    seen = []
+
+    def evaluate(us, hints):
+        seen.extend(us)
+        return [(float(np.sum((u - 2.0) ** 2)), np.zeros(0)) for u in us]  # minimum outside the box
+
+    out = cs.search(evaluate, np.full((3, 2), 0.5), popsize=4, max_evaluations=40, seed=1)
+    U = np.array(seen)
+    assert np.all((U >= 0) & (U <= 1))
+    assert all(r.evaluations <= 40 for r in out.runs)
+    assert all(np.allclose(r.best, 1.0, atol=0.05) for r in out.runs)
+
+
+def test_hints_carry_each_starts_best_answer_to_its_next_generation():
+    got = []
+
+    def evaluate(us, hints):
+        got.append(list(hints))
+        return [(float(u[0]), np.zeros(0), round(float(u[0]), 3)) for u in us]
+
+    cs.search(evaluate, np.array([[0.2], [0.8]]), popsize=4, max_evaluations=8, seed=2)
+    assert got[0] == [None] * 8
+    assert all(h is not None for h in got[1])
+
+
+def test_the_search_is_the_same_twice():
+    rng = np.random.default_rng([7, 1])
+    x, target, limit, upright = tm.plant(rng)
+    a = cs.search(tm.evaluator(target, limit, upright), cs.corner_starts(6, tm.D, [4], seed=1), max_evaluations=40,
+                  seed=4)
+    b = cs.search(tm.evaluator(target, limit, upright), cs.corner_starts(6, tm.D, [4], seed=1), max_evaluations=40,
+                  seed=4)
+    assert np.array_equal(np.array(a.points), np.array(b.points))
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.floats(0.05, 0.95), st.floats(0.0, 2.0))
+def test_toy_drive_solve_meets_its_target_wherever_it_is_reachable(x0, target):
+    x = np.full(tm.D, 0.5)
+    x[0] = x0
+    a, v, _ = tm.measure(x, target)
+    if tm.speed(x, 0.0) <= target <= tm.speed(x, 2.0):
+        assert abs(v - target) <= 1e-4
+    else:
+        assert a in (0.0, 2.0) or abs(v - target) > 1e-4
