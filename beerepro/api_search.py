@@ -46,7 +46,7 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
              "front": f"{stem}_front.csv", "sensitivity": f"{stem}_pilot.csv"}
     for table, name in files.items():
         write_csv(out.tables[table] if table != "stops" else out.tables["starts"][
-            ["model", "start", "stop", "generations", "converged"]], where / name)
+            ["model", "start", "stop", "generations", "converged", "refines"]], where / name)
 
     def ver(pkg):
         try:
@@ -56,6 +56,7 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
 
     p = resolved.params
     keys = ("starts", "start_evaluations", "popsize", "sigma0", "corner_dimensions", "pilot_samples",
+            "refine_starts", "refine_sigma", "refine_evaluations", "drive_target_speed",
             "feasible_margin", "speed_tolerance", "drive_cap", "duration", "flight_duration", "screen_rtol",
             "screen_paper_solver", "rtol", "solver", "paper_solver", "paper_rtol", "confirm_samples", "flight_solver",
             "flight_rtol")

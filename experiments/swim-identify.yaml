@@ -18,10 +18,13 @@ description: >
 params:
   search: {value: false, description: "false: check the committed identified set; `beerepro identify swim` sets true"}
   starts: {value: 50, description: "CMA-ES starts per model (beerepro identify swim --starts N)"}
-  start_evaluations: {value: 40, description: "model evaluations allowed per start (5 generations of 8)"}
+  start_evaluations: {value: 32, description: "model evaluations allowed per start (4 generations of 8)"}
   popsize: {value: 8, description: "CMA-ES population per generation"}
   sigma0: {value: 0.15, description: "CMA-ES initial step, a fraction of every range"}
   corner_dimensions: {value: 5, description: "the first starts take the corners (32) and faces (10) of the 5 unknowns the 9 Hz pitch amplitude is most sensitive to in the pilot"}
+  refine_starts: {value: 5, description: "when no start found a feasible set: the 5 best starts continue with CMA-ES from their best points, a smaller step, for the thin regions a first phase finds but cannot converge in (the planted-truth benchmark needs it)"}
+  refine_sigma: {value: 0.05}
+  refine_evaluations: {value: 48}
   pilot_samples: {value: 96, description: "Latin-hypercube runs at 9 Hz that rank the unknowns"}
   feasible_margin: {value: 0.9, description: "a start stops once it meets every observation with the 9 Hz pitch amplitude at most 0.9 of its bound"}
   drive_target_speed: {value: 1.25 cm/s, description: "the 9 Hz ascent speed the drive is solved for at every point: the pitch amplitude grows with the drive, so the low end of the Fig. S2 A band (1-3 cm/s) is where the pitch bound is easiest to meet; a quarter of the tolerance above the edge leaves room for the screening error. The front covers the whole band"}

@@ -3,17 +3,15 @@
     python tools/readme_text_s5.py           # rewrite the block in README.md
     python tools/readme_text_s5.py --check   # exit 1 if README.md's block is stale
 
-Every number in the block is computed here from experiments/data/swim_identified_samples.csv,
-swim_identified.csv and swim_identified.json (written by `beerepro identify swim`) and from the
-observation targets of experiments/swim-identify.yaml; nothing is typed in. tests/test_readme.py
+Every number in the block is computed here from experiments/data/swim_identified* (written by
+`beerepro identify swim`), from the values the check run of swim-identify computed (its rows of
+experiments/values-baseline.csv) and from experiments/swim-identify.yaml; nothing is typed in. tests/test_readme.py
 holds the README to this rendering.
 """
 from __future__ import annotations
 
-import itertools
 import json
 import sys
-from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -27,130 +25,103 @@ MODELS = (("paper", "paper's model (no wing added mass)"), ("added-mass", "shipp
 
 def _settings():
     import beerepro
-    from beerepro.physics.identify.observations import ObservationSettings
 
-    r = beerepro.show("swim-identify")
-    return ObservationSettings(**{f.name: r.params[f.name] for f in fields(ObservationSettings) if f.name in r.params})
+    return beerepro.show("swim-identify").params
 
 
-def _target_text(o) -> str:
+def _f(x, fmt=".3g") -> str:
+    return "—" if x is None or not np.isfinite(x) else format(float(x), fmt)
+
+
+def render(data_dir: Path = REPO / "experiments" / "data", values: Path = REPO / "experiments" / "values-baseline.csv"
+           ) -> str:
+    from beerepro.analyses.text_s5_identify import conclusion, starts_table
     from beerepro.engine.spec.units import from_si
-
-    t = from_si(o.target, o.unit) if o.unit != "1" else o.target
-    unit = "" if o.unit == "1" else f" {o.unit}"
-    if o.sense == "near":
-        tol = from_si(o.tolerance, o.unit) if o.unit != "1" else o.tolerance
-        return f"{t:g} ± {tol:g}{unit}"
-    return f"{'<' if o.sense == 'below' else '≥'} {t:g}{unit}"
-
-
-def _column(samples: pd.DataFrame, quantity: str) -> str:
-    (col,) = [c for c in samples.columns if c == quantity or c.startswith(quantity + "_")]
-    return col
-
-
-def render(data_dir: Path = REPO / "experiments" / "data") -> str:
-    from beerepro.engine.spec.units import from_si
-    from beerepro.physics.identify import search
-    from beerepro.physics.identify.observations import observations
 
     samples = pd.read_csv(data_dir / "swim_identified_samples.csv")
-    meta = json.loads((data_dir / "swim_identified.json").read_text(encoding="utf-8"))
-    obs = observations(_settings())
-    res_cols = [f"residual_{o.id}" for o in obs]
-    lines = [BEGIN, ""]
+    starts = starts_table(samples, pd.read_csv(data_dir / "swim_identified_starts.csv"))
+    front = pd.read_csv(data_dir / "swim_identified_front.csv")
+    pilot = pd.read_csv(data_dir / "swim_identified_pilot.csv")
     best_sets = pd.read_csv(data_dir / "swim_identified.csv")
+    meta = json.loads((data_dir / "swim_identified.json").read_text(encoding="utf-8"))
+    v = pd.read_csv(values)
+    v = v[v["experiment"] == "swim-identify"].set_index("name")["value"]
+    p = _settings()
+    cms, deg = from_si(1.0, "cm/s"), from_si(1.0, "deg")
+    lines = [BEGIN, ""]
     n_unknowns = int(((best_sets["model"] == MODELS[1][0]) & (best_sets["parameter"] != "wing_added_mass")).sum())
-    lines.append(f"`beerepro identify swim` searched {n_unknowns} unstated constants "
-                 f"within their spec ranges: a Latin hypercube of {meta['samples']} samples per model "
-                 f"(seed {meta['seed']}), then up to {meta['refine_starts']} least-squares refinements of "
-                 f"{meta['refine_evaluations']} runs each, {meta['duration_s']:g} s from rest per swimming run.")
-    staged = "reference" in set(samples["stage"])
-    if staged:
-        lines.append(f"Screening and refinement ran at rtol {meta['screen_rtol']:g} (the paper's model on "
-                     f"{meta['screen_paper_solver']}, the shipped one on {meta['solver']}); the "
-                     f"{meta['confirm_samples']} best screened sets and {meta['accuracy_samples']} random ones "
-                     f"per model were run again at the reference settings ({meta['paper_solver']} at rtol "
-                     f"{meta['paper_rtol']:g} for the paper's model, {meta['solver']} at {meta['rtol']:g} for the "
-                     "shipped one), and the identified set is the best of those.")
+    corner = pilot[pilot["model"] == "paper"]
+    corner = ", ".join(corner.loc[corner["corner_start"].astype(bool), "parameter"].str.replace("_", " "))
+    lines.append(
+        f"`beerepro identify swim` searched {n_unknowns} unstated constants within their spec ranges as a "
+        f"constrained optimisation: at every point the drive (actuator amplitude) is solved for a 9 Hz ascent "
+        f"speed of {p['drive_target_speed'] * cms:g} cm/s, the 9 Hz pitch amplitude over its bound is the "
+        f"objective, and the other observations are constraints. CMA-ES ran from {meta['starts']} starts per "
+        f"model (seed {meta['seed']}), at most {meta['start_evaluations']} points each in generations of "
+        f"{meta['popsize']}; the first starts sit on the corners and faces of the unknowns a pilot of "
+        f"{meta['pilot_samples']} runs found the 9 Hz pitch most sensitive to (paper's model: {corner}). "
+        f"Screening ran at rtol {meta['screen_rtol']:g} (the paper's model on {meta['screen_paper_solver']}); "
+        f"the best point of the {meta['confirm_samples']} best starts per model was run again at the reference "
+        f"settings ({meta['paper_solver']} at rtol {meta['paper_rtol']:g} for the paper's model, {meta['solver']} "
+        f"at {meta['rtol']:g} for the shipped one), and the identified set is the best of those.")
     lines.append("")
-    head = ["observation (paper)", "target"]
-    per_model = {}
-    near = obs[0]
+    lines.append("| | " + " | ".join(label.split(" (")[0] for _, label in MODELS) + " |")
+    lines.append("|---|" + "---|" * len(MODELS))
+    rows = []
+    per = {}
     for key, _ in MODELS:
         d = samples[samples["model"] == key]
-        ref = d[d["stage"] == "reference"] if staged else d
-        d = d[d["stage"] != "reference"] if staged else d
-        ok = d[d["status"] == "ok"] if "status" in d else d
-        met = (ok[res_cols].to_numpy() == 0.0)
-        rok = ref[ref["status"] == "ok"] if "status" in ref else ref
-        # the identified set, picked over the same rows and by the same rule as the analysis
-        best = ref.iloc[search.best_index(ref[res_cols].to_numpy(float), ref[_column(samples, near.quantity)]
-                                          .to_numpy(float), near.target * from_si(1.0, near.unit))] if len(ref) else None
-        per_model[key] = (d, ok, met, best, rok)
-        head += [f"met by ({key})", f"best set ({key})"]
-    lines.append("| " + " | ".join(head) + " |")
-    lines.append("|" + "---|" * len(head))
-    for j, o in enumerate(obs):
-        row = [f"{o.id} ({o.where.replace('(', '').replace(')', '')})", _target_text(o)]
-        for key, _ in MODELS:
-            d, ok, met, best, _ = per_model[key]
-            row.append(f"{int(met[:, j].sum())} of {len(ok)}")
-            if best is None:
-                row.append("—")
-            else:
-                v = float(best[_column(samples, o.quantity)])
-                row.append(f"{v:.3g}{'' if o.unit == '1' else ' ' + o.unit}" + (" ✓" if best[res_cols[j]] == 0 else " ✗"))
-        lines.append("| " + " | ".join(row) + " |")
+        srch, ref = d[d["stage"] == "search"], d[d["stage"] == "reference"]
+        st = starts[starts["model"] == key]
+        k = key.replace("-", "_")
+        per[key] = dict(points=len(srch), starts=len(st), converged=int(st["converged"].astype(bool).sum()),
+                        budget=int((st["stop"] == "budget").sum()), feasible_points=int(srch["feasible"].astype(bool).sum()),
+                        ref=len(ref), ref_feasible=int(ref["feasible"].astype(bool).sum()),
+                        ref_prev=int(ref["feasible_with_previous_design"].astype(bool).sum()),
+                        min_pitch=float(ref["pitch_amplitude_9hz_deg"].min()) if len(ref) else float("nan"),
+                        k=k)
+        per[key]["decided"] = conclusion(per[key]["ref_feasible"], per[key]["starts"], per[key]["converged"],
+                                         float(st["objective"].min()) if len(st) else float("nan"))
+    def row(name, fn):
+        lines.append(f"| {name} | " + " | ".join(fn(key) for key, _ in MODELS) + " |")
+    row("search points (starts)", lambda m: f"{per[m]['points']} ({per[m]['starts']})")
+    row("starts that stopped on CMA-ES's own criteria / on their budget",
+        lambda m: f"{per[m]['converged']} / {per[m]['budget']}")
+    row("screened points meeting every observation of the new design", lambda m: str(per[m]['feasible_points']))
+    row("of the sets rerun at the reference settings, meeting them (and Movie S5's 5 Hz plunge too)",
+        lambda m: f"{per[m]['ref_feasible']} of {per[m]['ref']} ({per[m]['ref_prev']})")
+    row("smallest 9 Hz pitch amplitude of those reruns", lambda m: _f(per[m]['min_pitch']) + "°")
+    for speed in sorted(front["target_ascent_speed_cm_s"].unique()):
+        row(f"front: smallest 9 Hz pitch amplitude at {speed:g} cm/s",
+            lambda m, speed=speed: _f(front[(front["model"] == m) & (front["target_ascent_speed_cm_s"] == speed)]
+                                      ["pitch_amplitude_deg"].min()) + "°")
+    row("identified set: drive, in units of the quoted actuator's torque",
+        lambda m: _f(v.get(f"drive_over_rated_{per[m]['k']}"), ".2g") + "×")
+    row("identified set: lift/weight in air, median (5-95 %) over tiny drive changes",
+        lambda m: f"{_f(v.get('lift_median_' + per[m]['k']))} ({_f(v.get('lift_p05_' + per[m]['k']))}–"
+                  f"{_f(v.get('lift_p95_' + per[m]['k']))})")
+    for o in ("fig-s2a-ascent-2cm-s", "fig-s2b-pitch-under-5deg", "movie-s5-low-frequency-plunges",
+              "movie-s6-high-frequency-upright", "movie-s6-high-frequency-ascends", "movie-s1-lift-carries-weight"):
+        name = "best_meets_" + o.replace("-", "_")
+        row(f"identified set meets {o}", lambda m, name=name: {1.0: "yes", 0.0: "no"}.get(v.get(f"{name}_{per[m]['k']}"), "—"))
     lines.append("")
     for key, label in MODELS:
-        d, ok, met, best, rok = per_model[key]
-        feasible = int(met.all(axis=1).sum())
-        failed = len(d) - len(ok)
-        never = [o.id for j, o in enumerate(obs) if not met[:, j].any()]
-        pairs = [(obs[a].id, obs[b].id) for a, b in itertools.combinations(range(len(obs)), 2)
-                 if met[:, a].any() and met[:, b].any() and not (met[:, a] & met[:, b]).any()]
-        s = (f"- **{label}**: {feasible} of {len(ok)} {'screened ' if staged else ''}runs meet every observation"
-             + (f" ({failed} run{'s' if failed > 1 else ''} failed and count{'' if failed > 1 else 's'} as "
-               f"{'misses' if failed > 1 else 'a miss'})" if failed else "") + ".")
-        if staged:
-            s += (f" Of the {len(rok)} sets rerun at the reference settings, "
-                  f"{int((rok[res_cols].to_numpy() == 0).all(axis=1).sum())} meet every observation.")
-        if never:
-            s += f" No run meets {', '.join(never)}."
-        if pairs:
-            s += " Met separately but never together: " + "; ".join(f"{a} and {b}" for a, b in pairs) + "."
-        if best is not None:
-            missed = [o.id for j, o in enumerate(obs) if best[res_cols[j]] != 0]
-            s += (" The best set meets all of them." if not missed else
-                  f" The best set (least summed squared residual) misses {', '.join(missed)}.")
-        lines.append(s)
-    if staged:
-        from beerepro.analyses.text_s5_identify import accuracy
-
-        acc = accuracy(samples, obs)
-        lines += ["", "Screening error (reference rerun against its screened run, largest over the pairs, in units "
-                  "of each observation's tolerance; flips: pairs whose met/unmet differs):", ""]
-        lines.append("| observation | " + " | ".join(f"error ({k}) | flips ({k})" for k, _ in MODELS) + " |")
-        lines.append("|---|" + "---|---|" * len(MODELS))
-        for o in obs:
-            row = [o.id]
-            for k, _ in MODELS:
-                r = acc[(acc["model"] == k) & (acc["observation"] == o.id)].iloc[0]
-                row += [f"{r.max_error_over_scale:.2g}", f"{int(r.verdict_flips)} of {int(r.pairs)}"]
-            lines.append("| " + " | ".join(row) + " |")
-        air = obs[-1]
-        worst = acc[acc["observation"] == air.id]["max_error_over_scale"].max()
-        if meta.get("flight_rtol") is not None and worst > 0.1:
-            lines += ["", f"The run in air ({air.id}) is made with the same solver and tolerance at both stages, "
-                      "so its error is how far the result moves when the parameters change by round-off "
-                      "(the reference rerun reads them back from the table): where that is large, the flight "
-                      "run is sensitive to its inputs at that set, and the ratio is a spread rather than a number "
-                      "(docs/dynamics.md)."]
-    lines += ["", "The identified sets are in `experiments/data/swim_identified.csv` (pass a row back with "
-              "`beerepro run swim --set NAME=VALUE ...`); `results/swim-identify/` holds the samples, the "
-              "sensitivity of each observation to each constant and the figures, and `swim-sweep-identified` "
-              "runs the frequency sweep of Fig. S12 F under the shipped model's set.", "", END]
+        q = per[key]
+        if q["decided"] == 1.0:
+            s_ = (f"- **{label}**: feasible. {q['ref_feasible']} of the {q['ref']} sets rerun at the reference settings "
+                  f"meet every observation of the new design, {q['ref_prev']} of them Movie S5's 5 Hz plunge too.")
+        elif q["decided"] == 0.0:
+            s_ = (f"- **{label}**: no feasible set, on converged evidence: every start stopped on CMA-ES's own criteria "
+                  f"above the bound.")
+        else:
+            s_ = (f"- **{label}**: undecided. No set rerun at the reference settings meets every observation, but "
+                  f"{q['budget']} of the {q['starts']} starts stopped on their budget, so this shows nothing about "
+                  f"whether one exists.")
+        lines.append(s_)
+    lines += ["", "The identified sets are in `experiments/data/swim_identified.csv`, the drive included (pass a row "
+              "back with `beerepro run swim --set NAME=VALUE ...`); `results/swim-identify/` holds every point, the "
+              "starts, the feasible sets and their extent per unknown, the front and the figures, and "
+              "`swim-sweep-identified` runs the frequency sweep of Fig. S12 F under a model's set.", "", END]
     return "\n".join(lines)
 
 

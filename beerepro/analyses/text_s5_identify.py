@@ -1,11 +1,21 @@
 """Text S5: identify the model's unstated constants against every observation (experiment ``swim-identify``).
 
-With ``search: false`` (the shipped spec, so ``run --all`` stays quick) the committed identified set
-(experiments/data/swim_identified*.csv, written by ``beerepro identify swim``) is run again at every
-observation and its samples give the sensitivity indices.  With ``search: true`` (what ``identify``
-sets) the search runs: a Latin hypercube over every assumption with a range, local least-squares
-refinement from the best samples, and RBD-FAST first-order indices of each observation.
-Both models are identified: the paper's as printed (no wing added mass) and the shipped one.
+With ``search: false`` (the shipped spec, so ``run --all`` stays quick) the committed identification
+(experiments/data/swim_identified*.csv, written by ``beerepro identify swim``) is read back and its
+identified sets are run again at every observation.  With ``search: true`` (what ``identify`` sets) the
+constrained search runs, for the paper's model as printed (no wing added mass) and the shipped one:
+
+1. a pilot Latin hypercube at 9 Hz ranks the unknowns by the first-order sensitivity (RBD-FAST) of the
+   pitch amplitude;
+2. CMA-ES runs from every start (:func:`~..physics.identify.constrained.corner_starts`: corners and faces
+   of the most sensitive unknowns, then a Sobol' set), each point measured with the drive solved for the
+   9 Hz ascent target (:func:`~..physics.identify.observations.measure_solved`);
+3. the best point of the best starts is run again at the reference settings, with its drive as solved;
+   only those reruns can be feasible sets or the identified set;
+4. the front: the best sets with the drive solved across the Fig. S2 A band.
+
+The conclusion per model (:func:`conclusion`) is feasible, infeasible only on converged evidence, or
+undecided.
 """
 from __future__ import annotations
 
@@ -22,7 +32,7 @@ from beerepro.engine.spec.units import from_si, to_si
 from ..params import choice, flag, integer, quantity
 from ..physics.dynamics import runs
 from ..physics.dynamics.kinematics import ITHETA
-from ..physics.identify import constrained as cs, observations as obs_mod, search
+from ..physics.identify import constrained as cs, observations as obs_mod
 from ..physics.identify.observations import ObservationSettings
 from ..plots import text_s5_identify as _figures  # noqa: F401  (registers the figures)
 from .text_s5_sweep import SweepParams, swim_sweep
@@ -35,8 +45,9 @@ INPUTS = {
                         text=("model", "parameter", "unit"), optional=True),
     "samples": Input(("model", "stage", "start", "objective", "feasible"), doc="every point of that search and the "
                      "reference reruns", numeric=(), optional=True),
-    "starts": Input(("model", "start", "stop", "generations", "converged"), doc="how each start of that search "
-                    "stopped", text=("model", "stop"), numeric=("start", "generations"), optional=True),
+    "starts": Input(("model", "start", "stop", "generations", "converged", "refines"), doc="how each start of that search "
+                    "stopped (refines: the start a refinement continues, -1 for the first phase)", text=("model", "stop"),
+                    numeric=("start", "generations", "refines"), optional=True),
     "front": Input(("model", "target_ascent_speed_cm_s", "pitch_amplitude_deg"), doc="the 9 Hz front of that "
                    "search", numeric=(), optional=True),
     "pilot": Input(("model", "parameter", "S1_pitch_9hz"), doc="the pilot's sensitivity of the 9 Hz pitch",
@@ -57,6 +68,11 @@ class IdentifyParams(SwimParams, ObservationSettings):
                                      "faces the first starts take", min=0, max=20, default=5)
     pilot_samples: int = integer("Latin-hypercube runs at 9 Hz that rank the unknowns' sensitivity", min=8,
                                  max=100_000, default=96)
+    refine_starts: int = integer("best starts CMA-ES continues from with a smaller step when no start found a "
+                                 "feasible set (0: none)", min=0, max=10_000, default=5)
+    refine_sigma: float = quantity("1", "CMA-ES step of those refinements, a fraction of every range", positive=True,
+                                   max=1.0, default=0.05)
+    refine_evaluations: int = integer("model evaluations allowed per refinement", min=1, max=1_000_000, default=48)
     feasible_margin: float = quantity("1", "a start stops once it meets every observation with the 9 Hz pitch "
                                       "amplitude at most this fraction of its bound", positive=True, max=1.0, default=0.9)
     drive_target_speed: float = quantity("cm/s", "the 9 Hz ascent speed the drive is solved for at every point",
@@ -110,11 +126,6 @@ def unknowns(ctx) -> dict[str, tuple[float, float, str]]:
     return out
 
 
-def _ranges(names, unk) -> list[smp.Range]:
-    """The search box as the sampling module's ranges (SI; the default shown is the low end, unused)."""
-    return [smp.Range(n, unk[n][0], unk[n][1], unk[n][0], unk[n][2]) for n in names]
-
-
 def model_settings(p, w: float, screen: bool = False):
     """The spec of one model: wing_added_mass = w, and for the paper's model (w = 0) its own solver and rtol.
 
@@ -127,38 +138,6 @@ def model_settings(p, w: float, screen: bool = False):
     if w == 0:
         return replace(p, wing_added_mass=w, solver=p.paper_solver, rtol=p.paper_rtol)
     return replace(p, wing_added_mass=w)
-
-
-def _run(ctx, p, models_values, keep=False, screen=False):
-    """measure() of each (model factor, {name: SI}) through the sweep executor."""
-    jobs = [(model_settings(p, w, screen), v, p, keep) for w, v in models_values]
-    runs.warm_kernels()  # compile once here, not once per worker process
-    return ctx.map(obs_mod.measure, jobs, stage="identify runs")
-
-
-def _frame(model, stage, names, unk, X, measured, obs):
-    d = {"model": model, "stage": stage}
-    for j, n in enumerate(names):
-        d[n + slug(unk[n][2])] = X[:, j] * from_si(1.0, unk[n][2])
-    R = np.array([obs_mod.residuals(obs, m) for m in measured]).reshape(len(measured), len(obs))
-    for o in obs:
-        d[o.quantity + slug(o.unit)] = [m.get(o.quantity, np.nan) * from_si(1.0, o.unit) for m in measured]
-    for k, o in enumerate(obs):
-        d["residual_" + o.id] = R[:, k]
-    d["feasible"] = np.all(R == 0, axis=1)
-    d["status"] = [m["status"].split(":")[0] for m in measured]
-    return pd.DataFrame(d)
-
-
-def _sensitivity(model, df, names, unk, obs, seed):
-    ranges = _ranges(names, unk)
-    X = _si(df, names, unk)
-    rows = []
-    for o in obs:
-        s = smp.rbd_fast_indices(ranges, X, df[o.quantity + slug(o.unit)].to_numpy(float), seed)
-        rows += [{"model": model, "observation": o.id, "parameter": n, "S1": s["S1"][j], "S1_conf": s["S1_conf"][j]}
-                 for j, n in enumerate(names)]
-    return pd.DataFrame(rows)
 
 
 def physical_values(u: np.ndarray, names, unk, wing_mass: float) -> dict[str, float]:
@@ -248,8 +227,17 @@ def _constrained(ctx, p, model, w, names, unk):
                         m.get("drive_used")))
         return res
 
-    outcome = cs.search(evaluate, starts, sigma0=p.sigma0, popsize=p.popsize, max_evaluations=p.start_evaluations,
-                        seed=ctx.seed, stop_when_feasible=p.feasible_margin)
+    first, second = cs.multistart(evaluate, starts, sigma0=p.sigma0, popsize=p.popsize,
+                                  max_evaluations=p.start_evaluations, refine_starts=p.refine_starts,
+                                  refine_sigma=p.refine_sigma, refine_evaluations=p.refine_evaluations,
+                                  seed=ctx.seed, stop_when_feasible=p.feasible_margin)
+    n1 = len(first.runs)
+    # one outcome over both phases: a refinement is start n1 + j, continuing first-phase start parents[j]
+    outcome = cs.SearchOutcome(first.runs + (second.runs if second else []),
+                               first.points + (second.points if second else []),
+                               first.values + (second.values if second else []),
+                               first.start_of + ([n1 + j for j in second.start_of] if second else []),
+                               parents=[-1] * n1 + (list(second.parents) if second else []))
     pts = _point_rows(model, "search", free, unk, [u for u, _ in log], [m for _, m in log], p, sp,
                       starts=outcome.start_of)
     df = pd.DataFrame(pts)
@@ -442,8 +430,8 @@ def swim_identify(ctx) -> Result:
             n += len(d)
         samples = pd.concat(fixed, ignore_index=True)
         stops = pd.DataFrame([{"model": model, "start": i, "stop": r.stop, "generations": r.generations,
-                               "converged": r.converged} for q, (model, _) in zip(parts, MODELS)
-                              for i, r in enumerate(q["outcome"].runs)])
+                               "converged": r.converged, "refines": q["outcome"].parents[i]}
+                              for q, (model, _) in zip(parts, MODELS) for i, r in enumerate(q["outcome"].runs)])
         front = pd.concat([q["front"] for q in parts], ignore_index=True)
         sens = pd.concat([q["pilot"] for q in parts], ignore_index=True)
         best = _best_rows(samples, names, unk)
@@ -476,9 +464,15 @@ def swim_identify(ctx) -> Result:
     return _calibrated(res)
 
 
-def _si(df, names, unk) -> np.ndarray:
-    """The unknowns of sample rows ``df`` in SI, columns in ``names`` order."""
-    return np.column_stack([df[n + slug(unk[n][2])].to_numpy(float) / from_si(1.0, unk[n][2]) for n in names])
+def conclusion(feasible_sets: int, starts: int, converged: int, min_objective: float) -> float:
+    """1: a set found and confirmed at the reference settings.  0, infeasible, only on converged evidence:
+    every start stopped on CMA-ES's own criteria and none reached the bound.  Otherwise NaN: undecided, since
+    a search that finds nothing has shown nothing."""
+    if feasible_sets:
+        return 1.0
+    if starts and converged == starts and min_objective > 1.0:
+        return 0.0
+    return float("nan")
 
 
 def _report(res: Result, p, samples, sets, again, spread, front) -> None:
@@ -517,9 +511,7 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         st = st[st["model"] == model]
         conv = int(st["converged"].astype(bool).sum()) if "converged" in st else 0
         min_obj = float(st["objective"].min()) if len(st) else float("nan")
-        # feasible: a set found and confirmed at the reference settings.  Infeasible only on converged evidence:
-        # every start converged (CMA-ES's own criteria) and none reached the bound.  Otherwise undecided (NaN).
-        decided = 1.0 if n_feas else (0.0 if nstarts and conv == nstarts and min_obj > 1.0 else float("nan"))
+        decided = conclusion(n_feas, nstarts, conv, min_obj)
         decided_prev = 1.0 if n_prev else (0.0 if decided == 0.0 else float("nan"))
         res.add_value(f"feasible_{key}", decided, basis="calibrated",
                       description="1: a set meeting every observation of the new design (Fig. S2, Movie S6, Movie "

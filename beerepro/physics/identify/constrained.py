@@ -215,6 +215,7 @@ class StartRun:
     generations: int = 0
     stop: str = ""
     history: list[float] = field(default_factory=list)   # best merit after each generation
+    hint: object = None                     # what the evaluation of its best point returned third
 
     @property
     def feasible(self) -> bool:
@@ -232,6 +233,7 @@ class SearchOutcome:
     points: list[np.ndarray]            # every unit point evaluated, in order
     values: list[tuple[float, np.ndarray]]
     start_of: list[int]                 # which start each point belongs to
+    parents: list[int] = field(default_factory=list)  # of a refinement phase: the start each run continues
 
     def feasible_points(self) -> list[int]:
         return [i for i, (f, v) in enumerate(self.values) if feasible(f, v)]
@@ -239,13 +241,14 @@ class SearchOutcome:
 
 def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, popsize: int | None = None,
            max_evaluations: int = 200, seed: int = 0, stop_when_feasible: float | None = None,
-           tolfun: float = 1e-3) -> SearchOutcome:
+           tolfun: float = 1e-3, hints: Sequence[object] | None = None) -> SearchOutcome:
     """CMA-ES (``cma.CMAEvolutionStrategy``, bounds [0, 1]) from every start, the populations of all the
     running starts evaluated together.
 
     ``max_evaluations`` bounds each start.  A start stops on CMA-ES's own criteria (``tolfun``: merit
     spread of the recent generations, ``tolx``: step size), on its budget, or (``stop_when_feasible``)
     once a point meets every observation with its objective at most that value, a margin below the bound.
+    ``hints``: the first hint of each start (default None).
     """
     import cma
 
@@ -264,7 +267,7 @@ def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, pops
     values: list[tuple[float, np.ndarray]] = []
     start_of: list[int] = []
     active = list(range(len(starts)))
-    hint: list[object] = [None] * len(starts)
+    hint: list[object] = list(hints) if hints is not None else [None] * len(starts)
     while active:
         asked = {}
         for i in active:
@@ -292,7 +295,7 @@ def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, pops
                 if m < r.best_merit:
                     r.best, r.best_objective, r.best_violations, r.best_merit = x.copy(), float(f), v, m
                     if len(got) > 2:
-                        hint[i] = got[2]
+                        hint[i] = r.hint = got[2]
             es_list[i].tell(xs, ms)
             r.evaluations += len(xs)
             r.generations += 1
@@ -310,3 +313,23 @@ def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, pops
             still.append(i)
         active = still
     return SearchOutcome(runs_, points, values, start_of)
+
+
+def multistart(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, popsize: int | None = None,
+               max_evaluations: int = 200, refine_starts: int = 5, refine_sigma: float = 0.05,
+               refine_evaluations: int = 200, seed: int = 0, stop_when_feasible: float | None = None,
+               tolfun: float = 1e-3) -> tuple[SearchOutcome, SearchOutcome | None]:
+    """:func:`search` from every start, then (unless one start already found a feasible point) CMA-ES again
+    from the best points of the ``refine_starts`` best starts, with the smaller step ``refine_sigma`` and
+    ``refine_evaluations`` each: the first phase finds the basins, the second converges in the thin ones.
+    Returns both outcomes (the second None when it was not needed)."""
+    first = search(evaluate, starts, sigma0=sigma0, popsize=popsize, max_evaluations=max_evaluations, seed=seed,
+                   stop_when_feasible=stop_when_feasible, tolfun=tolfun)
+    if refine_starts <= 0 or any(r.feasible for r in first.runs):
+        return first, None
+    best = sorted(range(len(first.runs)), key=lambda i: (first.runs[i].best_merit, i))[:refine_starts]
+    second = search(evaluate, np.array([first.runs[i].best for i in best]), sigma0=refine_sigma, popsize=popsize,
+                    max_evaluations=refine_evaluations, seed=seed + 1, stop_when_feasible=stop_when_feasible,
+                    tolfun=tolfun, hints=[first.runs[i].hint for i in best])
+    second.parents = best
+    return first, second
