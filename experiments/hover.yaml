@@ -123,7 +123,7 @@ assumptions:
     symbol: C_T
     source: "chosen so that 1/2 C_T ρ r S_w^2 = 4.9e-8 kg·m^2 matches A_2 = 5e-8 of eq. 62 (with r = 3 mm)"
   moment_arm: {value: 3 mm, range: [2 mm, 6 mm], symbol: r, source: "estimate, with C_T above"}
-  added_mass_length: {value: 5 mm, range: [0 mm, 10 mm], symbol: l, source: "Text S5.3.1 sets l to the robot width; width of the airframe ~5 mm (estimate)"}
+  added_mass_length: {value: 5 mm, range: [5 mm, 8 mm], symbol: l, source: "Text S5.3.1 sets l to the robot width: 5 mm for the airframe (estimate) to 8 mm for the gas chamber (an 8 x 8 x 5 mm box, robobee-parameters sheet E)"}
   pivot_offset: {value: 1 mm, range: [0 mm, 3 mm], source: "lateral stroke-axis offset, estimate (public RoboBee models: 3 mm)"}
   pivot_height: {value: 10 mm, range: [7 mm, 12 mm], source: "COM to wing stroke axes: 9 mm for the RoboBee, the hybrid's chamber lowers the COM ~3 mm (robobee-parameters sheet C)"}
   cop_gamma: {value: 5.0, range: [1, 10], symbol: γ, source: "eq. 41's fitting parameter; 5 in public RoboBee models citing Chen IROS 2016"}

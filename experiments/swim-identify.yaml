@@ -37,6 +37,7 @@ params:
   front_sets: {value: 6, description: "best sets (one per start) the front re-solves at each ascent speed"}
   lift_runs: {value: 9, description: "runs in air per reported set, the drive changed by up to lift_perturbation"}
   lift_perturbation: {value: 1e-9, description: "largest relative drive change: the lift in air is judged on the median over these runs (the hinge beats on its stop, so one run's ratio is not a periodic state)"}
+  mechanism_points: {value: 5, description: "tables/mechanism.csv: the drive, torque_coefficient (C_T r at the set's moment arm), body_inertia_yy and pivot_height each moved over 5 levels of its range from the identified set, at the screening settings"}
   pinned_fraction: {value: 0.1, description: "an unknown is pinned when the feasible points span under a tenth of its range"}
   swim_frequency: {value: 9 Hz, source: "Fig. S2 B (flapping at 9 Hz); Movie S5 part 2 (new design at its resonant frequency)"}
   target_ascent_speed: {value: 2 cm/s, source: "Fig. S2 A legend: the robot swims toward the water surface at 2 cm/s"}

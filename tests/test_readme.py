@@ -22,24 +22,33 @@ def test_readme_text_s5_block_is_the_rendering_of_the_committed_identification()
 
 @pytest.mark.slow
 def test_the_rendering_follows_the_data(tmp_path):
+    """Mark the paper model's reference reruns feasible and the block says so; mark every start converged
+    with none feasible and it says infeasible on converged evidence; otherwise undecided."""
     import shutil
 
     import pandas as pd
 
     tool = _tool()
     data = REPO / "experiments" / "data"
-    for f in ("swim_identified_samples.csv", "swim_identified.csv", "swim_identified.json"):
+    names = ("swim_identified_samples.csv", "swim_identified.csv", "swim_identified.json", "swim_identified_starts.csv",
+             "swim_identified_front.csv", "swim_identified_pilot.csv")
+    for f in names:
         shutil.copy(data / f, tmp_path / f)
     s = pd.read_csv(tmp_path / "swim_identified_samples.csv")
-    s.loc[s["model"] == "paper", [c for c in s.columns if c.startswith("residual_")]] = 0.0
+    paper_ref = (s["model"] == "paper") & (s["stage"] == "reference")
+    s.loc[paper_ref, "feasible"] = True
     s.to_csv(tmp_path / "swim_identified_samples.csv", index=False)
     text = tool.render(tmp_path)
-    screened = s["stage"] != "reference"
-    ok = int(((s["model"] == "paper") & (s["status"] == "ok") & screened).sum())
-    runs = "screened runs" if (~screened).any() else "runs"
-    assert f"**paper's model (no wing added mass)**: {ok} of {ok} {runs} meet every observation" in text
-    assert "The best set meets all of them." in text
-    if (~screened).any():  # the reference reruns are counted apart, and their error is tabulated
-        ref = int(((s["model"] == "paper") & (s["status"] == "ok") & ~screened).sum())
-        assert f"Of the {ref} sets rerun at the reference settings, {ref} meet every observation." in text
-        assert "Screening error" in text
+    assert f"**paper's model (no wing added mass)**: feasible. {int(paper_ref.sum())} of the {int(paper_ref.sum())}" in text
+    s.loc[s["model"] == "paper", "feasible"] = False
+    s.loc[s["model"] == "paper", "objective"] = 1.5
+    s.to_csv(tmp_path / "swim_identified_samples.csv", index=False)
+    st = pd.read_csv(tmp_path / "swim_identified_starts.csv")
+    st.loc[st["model"] == "paper", "converged"] = True
+    st.loc[st["model"] == "paper", "stop"] = "tolfun"
+    st.to_csv(tmp_path / "swim_identified_starts.csv", index=False)
+    assert "**paper's model (no wing added mass)**: no feasible set, on converged evidence" in tool.render(tmp_path)
+    st.loc[st["model"] == "paper", "converged"] = False
+    st.loc[st["model"] == "paper", "stop"] = "budget"
+    st.to_csv(tmp_path / "swim_identified_starts.csv", index=False)
+    assert "**paper's model (no wing added mass)**: undecided." in tool.render(tmp_path)

@@ -92,6 +92,8 @@ class IdentifyParams(SwimParams, ObservationSettings):
                              min=1, max=10_000, default=9)
     lift_perturbation: float = quantity("1", "largest relative drive change of those runs", min=0.0, max=1e-3,
                                         default=1e-9)
+    mechanism_points: int = integer("levels of each unknown in tables/mechanism.csv (0: no table)", min=0,
+                                    max=1000, default=5)
     pinned_fraction: float = quantity("1", "an unknown is pinned when the feasible points span less than this "
                                       "fraction of its range", positive=True, max=1.0, default=0.1)
 
@@ -460,8 +462,37 @@ def swim_identify(ctx) -> Result:
     res.add_table("front", front)
     res.add_table("sensitivity", sens)
     res.add_table("accuracy", accuracy(samples))
+    res.add_table("mechanism", mechanism(ctx, p, sets, unk))
     _report(res, p, samples, sets, again, spread, front)
     return _calibrated(res)
+
+
+#: the unknowns the 9 Hz pitch and ascent trade off through (issue: the drive, C_T r, the body pitch inertia and
+#: the pivot height); C_T r moves with torque_coefficient, at the set's moment arm
+MECHANISM = ("actuator_amplitude", "torque_coefficient", "body_inertia_yy", "pivot_height")
+
+
+def mechanism(ctx, p, sets, unk) -> pd.DataFrame:
+    """Why the 9 Hz pitch amplitude and ascent speed trade off: each identified set with one of
+    :data:`MECHANISM` moved across its range (``mechanism_points`` levels), every other value held, at the
+    screening settings.  Columns: model, parameter, level (fraction of the range), value, unit,
+    pitch_amplitude_deg, ascent_speed_cm_s, status."""
+    jobs, keys = [], []
+    for model, w, vals in sets:
+        spec = model_settings(p, w, screen=True)
+        for name in MECHANISM:
+            lo, hi, unit = unk[name]
+            for level in np.linspace(0.0, 1.0, p.mechanism_points):
+                q = replace(spec, **{**vals, name: lo + level * (hi - lo)}, frequency=p.swim_frequency)
+                jobs.append((q.robot_params(), q))
+                keys.append((model, name, float(level), (lo + level * (hi - lo)) * from_si(1.0, unit), unit))
+    rows = ctx.map(runs.run_point, jobs, stage="identify mechanism") if jobs else []
+    return pd.DataFrame([{"model": m, "parameter": n, "level": lv, "value": v, "unit": u,
+                          "pitch_amplitude_deg": r["pitch_amplitude_deg"],
+                          "ascent_speed_cm_s": r["mean_ascent_speed_mps"] * from_si(1.0, "cm/s"), "status": r["status"]}
+                         for (m, n, lv, v, u), r in zip(keys, rows)],
+                        columns=["model", "parameter", "level", "value", "unit", "pitch_amplitude_deg",
+                                 "ascent_speed_cm_s", "status"])
 
 
 def conclusion(feasible_sets: int, starts: int, converged: int, min_objective: float) -> float:

@@ -92,6 +92,35 @@ def identify_extents(s):
 
 
 @figure("swim-identify")
+def identify_mechanism(s):
+    """The identified set of each model with one unknown moved across its range, the others held: the 9 Hz
+    pitch amplitude (top) and ascent speed (bottom) against the fraction of the range."""
+    t = s.tables["mechanism"]
+    fg, axes = figs.new(2, 2, width=figs.DOUBLE, height=3.6, sharex=True)
+    lim = _param(s, "pitch_limit") * from_si(1.0, "deg")
+    for m, model in enumerate(MODELS):
+        d = t[t["model"] == model] if len(t) else t
+        for k, (name, g) in enumerate(d.groupby("parameter", sort=False) if len(d) else []):
+            g = g.sort_values("level")
+            axes[0, m].plot(g["level"], g["pitch_amplitude_deg"], "-o", ms=2.5, lw=0.9, color=f"C{k}",
+                            label=name.replace("_", " "))
+            axes[1, m].plot(g["level"], g["ascent_speed_cm_s"], "-o", ms=2.5, lw=0.9, color=f"C{k}")
+        axes[0, m].axhline(lim, color="k", lw=0.6, ls=":")
+        lo = (_param(s, "target_ascent_speed") - _param(s, "ascent_tolerance")) * from_si(1.0, "cm/s")
+        hi = (_param(s, "target_ascent_speed") + _param(s, "ascent_tolerance")) * from_si(1.0, "cm/s")
+        axes[1, m].axhspan(lo, hi, color="C2", alpha=0.15, lw=0)
+        axes[0, m].set_title(f"{model} model, identified set, one unknown moved", fontsize=7, loc="left")
+        axes[0, m].set_ylabel("pitch amplitude at 9 Hz (°)")
+        axes[1, m].set_ylabel("ascent speed at 9 Hz (cm/s)")
+        axes[1, m].set_xlabel("fraction of the unknown's range")
+        if m == 0 and len(d):
+            axes[0, m].legend(fontsize=5)
+    for ax, letter in zip(axes.flat, "ABCD"):
+        figs.panel_label(ax, letter)
+    return fg
+
+
+@figure("swim-identify")
 def identify_trajectories(s):
     """Height and body pitch of each model's identified set at the low, swimming and high frequency, from rest."""
     t = s.tables["trajectories"]

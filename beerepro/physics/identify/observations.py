@@ -25,6 +25,7 @@ import numpy as np
 from ...params import choice, quantity
 from ..dynamics import runs
 from ..dynamics.simulate import METHODS, summarize
+from .constrained import solve_drive
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -146,8 +147,6 @@ def measure_solved(job: tuple) -> dict:
     most ``lazy_bound`` times its limit, the runs at low and high frequency and in air too (elsewhere the
     point is far from feasible and those stay NaN).  Module level, so every executor can ship it.
     """
-    from .constrained import solve_drive  # the search's root find; observations stays importable without cma
-
     spec, values, o, sp = job[:4]
     keep = len(job) > 4 and job[4]
     if sp.solve:

@@ -81,6 +81,7 @@ def test_merit_ranks_every_infeasible_point_below_every_feasible_one():
 # ----------------------------------------------------------------------------- planted truth
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("k,near_bound", [(0, True), (3, False)])
 def test_the_search_recovers_a_planted_set_in_a_thin_sliver(k, near_bound):
     """A planted set's own measurements are the targets: the search must find a set meeting them.  The
@@ -100,6 +101,26 @@ def test_the_search_recovers_a_planted_set_in_a_thin_sliver(k, near_bound):
     assert all(len(r.history) == r.generations for r in out.runs)
 
 
+@pytest.mark.slow
+def test_the_refinement_phase_recovers_what_the_first_phase_only_approaches():
+    """A planted set the fifty starts come within a few percent of but do not reach: the second phase,
+    CMA-ES again from the five best with a smaller step, converges into the sliver."""
+    rng = np.random.default_rng([11, 0])
+    x, target, limit, upright = tm.plant(rng, near_bound=True)
+    first, second = cs.multistart(tm.evaluator(target, limit, upright), cs.corner_starts(50, tm.D, [0, 4, 5], seed=0),
+                                  sigma0=0.15, popsize=8, max_evaluations=200, refine_starts=5, refine_sigma=0.05,
+                                  refine_evaluations=400, seed=0, stop_when_feasible=1.0)
+    assert not any(r.feasible for r in first.runs)
+    assert min(r.best_objective for r in first.runs) < 1.1
+    assert second is not None and any(r.feasible for r in second.runs)
+    assert sorted(second.parents) == sorted(np.argsort([r.best_merit for r in first.runs], kind="stable")[:5].tolist())
+    # no second phase when the first already found a feasible set
+    _, none = cs.multistart(lambda us, h: [(0.5, np.zeros(0)) for _ in us], np.full((2, 2), 0.5), max_evaluations=8,
+                            stop_when_feasible=1.0)
+    assert none is None
+
+
+@pytest.mark.slow
 def test_a_search_without_its_restarts_misses_the_planted_set():
     """The mutation the planted test must catch: one start from the centre, with the whole budget of the
     fifty, converges in the broad basin and never reaches the sliver."""
