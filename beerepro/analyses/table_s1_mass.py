@@ -39,7 +39,7 @@ def _check_rows(ctx, df) -> None:
 
 
 @analysis("table-s1", params=mass.MassParams,
-          inputs={"data": Input(("component", "quantity", "mass_mg_low", "mass_mg_high"), text=("component",))})
+          inputs={"data": Input(("component", "quantity", "mass_mg_low", "mass_mg_high"), text=("component",), key=("component",))})
 def mass_budget(ctx) -> Result:
     """Sum quantity × mass over the components (low and high ends of stated ranges)."""
     p: mass.MassParams = ctx.params

@@ -130,3 +130,23 @@ def test_errors_name_the_option_the_user_typed(cli, tmp_path):
     msg = _bad(cli, tmp_path, ["fit", "water-momentum", "--pressure", str(OPENINGS), "--reference-trajectory",
                                str(traj)], "needs a reference pressure trace")
     assert msg.startswith("error: --reference-trajectory:"), msg
+
+
+@pytest.mark.parametrize("window", ["10 s", "5 ms"])
+def test_a_smoothing_window_longer_than_the_trace_is_one_line_with_both_lengths(cli, tmp_path, window):
+    """(was an IndexError): the shipped traces are 4.5 ms long; a window of 5 ms or more is refused."""
+    r = cli.invoke(main, ["run", "pressure", "--set", f"smooth_window={window}", "--results", str(tmp_path)])
+    assert r.exit_code == 2, r.output
+    line = r.stderr.strip().splitlines()[-1]
+    assert "smooth_window" in line and "more than the whole trace" in line and "samples" in line
+    assert "Traceback" not in r.output
+    assert not any(tmp_path.iterdir())
+
+
+def test_a_window_within_the_trace_still_runs():
+    from beerepro.physics.takeoff.signals import DataError, samples_in
+
+    t = np.linspace(0, 1e-3, 101)
+    assert samples_in(t, 1e-3, "w") == 100
+    with pytest.raises(DataError, match="w of 2 ms spans 200 samples"):
+        samples_in(t, 2e-3, "w")

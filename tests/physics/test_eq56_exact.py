@@ -12,8 +12,10 @@ pos = st.floats(1e-12, 1e-3)
 
 
 @settings(max_examples=60, deadline=None)
-@given(I=st.floats(1e-12, 1e-8), a1=pos, a2=st.floats(0.0, 1e-6), th=st.floats(-1.5, 1.5), w=st.floats(-50, 50).filter(lambda x: x == 0 or abs(x) > 1e-6))
+@given(I=st.floats(1e-12, 1e-8), a1=pos, a2=st.floats(0.0, 1e-6), th=st.floats(-1.5, 1.5).filter(lambda x: x == 0 or abs(x) > 1e-100), w=st.floats(-50, 50).filter(lambda x: x == 0 or abs(x) > 1e-6))
 def test_the_chain_rule_rate_is_eq56_to_rounding(I, a1, a2, th, w):
+    # (pitch angles below 1e-100 rad are left out: there the products underflow to subnormals, where
+    # rounding is no longer relative)
     exact = ff.lyapunov_rate_chain(th, w, I, a1, a2)
     scale = ff.lyapunov_rate_rounding_scale(th, w, I, a1, a2)
     assert abs(exact - ff.lyapunov_rate_linear(w, a2)) <= 8 * np.finfo(float).eps * max(scale, 1e-300)

@@ -163,6 +163,16 @@ def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataF
         if col in numeric and not np.isfinite(df[col].to_numpy()).all():
             i = int(np.flatnonzero(~np.isfinite(df[col].to_numpy()))[0])
             raise SpecError("infinite value", where=f"{where}:{first_data_line + i}", key=col)
+    if decl.key:
+        again = df.duplicated(list(decl.key), keep="first").to_numpy()
+        if again.any():
+            i = int(np.flatnonzero(again)[0])
+            row = df.iloc[i][list(decl.key)]
+            first = int(np.flatnonzero((df[list(decl.key)] == row.to_numpy()).all(axis=1).to_numpy())[0])
+            named = ", ".join(f"{k} {v:g}" if isinstance(v, float) else f"{k} {clip(str(v))}" for k, v in row.items())
+            raise SpecError(f"row given twice ({named}; first at line {first_data_line + first}): each row must be "
+                            "named once, so that a copied row is not counted twice", where=f"{where}:{first_data_line + i}",
+                            key=decl.key[0])
     return df
 
 

@@ -37,6 +37,7 @@ class Input:
     numeric: tuple[str, ...] | None = None  # columns that must be numbers (default: all but text ones)
     text: tuple[str, ...] = ()
     optional: bool = False  # an optional input may be absent (ctx.data has no entry for it then)
+    key: tuple[str, ...] = ()  # columns naming a row: two rows with the same key are refused, naming both lines
 
 
 @dataclass

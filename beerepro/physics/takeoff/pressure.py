@@ -263,7 +263,7 @@ def solve(p: PressureParams, t, pressure, exit_time: float, rng=None) -> TraceRe
     t = check_time(t)
     pr = np.asarray(pressure, dtype=float)
     detect = dict(ignition_time=p.ignition_time, rise_fraction=p.rise_fraction, noise_factor=p.noise_factor,
-                  smooth_samples=samples_in(t, p.smooth_window))
+                  smooth_samples=samples_in(t, p.smooth_window, "smooth_window"))
     ev = detect_pressure_events(t, pr, **detect)
     if exit_time > 0 and not (p.ignition_time + exit_time <= t[-1]):
         raise DataError(f"exit time {exit_time * 1e3:.4g} ms after ignition is outside the trace "

@@ -50,8 +50,13 @@ def moving_average(y: np.ndarray, n: int) -> np.ndarray:
     return num / den
 
 
-def samples_in(t: np.ndarray, window: float) -> int:
-    """How many samples of ``t`` (median spacing) span ``window`` seconds; at least 1."""
+def samples_in(t: np.ndarray, window: float, name: str = "window") -> int:
+    """How many samples of ``t`` (median spacing) span ``window`` seconds; at least 1.  A window longer than
+    the trace is a DataError naming ``name`` and both lengths."""
     if window <= 0 or t.size < 2:
         return 1
-    return max(1, int(round(window / float(np.median(np.diff(t))))))
+    n = max(1, int(round(window / float(np.median(np.diff(t))))))
+    if n > t.size:
+        raise DataError(f"{name} of {window * 1e3:.4g} ms spans {n} samples, more than the whole trace "
+                        f"({t.size} samples, {(t[-1] - t[0]) * 1e3:.4g} ms)")
+    return n
