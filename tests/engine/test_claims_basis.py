@@ -240,3 +240,14 @@ def test_a_fit_on_a_copy_of_the_shipped_synthetic_file_is_still_a_round_trip(tmp
     f.write_bytes(f.read_bytes() + b"\n")
     c = beerepro.fit("plate-resistance", {"data": f}, write=False).claims.set_index("claim_id")
     assert c.loc["s1-r59", "basis"] == "user-data" and c.loc["s1-r59", "verdict"] != "not-checkable"
+
+
+def test_every_basis_the_counts_use_is_in_the_legend():
+    """REPORT.md's legend once left out `assumed`, which its counts table has: the legend is built from the
+    same list as the counts."""
+    from beerepro.engine.claims.claims import BASIS_MEANING, BASIS_ORDER, basis_legend
+    from beerepro.engine.store.result import BASES
+
+    assert set(BASIS_MEANING) == set(BASIS_ORDER) == set(BASES)
+    text = basis_legend()
+    assert all(f"`{b}`" in text for b in BASIS_ORDER)

@@ -208,3 +208,18 @@ def test_pool_workers_die_when_the_parent_is_killed(tmp_path):
     while any(alive(x) for x in pids) and time.monotonic() < deadline:
         time.sleep(0.2)
     assert not any(alive(x) for x in pids)
+
+
+def test_a_refused_input_leaves_no_lock_file(tmp_path):
+    """(issue 24, item 13) The lock is taken only when there is a results folder to check or tidy: a fit
+    whose data file is refused creates nothing, not even an empty .ID.lock beside where it would write."""
+    from click.testing import CliRunner
+
+    from beerepro.cli import main
+
+    (tmp_path / "user").mkdir()
+    bad = tmp_path / "bad.csv"
+    bad.write_text("component,quantity\nx,1\n", encoding="utf-8")
+    r = CliRunner().invoke(main, ["fit", "table-s1", "--data", str(bad), "--results", str(tmp_path)])
+    assert r.exit_code == 2
+    assert [p.name for p in (tmp_path / "user").iterdir()] == []

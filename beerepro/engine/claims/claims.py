@@ -37,6 +37,19 @@ CLAIM_COLUMNS = ["claim_id", "paper_value", "computed_value", "unit", "tolerance
                  "claim", "where", "depends_on", "resolution", "evidence", "fitted_to"]
 VERDICTS = ("reproduced", "discrepancy", "erratum", "not-checkable")
 BASIS_ORDER = ("paper", "assumed", "calibrated", "synthetic", "user-data")
+#: what each basis means, for every legend of the reports (one text per basis of BASIS_ORDER)
+BASIS_MEANING = {
+    "paper": "only the paper's stated numbers",
+    "assumed": "also a value the paper does not state, assumed with its source",
+    "calibrated": "also a value chosen or fitted so that the model meets an observation",
+    "synthetic": "the shipped synthetic data (the paper's raw data are not public)",
+    "user-data": "a user's own data file",
+}
+
+
+def basis_legend() -> str:
+    """One sentence naming every basis with its meaning, in BASIS_ORDER."""
+    return "; ".join(f"`{b}` ({BASIS_MEANING[b]})" for b in BASIS_ORDER)
 
 
 def mismatch_kind(basis: str) -> str:

@@ -16,7 +16,7 @@ from beerepro.engine.claims.baseline import (
     value_tolerance,
     values_rows,
 )
-from beerepro.engine.claims.claims import BASIS_ORDER, VERDICTS
+from beerepro.engine.claims.claims import BASIS_ORDER, VERDICTS, basis_legend
 from beerepro.engine.report import html as html_report
 from beerepro.engine.report.collect import collect, collect_values
 from beerepro.engine.report.html import claims_rows, ledger_rows
@@ -91,9 +91,9 @@ def build(results_root: Path | None = None, *, strict: bool = False, update_base
         tmp.write_text(text, encoding="utf-8")
         tmp.replace(out)
         html_report.write(root, claims, specs, "Chen et al. 2017, Science Robotics 2, eaao5619, supplementary "
-                          "materials: each numeric claim recomputed and compared with the paper's value. Basis: paper, "
-                          "assumed, calibrated, synthetic, user-data (recorded by the engine). Robustness: share of the "
-                          "fragility samples that agree with the verdict (— when not sampled).")
+                          "materials: each numeric claim recomputed and compared with the paper's value. Basis (recorded by "
+                          "the engine): " + basis_legend().replace("`", "") + ". Robustness: share of the fragility "
+                          "samples that agree with the verdict (— when not sampled).")
     return ReportOutcome(out, claims, missing, diffs, update_baseline, skipped)
 
 
@@ -108,8 +108,7 @@ def render(root: Path, claims: pd.DataFrame, missing: list[str], specs, skipped=
          "own numbers disagree with each other), **not-checkable** (needs unpublished data, or a round trip that "
          "holds: the value was fitted to the very observation the claim states, or the paper's value was a "
          "generator's target, so agreement only reads it back; a round trip that fails is a **discrepancy**). "
-         "Basis: what the computed value rests on — `paper` (only the paper's stated numbers), `synthetic` "
-         "(shipped synthetic data), `calibrated`, `user-data`.", ""]
+         "Basis: what the computed value rests on — " + basis_legend() + ".", ""]
     L += ["## Counts", "", _md_table(counts_table(claims).reset_index().rename(columns={"index": "verdict"})), ""]
     if skipped:
         L += [f"Skipped {len(skipped)} result folder(s) that are not shipped default runs (an override, a user's "

@@ -244,7 +244,7 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
     if write:
         writer.check_replaceable(outdir, resolved.id)  # before computing: never find out after a long run
         fresh = False
-        if outdir.parent.is_dir():  # else there is nothing to check or tidy, and nothing is created
+        if writer.has_traces(outdir):  # else there is nothing to check or tidy, and nothing is created
             with writer.lock(outdir):
                 writer.recover(outdir)
                 fresh = not force and up_to_date(outdir, key)

@@ -172,6 +172,16 @@ def check_replaceable(outdir: Path, experiment_id: str | None = None) -> Path:
     return outdir
 
 
+def has_traces(outdir: Path) -> bool:
+    """Whether ``outdir`` or anything a run of it leaves beside it (lock, staging, swap) exists: only then is
+    there something to check or tidy under the lock, so a run refused before it writes creates nothing."""
+    outdir = Path(outdir)
+    parent = outdir.parent
+    if outdir.exists() or (parent / f".{outdir.name}.lock").exists():
+        return True
+    return parent.is_dir() and any(True for pat in (".tmp-*", ".old-*") for _ in parent.glob(f".{outdir.name}{pat}"))
+
+
 def recover(outdir: Path) -> None:
     """Tidy what a killed run left beside ``outdir``.
 
