@@ -170,7 +170,8 @@ def jobs(p: Plan, deps: dict | None = None) -> list[tuple]:
 def sample(p: Plan, executor, deps: dict | None = None) -> tuple[pd.DataFrame, dict[int, str]]:
     """Run the default and every sample on ``executor``: (samples frame, {sample: error})."""
 
-    with labelled(f"{p.id}: fragility samples"):
+    # the bar counts the default run too: say so, so that 65/65 reads right beside "64 samples"
+    with labelled(f"{p.id}: fragility, the default and {len(p.design)} samples"):
         outs = executor.map(evaluate_sample, jobs(p, deps))
     rows, failed = [], {}
     for i, out in enumerate(outs):

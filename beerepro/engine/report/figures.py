@@ -13,6 +13,18 @@ from beerepro.engine.store.writer import draw_figures
 from beerepro.errors import SpecError
 
 
+def how_to_make(ref: str) -> str:
+    """The command that writes results under ``ref``: a fit writes user/ID, a run with --set writes runs/ID-…,
+    a plain run writes ID."""
+    parts = str(ref).strip("/").split("/")
+    if len(parts) == 2 and parts[0] == "user":
+        return f"`beerepro fit {parts[1]} --data FILE` writes user/{parts[1]}"
+    if len(parts) == 2 and parts[0] == "runs":
+        exp = parts[1].rsplit("-", 1)[0] if "-" in parts[1] else parts[1]
+        return f"`beerepro run {exp} --set NAME=VALUE` writes runs/{exp}-…"
+    return f"run `beerepro run {ref}` first"
+
+
 def redraw(outdir: Path, ref: str) -> list[Path]:
     """Draw every registered figure of the experiment in ``outdir`` again, from its tables and values.
 
@@ -21,7 +33,7 @@ def redraw(outdir: Path, ref: str) -> list[Path]:
     outdir = Path(outdir)
     manifest = read_manifest(outdir)
     if manifest is None:
-        raise SpecError(f"no results for {ref!r} here (run `beerepro run {ref}` first)", where=str(outdir))
+        raise SpecError(f"no results for {ref!r} here ({how_to_make(ref)})", where=str(outdir))
     try:
         adef = registry.get(manifest["analysis"])
     except KeyError:
