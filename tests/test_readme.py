@@ -44,11 +44,9 @@ def test_the_rendering_follows_the_data(tmp_path):
     s.loc[s["model"] == "paper", "objective"] = 1.5
     s.to_csv(tmp_path / "swim_identified_samples.csv", index=False)
     st = pd.read_csv(tmp_path / "swim_identified_starts.csv")
-    st.loc[st["model"] == "paper", "converged"] = True
     st.loc[st["model"] == "paper", "stop"] = "tolfun"
     st.to_csv(tmp_path / "swim_identified_starts.csv", index=False)
     assert "**paper's model (no wing added mass)**: no feasible set, on converged evidence" in tool.render(tmp_path)
-    st.loc[st["model"] == "paper", "converged"] = False
     st.loc[st["model"] == "paper", "stop"] = "budget"
     st.to_csv(tmp_path / "swim_identified_starts.csv", index=False)
     assert "**paper's model (no wing added mass)**: undecided." in tool.render(tmp_path)

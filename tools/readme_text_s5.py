@@ -36,6 +36,7 @@ def _f(x, fmt=".3g") -> str:
 def render(data_dir: Path = REPO / "experiments" / "data", values: Path = REPO / "experiments" / "values-baseline.csv"
            ) -> str:
     from beerepro.analyses.text_s5_identify import conclusion, starts_table
+    from beerepro.physics.identify.constrained import converged_stop
     from beerepro.engine.spec.units import from_si
 
     samples = pd.read_csv(data_dir / "swim_identified_samples.csv")
@@ -74,8 +75,9 @@ def render(data_dir: Path = REPO / "experiments" / "data", values: Path = REPO /
         srch, ref = d[d["stage"] == "search"], d[d["stage"] == "reference"]
         st = starts[starts["model"] == key]
         k = key.replace("-", "_")
-        per[key] = dict(points=len(srch), starts=len(st), converged=int(st["converged"].astype(bool).sum()),
-                        budget=int((st["stop"] == "budget").sum()), feasible_points=int(srch["feasible"].astype(bool).sum()),
+        per[key] = dict(points=len(srch), starts=len(st), converged=int(st["stop"].map(converged_stop).sum()),
+                        budget=int((st["stop"] == "budget").sum()), stopped_feasible=int((st["stop"] == "feasible").sum()),
+                        feasible_points=int(srch["feasible"].astype(bool).sum()),
                         ref=len(ref), ref_feasible=int(ref["feasible"].astype(bool).sum()),
                         ref_prev=int(ref["feasible_with_previous_design"].astype(bool).sum()),
                         min_pitch=float(ref["pitch_amplitude_9hz_deg"].min()) if len(ref) else float("nan"),
@@ -85,8 +87,8 @@ def render(data_dir: Path = REPO / "experiments" / "data", values: Path = REPO /
     def row(name, fn):
         lines.append(f"| {name} | " + " | ".join(fn(key) for key, _ in MODELS) + " |")
     row("search points (starts)", lambda m: f"{per[m]['points']} ({per[m]['starts']})")
-    row("starts that stopped on CMA-ES's own criteria / on their budget",
-        lambda m: f"{per[m]['converged']} / {per[m]['budget']}")
+    row("starts that stopped on a feasible point / on CMA-ES's own criteria / on their budget",
+        lambda m: f"{per[m]['stopped_feasible']} / {per[m]['converged']} / {per[m]['budget']}")
     row("screened points meeting every observation of the new design", lambda m: str(per[m]['feasible_points']))
     row("of the sets rerun at the reference settings, meeting them (and Movie S5's 5 Hz plunge too)",
         lambda m: f"{per[m]['ref_feasible']} of {per[m]['ref']} ({per[m]['ref_prev']})")

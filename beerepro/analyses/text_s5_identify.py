@@ -402,6 +402,7 @@ def starts_table(samples: pd.DataFrame, stops: pd.DataFrame | None) -> pd.DataFr
     t = pd.DataFrame(rows)
     if stops is not None and len(t):
         t = t.merge(stops, on=["model", "start"], how="left")
+        t["converged"] = t["stop"].map(cs.converged_stop)  # from the stop reason: never a feasible stop
     return t.drop(columns=[c for c in ("stage", "sample", "of_sample") if c in t.columns])
 
 
@@ -540,7 +541,7 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         n_prev = int(ref["feasible_with_previous_design"].astype(bool).sum())
         st = res.tables["starts"]
         st = st[st["model"] == model]
-        conv = int(st["converged"].astype(bool).sum()) if "converged" in st else 0
+        conv = int(st["stop"].map(cs.converged_stop).sum()) if "stop" in st else 0
         min_obj = float(st["objective"].min()) if len(st) else float("nan")
         decided = conclusion(n_feas, nstarts, conv, min_obj)
         decided_prev = 1.0 if n_prev else (0.0 if decided == 0.0 else float("nan"))

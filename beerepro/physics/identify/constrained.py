@@ -204,6 +204,12 @@ def solve_drive(measure: Callable[[float], float], target: float, low: float, hi
 # ----------------------------------------------------------------------------- CMA-ES from many starts
 
 
+def converged_stop(stop: str) -> bool:
+    """Whether a start's stop reason is CMA-ES's own convergence (``tolfun``, ``tolx``, …): not its budget,
+    not a feasible point found, not still running."""
+    return str(stop) not in ("", "budget", "maxfevals", "feasible", "nan")
+
+
 @dataclass
 class StartRun:
     start: np.ndarray                       # unit point it started from
@@ -223,8 +229,8 @@ class StartRun:
 
     @property
     def converged(self) -> bool:
-        """CMA-ES stopped on its own criteria (step size or merit flat), not on the budget."""
-        return self.stop not in ("", "budget", "maxfevals")
+        """CMA-ES stopped on its own criteria (step size or merit flat), not on the budget or a feasible point."""
+        return converged_stop(self.stop)
 
 
 @dataclass
