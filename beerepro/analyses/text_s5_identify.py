@@ -619,7 +619,7 @@ def _calibrated(res: Result) -> Result:
     for v in res.values.values():
         if v.basis in ("paper", "assumed"):
             v.basis = "calibrated"
-    res.fitted(obs_mod.observation_ids())
+    res.fitted(obs_mod.FITTED)
     return res
 
 

@@ -46,11 +46,12 @@ def identify_front(s):
         ax.plot([_param(s, "target_ascent_speed") * from_si(1.0, "cm/s")], [lim], "*", color="C2", ms=9, mec="k",
                 mew=0.5)
         ax.set_xlabel("ascent speed at 9 Hz (cm/s)")
-        ax.set_title(f"{model} model (grey: every point; black: each start's best; red: the front; green: Fig. S2)",
-                     fontsize=6, loc="left")
-        ax.set_xlim(-2, 6)
+        ax.set_title(f"{model} model", fontsize=7, loc="left")
+        ax.set_xlim(-1.5, 4.5)
     axes[0].set_ylabel("pitch amplitude at 9 Hz (°)")
     axes[0].set_ylim(0, max(4 * lim, 1.0))
+    fg.suptitle("grey: every search point; black: each start's best; red: the front (best sets re-solved across "
+                "the band); green box and star: Fig. S2 (1-3 cm/s, under 5°)", fontsize=6)
     for ax, letter in zip(axes, "AB"):
         figs.panel_label(ax, letter)
     return fg

@@ -68,7 +68,7 @@ def test_figures_name_units_as_a_reader_writes_them(searched):
     assert "actuator amplitude (µN·m)" in labels and "hinge stiffness (µN·m/rad)" in labels
     assert not any("unm" in t for t in labels)
     fig = identify_front(s)
-    assert all("Fig. S2" in ax.get_title(loc="left") for ax in fig.axes)
+    assert "Fig. S2" in fig._suptitle.get_text()
 
 
 @pytest.mark.slow

@@ -136,6 +136,8 @@ class SolvedPoint:
 SEARCH_CONSTRAINTS = ("fig-s2a-ascent-2cm-s", "movie-s6-high-frequency-upright", "movie-s6-high-frequency-ascends",
                       "movie-s1-lift-carries-weight")
 PREVIOUS_DESIGN = ("movie-s5-low-frequency-plunges",)
+#: what the search fits (its merit): the constraints and the 9 Hz pitch bound, not the previous design's plunge
+FITTED = SEARCH_CONSTRAINTS + ("fig-s2b-pitch-under-5deg",)
 
 
 def measure_solved(job: tuple) -> dict:
