@@ -33,6 +33,8 @@ CLI_HINTS = {
     "run-all": "run `beerepro run --all` first",
     "update-baseline": "create it with `beerepro report --update-baseline`",
     "commit-samples": "sample it again with `beerepro fragility ID --commit`",
+    "fit-first": "a fit writes them: `beerepro fit EXPERIMENT --data FILE`",
+    "set-first": "a run with parameters overridden writes them: `beerepro run EXPERIMENT --set NAME=VALUE`",
 }
 
 

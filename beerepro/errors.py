@@ -76,6 +76,8 @@ API_HINTS = {
     "run-all": "run every shipped experiment first: beerepro.run_many([e.id for e in beerepro.experiments()])",
     "update-baseline": "create it with beerepro.report(update_baseline=True)",
     "commit-samples": "sample it again with beerepro.fragility(ID, commit=True)",
+    "fit-first": "a fit writes them: beerepro.fit(EXPERIMENT, {'data': FILE})",
+    "set-first": "a run with parameters overridden writes them: beerepro.run(EXPERIMENT, params)",
 }
 
 

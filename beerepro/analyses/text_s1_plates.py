@@ -70,7 +70,7 @@ def _data_error(ctx, exc: pl.PlateDataError) -> SpecError:
     return SpecError(str(exc), where=where, key=exc.column)
 
 
-@analysis("plate-resistance", params=pl.PlateParams, inputs={"data": Input(COLUMNS, text=("plate",), key=("plate", "voltage_v"))})
+@analysis("plate-resistance", params=pl.PlateParams, inputs={"data": Input(COLUMNS, text=("plate",))})
 def plate_resistance(ctx) -> Result:
     """Per-plate resistance (ohmic part, onset handled), then r = C(w+g) and r = r0 + C(w+g)."""
     p: pl.PlateParams = ctx.params

@@ -46,8 +46,8 @@ AMPLITUDE_COLUMNS = ["method", "amplitude_deg", "stderr_deg", "frame_a", "frame_
 
 
 @analysis("pose", params=PoseExperimentParams, inputs={
-    "labels": Input(LABEL_COLUMNS, "labelled pixels: frame, point, u_px, v_px", text=("point",), key=("frame", "point")),
-    "geometry": Input(GEOMETRY_COLUMNS, "body-frame points relative to the centroid [m]", text=("point",), key=("point",)),
+    "labels": Input(LABEL_COLUMNS, "labelled pixels: frame, point, u_px, v_px", text=("point",)),
+    "geometry": Input(GEOMETRY_COLUMNS, "body-frame points relative to the centroid [m]", text=("point",)),
 })
 def pose(ctx) -> Result:
     """Per-frame roll, pitch, yaw by eq. 49 (multi-start, bounded), errors, status, pitch amplitude."""

@@ -21,7 +21,7 @@ from ..plots import text_s6_scale as _figures  # noqa: F401  (registers the figu
 from .text_s6_labels import LABEL_COLUMNS, read_point_pair
 
 
-@analysis("scale", params=sc.ScaleParams, inputs={"labels": Input(LABEL_COLUMNS, "labelled pixels", text=("point",), key=("frame", "point"))})
+@analysis("scale", params=sc.ScaleParams, inputs={"labels": Input(LABEL_COLUMNS, "labelled pixels", text=("point",))})
 def scale(ctx) -> Result:
     """Length per pixel (eq. 51's s) from the known distance between two labelled points."""
     p = ctx.params

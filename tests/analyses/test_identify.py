@@ -18,7 +18,7 @@ RUN = {"duration": "0.1 s", "steady_periods": 1, "strips": 4, "samples_per_perio
 OBS = {"swim_frequency": "20 Hz", "low_frequency": "10 Hz", "high_frequency": "25 Hz", "flight_duration": "0.01 s"}
 SEARCH = {"start_evaluations": 4, "popsize": 2, "pilot_samples": 8, "corner_dimensions": 1, "confirm_samples": 2,
           "front_sets": 1, "front_points": 2, "lift_runs": 3, "drive_target_speed": "1.5 cm/s",
-          "front_low": "1 cm/s", "front_high": "2 cm/s"}
+          "front_low": "1 cm/s", "front_high": "2 cm/s", "refine_starts": 1, "refine_evaluations": 2}
 FILES = ["swim_identified.csv", "swim_identified_samples.csv", "swim_identified_starts.csv",
          "swim_identified_front.csv", "swim_identified_pilot.csv"]
 
@@ -85,7 +85,8 @@ def test_tables_have_the_columns_users_read(searched):
     assert "actuator_amplitude_unm" in smp.columns and "feasible" in smp.columns
     st = out.tables["starts"]
     assert {"model", "start", "objective", "feasible", "stop", "converged", "evaluations"} <= set(st.columns)
-    assert len(st) == 6  # 3 starts x 2 models
+    assert len(st) == 8  # (3 starts + 1 refinement) x 2 models
+    assert sorted(st["refines"].astype(int).tolist()).count(-1) == 6
     ext = out.tables["extent"]
     assert {"parameter", "unit", "range_low", "range_high", "feasible_min", "feasible_max", "pinned"} <= set(ext.columns)
     fr = out.tables["front"]

@@ -160,9 +160,9 @@ def test_shell_completion_offers_experiment_ids(cli):
     assert {ln.split(",", 1)[1] for ln in r.output.split() if "," in ln} == {"fig-s12", "fig-s4"}
 
 
-@pytest.mark.parametrize("ref, says", [("user/plate-resistance", "`beerepro fit plate-resistance --data FILE`"),
+@pytest.mark.parametrize("ref, says", [("user/plate-resistance", "`beerepro fit EXPERIMENT --data FILE`"),
                                        ("swim", "run `beerepro run swim` first"),
-                                       ("runs/swim-0a1b2c3d", "`beerepro run swim --set NAME=VALUE`")])
+                                       ("runs/swim-0a1b2c3d", "`beerepro run EXPERIMENT --set NAME=VALUE`")])
 def test_figures_of_missing_results_names_the_command_that_makes_them(tmp_path, ref, says):
     """(issue 24, item 16) `figures user/ID` suggested `beerepro run user/ID`, which is not a command."""
     from click.testing import CliRunner

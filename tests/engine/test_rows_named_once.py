@@ -1,6 +1,7 @@
-"""A row that names the same thing as an earlier one (a component, a plate at one voltage, a point in a frame)
-is refused in one line naming both lines, by every reader that declares its key: a copied row is never counted
-twice (Table S1 summed it) nor silently averaged."""
+"""A row that names the same thing as an earlier one is refused in one line naming both lines: Table S1's
+components through the key its input declares (it summed a copied row), the pose and scale labels through
+their own check of a point labelled twice in a frame (tests/analyses/test_pose.py).  Readings that may be
+repeated (a plate's I-V sweep, a pressure trace) declare no key: a repeat is data."""
 import pandas as pd
 import pytest
 from click.testing import CliRunner
@@ -21,14 +22,10 @@ def _doubled(src, dst, every=True):
     return n + 1  # 1-based line of the first data row
 
 
-@pytest.mark.parametrize("experiment, option, data", [
-    ("table-s1", "--data", "table_s1_components.csv"),
-    ("plate-resistance", "--data", "plate_resistance_synthetic.csv"),
-])
-def test_a_fit_refuses_a_row_given_twice(tmp_path, experiment, option, data):
-    f = tmp_path / data
-    first = _doubled(EXPERIMENTS / "data" / data, f, every=False)
-    r = CliRunner().invoke(main, ["fit", experiment, option, str(f), "--results", str(tmp_path / "out")])
+def test_table_s1_refuses_a_component_given_twice(tmp_path):
+    f = tmp_path / "t.csv"
+    first = _doubled(EXPERIMENTS / "data" / "table_s1_components.csv", f, every=False)
+    r = CliRunner().invoke(main, ["fit", "table-s1", "--data", str(f), "--results", str(tmp_path / "out")])
     assert r.exit_code == 2, r.output
     line = r.stderr.strip().splitlines()[-1]
     assert "row given twice" in line and f"first at line {first}" in line and str(f) in line

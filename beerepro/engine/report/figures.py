@@ -9,20 +9,19 @@ from pathlib import Path
 from beerepro.engine.spec import registry
 from beerepro.engine.store.manifest import read_manifest
 from beerepro.engine.store.reader import Stored
-from beerepro.engine.store.writer import draw_figures
+from beerepro.engine.store import writer
 from beerepro.errors import SpecError
 
 
-def how_to_make(ref: str) -> str:
-    """The command that writes results under ``ref``: a fit writes user/ID, a run with --set writes runs/ID-…,
-    a plain run writes ID."""
+def missing_results(ref: str, outdir: Path) -> SpecError:
+    """No results under ``ref``: say which kind of run writes there (a fit writes user/ID, a run with overridden
+    parameters runs/ID-…, a plain run ID), by hint, which each front end words."""
     parts = str(ref).strip("/").split("/")
     if len(parts) == 2 and parts[0] == "user":
-        return f"`beerepro fit {parts[1]} --data FILE` writes user/{parts[1]}"
+        return SpecError(f"no results for {ref!r} here", where=str(outdir), hint="fit-first")
     if len(parts) == 2 and parts[0] == "runs":
-        exp = parts[1].rsplit("-", 1)[0] if "-" in parts[1] else parts[1]
-        return f"`beerepro run {exp} --set NAME=VALUE` writes runs/{exp}-…"
-    return f"run `beerepro run {ref}` first"
+        return SpecError(f"no results for {ref!r} here", where=str(outdir), hint="set-first")
+    return SpecError(f"no results for {ref!r} here (run `beerepro run {ref}` first)", where=str(outdir))
 
 
 def redraw(outdir: Path, ref: str) -> list[Path]:
@@ -33,7 +32,7 @@ def redraw(outdir: Path, ref: str) -> list[Path]:
     outdir = Path(outdir)
     manifest = read_manifest(outdir)
     if manifest is None:
-        raise SpecError(f"no results for {ref!r} here ({how_to_make(ref)})", where=str(outdir))
+        raise missing_results(ref, outdir)
     try:
         adef = registry.get(manifest["analysis"])
     except KeyError:
@@ -45,7 +44,7 @@ def redraw(outdir: Path, ref: str) -> list[Path]:
     stored = Stored.read(outdir, adef.build_params, manifest=manifest)
     tmp = outdir / f".figures.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
     try:
-        names = draw_figures(tmp, adef.figures, stored)
+        names = writer.draw_figures(tmp, adef.figures, stored)  # looked up at call time (tests patch it)
         (outdir / "figures").mkdir(exist_ok=True)
         for n in names:
             os.replace(tmp / n, outdir / "figures" / n)

@@ -37,7 +37,9 @@ class Input:
     numeric: tuple[str, ...] | None = None  # columns that must be numbers (default: all but text ones)
     text: tuple[str, ...] = ()
     optional: bool = False  # an optional input may be absent (ctx.data has no entry for it then)
-    key: tuple[str, ...] = ()  # columns naming a row: two rows with the same key are refused, naming both lines
+    # columns naming a row (a component, a label): two rows with the same key are refused, naming both lines;
+    # none for readings that may be repeated (a sweep, a trace), where a repeat is data
+    key: tuple[str, ...] = ()
 
 
 @dataclass
