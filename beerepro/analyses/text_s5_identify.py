@@ -158,7 +158,6 @@ def physical_values(u: np.ndarray, names, unk, wing_mass: float) -> dict[str, fl
 def _pilot(ctx, p, names, unk, w):
     """A seeded Latin hypercube at the swim frequency alone (the drive sampled too): the sensitivity of the
     9 Hz pitch amplitude to each unknown, which picks the unknowns whose corners the starts visit."""
-    d = len(names)
     U = smp.latin_hypercube([smp.Range(n, 0.0, 1.0, 0.0) for n in names], p.pilot_samples, [ctx.seed, 3])
     spec = model_settings(p, w, screen=True)
     jobs = []
@@ -169,8 +168,7 @@ def _pilot(ctx, p, names, unk, w):
     rows = ctx.map(runs.run_point, jobs, stage="identify pilot")
     y = np.array([r["pitch_amplitude_deg"] if r["status"] == "ok" else np.nan for r in rows], float)
     y = np.where(np.isfinite(y), y, np.nanmax(y) if np.isfinite(y).any() else 0.0)
-    X = np.column_stack([U[:, j] for j in range(d)])
-    s1 = smp.rbd_fast_indices([smp.Range(n, 0.0, 1.0, 0.0) for n in names], X, y, ctx.seed)["S1"]
+    s1 = smp.rbd_fast_indices([smp.Range(n, 0.0, 1.0, 0.0) for n in names], U, y, ctx.seed)["S1"]
     return U, rows, np.nan_to_num(np.asarray(s1, float))
 
 
@@ -270,8 +268,8 @@ def _constrained(ctx, p, model, w, names, unk):
     fjobs = [(spec, physical_values(log[k][0], free, unk, p.wing_mass), p, q) for k in order[:p.front_sets]
              for q in fsp]
     fm = ctx.map(obs_mod.measure_solved, fjobs, stage="identify front") if fjobs else []
-    for (job, m) in zip(fjobs, fm):
-        k = order[:p.front_sets][fjobs.index(job) // len(fsp)]
+    for i, (job, m) in enumerate(zip(fjobs, fm)):
+        k = order[:p.front_sets][i // len(fsp)]  # the jobs run set by set, each over every speed
         front_rows.append({"model": model, "set_of_sample": k, "target_ascent_speed_cm_s": job[3].target_speed * from_si(1.0, "cm/s"),
                            "ascent_speed_cm_s": m.get("ascent_speed_swim", np.nan) * from_si(1.0, "cm/s"),
                            "actuator_amplitude" + slug("uN*m"): m.get("drive", np.nan) * from_si(1.0, "uN*m"),
