@@ -188,7 +188,7 @@ DYN = "beerepro.physics.dynamics."
 # the chain of physics/dynamics, bottom up: each module may import only modules of earlier links
 CHAIN = (("params",), ("geometry", "kinematics"), ("packing", "inertia"), ("kernel_core",), ("kernel_loads",),
          ("kernel_rk45", "kernel_rosw"), ("kernel_integrate",), ("kernels",), ("blade_element", "forces", "printed"),
-         ("simulate",), ("runs",), ("__init__",))
+         ("simulate",), ("scenarios",), ("__init__",))
 
 
 def test_dynamics_is_one_chain():

@@ -10,7 +10,7 @@ from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import analysis
 from beerepro.engine.store.result import Result
 from ..params import flag
-from ..physics.dynamics import runs
+from ..physics.dynamics import scenarios
 from ..plots import text_s5_hover as _figures  # noqa: F401  (registers the figure)
 from . import resolution as rz
 from .text_s5_swim import PLANFORM_INPUT, SwimParams, planform, robot
@@ -26,7 +26,7 @@ def hover(ctx) -> Result:
     """The same model in air at the flight frequency: wing kinematics and cycle-mean lift against the weight."""
     p: HoverParams = ctx.params
     P = robot(p, planform(ctx))
-    h = runs.hover(P, p, clamp_body=p.clamp_body)
+    h = scenarios.hover(P, p, clamp_body=p.clamp_body)
     K = p.steady_periods
     if not h.complete:
         raise SpecError(f"the hover run did not reach {K} full periods ({h.sim.status}: {h.sim.message})",
@@ -39,7 +39,7 @@ def hover(ctx) -> Result:
         "hinge_pitch_amplitude_deg": np.degrees(h.hinge_pitch_amplitude), "mean_lift_mn": h.mean_lift * 1e3,
         "weight_mn": h.weight * 1e3, "lift_to_weight": h.lift_to_weight}]))
     # numerical resolution: the same run at rtol/10 with twice the output samples (not in nudged reruns)
-    f = None if getattr(ctx, "nudged", False) else runs.hover(P, rz.fine_settings(p), clamp_body=p.clamp_body)
+    f = None if getattr(ctx, "nudged", False) else scenarios.hover(P, rz.fine_settings(p), clamp_body=p.clamp_body)
     rtol_f = p.rtol / rz.RTOL_FACTOR
 
     def err(name):

@@ -30,7 +30,7 @@ from beerepro.engine.spec.registry import Input, analysis
 from beerepro.engine.store.result import Result
 from beerepro.engine.spec.units import from_si, to_si
 from ..params import choice, flag, integer, quantity
-from ..physics.dynamics import runs
+from ..physics.dynamics import scenarios
 from ..physics.dynamics.kinematics import ITHETA
 from ..physics.identify import constrained as cs, observations as obs_mod
 from ..physics.identify.observations import ObservationSettings
@@ -101,12 +101,12 @@ class IdentifyParams(SwimParams, ObservationSettings):
     def front_speeds(self):
         return np.linspace(self.front_low, self.front_high, self.front_points)
 
-    paper_solver: str = choice(*runs.METHODS, doc="solver of the paper's model (no wing added mass); the shipped "
+    paper_solver: str = choice(*scenarios.METHODS, doc="solver of the paper's model (no wing added mass); the shipped "
                                "model uses `solver`", default="RK45")
     paper_rtol: float = quantity("1", "relative tolerance of paper_solver", positive=True, max=1e-2, default=1e-4)
     screen_rtol: float = quantity("1", "relative tolerance of the screening and refinement runs (both models); "
                                   "the reference reruns use rtol / paper_rtol", positive=True, max=1e-2, default=1e-2)
-    screen_paper_solver: str = choice(*runs.METHODS, doc="solver of the paper's model in the screening and "
+    screen_paper_solver: str = choice(*scenarios.METHODS, doc="solver of the paper's model in the screening and "
                                       "refinement runs (the shipped model keeps `solver`)", default="ROS34PW2")
     confirm_samples: int = integer("best screened sets per model rerun at the reference settings; the identified "
                                    "set is the best of those", min=1, max=10_000, default=10)
@@ -165,7 +165,7 @@ def _pilot(ctx, p, names, unk, w):
         vals = physical_values(u, names, unk, p.wing_mass)
         q = replace(spec, **vals, frequency=p.swim_frequency)
         jobs.append((q.robot_params(), q))
-    rows = ctx.map(runs.run_point, jobs, stage="identify pilot")
+    rows = ctx.map(scenarios.run_point, jobs, stage="identify pilot")
     y = np.array([r["pitch_amplitude_deg"] if r["status"] == "ok" else np.nan for r in rows], float)
     y = np.where(np.isfinite(y), y, np.nanmax(y) if np.isfinite(y).any() else 0.0)
     s1 = smp.rbd_fast_indices([smp.Range(n, 0.0, 1.0, 0.0) for n in names], U, y, ctx.seed)["S1"]
@@ -485,7 +485,7 @@ def mechanism(ctx, p, sets, unk) -> pd.DataFrame:
                 q = replace(spec, **{**vals, name: lo + level * (hi - lo)}, frequency=p.swim_frequency)
                 jobs.append((q.robot_params(), q))
                 keys.append((model, name, float(level), (lo + level * (hi - lo)) * from_si(1.0, unit), unit))
-    rows = ctx.map(runs.run_point, jobs, stage="identify mechanism") if jobs else []
+    rows = ctx.map(scenarios.run_point, jobs, stage="identify mechanism") if jobs else []
     return pd.DataFrame([{"model": m, "parameter": n, "level": lv, "value": v, "unit": u,
                           "pitch_amplitude_deg": r["pitch_amplitude_deg"],
                           "ascent_speed_cm_s": r["mean_ascent_speed_mps"] * from_si(1.0, "cm/s"), "status": r["status"]}

@@ -10,7 +10,7 @@ from beerepro.engine.spec.registry import analysis
 from beerepro.engine.store.result import Result
 from ..params import flag, quantity
 from ..physics.identify.observations import fitted_to_ascent
-from ..physics.dynamics import runs
+from ..physics.dynamics import scenarios
 from ..plots import text_s5_sweep as _figures  # noqa: F401  (registers the figures)
 from . import resolution as rz
 from .text_s5_swim import PLANFORM_INPUT, SwimParams, planform, robot
@@ -35,8 +35,8 @@ def _nearest(table: pd.DataFrame, f: float) -> pd.Series:
 
 
 def _sweep_table(ctx, jobs) -> pd.DataFrame:
-    runs.warm_kernels()  # compile once here, not once per worker process
-    return pd.DataFrame(ctx.map(runs.run_point, jobs)).sort_values("frequency_hz").reset_index(drop=True)
+    scenarios.warm_kernels()  # compile once here, not once per worker process
+    return pd.DataFrame(ctx.map(scenarios.run_point, jobs)).sort_values("frequency_hz").reset_index(drop=True)
 
 
 def _stable_list(t: pd.DataFrame) -> str:
@@ -56,7 +56,7 @@ def _fine_rows(ctx, t: pd.DataFrame, jobs, p: SweepParams) -> dict[float, dict]:
         return {}
     freqs = _representative(t, p)
     pick = [(P, rz.fine_settings(q)) for P, q in jobs if any(np.isclose(P.frequency, f) for f in freqs)]
-    fine = ctx.map(runs.run_point, pick, stage="resolution reruns")
+    fine = ctx.map(scenarios.run_point, pick, stage="resolution reruns")
     rtol_f = p.rtol / rz.RTOL_FACTOR
     out = {}
     for row in fine:
@@ -135,7 +135,7 @@ def swim_sweep(ctx) -> Result:
     points = [(robot(q, pf), q) for q in ctx.points()]
     table = _sweep_table(ctx, points)
     P = robot(p, pf)
-    eq62 = runs.eq62_beside(np.radians(table["stroke_amplitude_deg"].to_numpy(float)),
+    eq62 = scenarios.eq62_beside(np.radians(table["stroke_amplitude_deg"].to_numpy(float)),
                             table["frequency_hz"].to_numpy(float), P) if p.compare_eq62 else None
     if eq62 is not None:
         amp, bias, status = eq62
@@ -199,7 +199,7 @@ def _no_calibration(res: Result, why: str) -> None:
 
 def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
     target = p.target_ascent_speed
-    cal = runs.calibrate_amplitude(replace(P, frequency=p.resonant_frequency), p, target)
+    cal = scenarios.calibrate_amplitude(replace(P, frequency=p.resonant_frequency), p, target)
     A = cal.amplitude
     res.add_table("calibration", pd.DataFrame(cal.tried, columns=["actuator_amplitude_unm", "mean_ascent_speed_mps"])
                   .assign(actuator_amplitude_unm=lambda d: d["actuator_amplitude_unm"] * 1e6))

@@ -15,9 +15,9 @@ from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import Input, analysis
 from beerepro.engine.store.result import Result
 from ..params import declarations
-from ..physics.dynamics import kernels, runs
+from ..physics.dynamics import kernels, scenarios
 from ..physics.dynamics.params import Planform, RobotParams, RobotSpec
-from ..physics.dynamics.runs import RunSettings
+from ..physics.dynamics.scenarios import RunSettings
 from ..physics.dynamics.simulate import cycle_mean_wing_force, summarize, trajectory_columns
 from ..plots import text_s5_swim as _figures  # noqa: F401  (registers the figures)
 from . import resolution as rz
@@ -82,7 +82,7 @@ def swim(ctx) -> Result:
     """A swimming (or flying) run from rest: trajectory, Text S7.2 stability summary, figures."""
     p: SwimParams = ctx.params
     P = robot(p, planform(ctx))
-    r = runs.swim(P, p, ctx.rng())
+    r = scenarios.swim(P, p, ctx.rng())
     sim, summ = r.sim, r.summary
     res = Result()
     res.add_table("trajectory", pd.DataFrame(trajectory_columns(sim)))
@@ -149,6 +149,6 @@ def fine_run(ctx, P: RobotParams, p: SwimParams) -> tuple[dict, float | None] | 
     force or None).  None in the engine's nudged reruns, which compare values only (no resolution needed)."""
     if getattr(ctx, "nudged", False):
         return None
-    sim = runs.run(P, rz.fine_settings(p))
+    sim = scenarios.run(P, rz.fine_settings(p))
     fz = cycle_mean_wing_force(sim, p.steady_periods)[2] if sim.t_end >= p.steady_periods / P.frequency else None
     return summarize(sim, p.steady_periods), fz

@@ -14,7 +14,7 @@ from beerepro.engine.spec.registry import analysis
 from beerepro.engine.store.result import Result
 from ..params import quantity
 from ..physics import stability as st
-from ..physics.stability import readings as rd
+from ..physics.stability import factor_of_three as rd
 from ..plots import text_s7_eq62 as _figures  # noqa: F401  (registers the figures)
 from .text_s7_sweep import Batching, run_sweep
 

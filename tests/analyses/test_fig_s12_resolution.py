@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import beerepro
-from beerepro.physics.stability import eq62, readings as rd
+from beerepro.physics.stability import eq62, factor_of_three as rd
 
 
 def test_classify_and_resolution():

@@ -4,7 +4,7 @@ import pytest
 
 import beerepro
 from beerepro.analyses.text_s5_swim import SUMMARY_COLUMNS
-from beerepro.physics.dynamics.runs import run_point
+from beerepro.physics.dynamics.scenarios import run_point
 from beerepro.errors import SpecError
 
 FAST = {"duration": "0.1 s", "frequency": "20 Hz", "strips": 4, "steady_periods": 2, "samples_per_period": 20,
@@ -132,7 +132,7 @@ def test_hover_in_air_clamped_body():
 
 def test_calibration_finds_the_target():
     from beerepro.physics.dynamics import RobotParams
-    from beerepro.physics.dynamics.runs import RunSettings, calibrate_amplitude
+    from beerepro.physics.dynamics.scenarios import RunSettings, calibrate_amplitude
 
     def fake(P):  # ascent speed rises with the drive: v = 0.5 (A/1e-5) - 1 (m/s), zero at A = 2e-5
         return {"mean_ascent_speed_mps": 0.5e5 * P.actuator_amplitude - 1.0, "status": "ok"}
@@ -159,7 +159,7 @@ def test_declarations_come_from_the_physics_dataclasses():
     from beerepro.engine.spec import registry
     from beerepro.params import declarations
     from beerepro.physics.dynamics.params import ModelConstants, RobotSpec
-    from beerepro.physics.dynamics.runs import RunSettings
+    from beerepro.physics.dynamics.scenarios import RunSettings
 
     swim = registry.get("swim")
     assert set(swim.params) == set(declarations(RobotSpec)) | set(declarations(RunSettings))

@@ -7,7 +7,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from beerepro.physics import stability as st
-from beerepro.physics.stability import eq57, eq62, freefall, readings, shooting
+from beerepro.physics.stability import eq57, eq62, factor_of_three, freefall, shooting
 
 
 def _load_reference():
@@ -285,8 +285,8 @@ def test_eq57_check_ends_after_its_cycle_cap():
 
 def test_natural_frequency_and_settling():
     assert eq62.natural_frequency(NOM) == pytest.approx(math.sqrt(0.2e-3 * 2e-3 / 1e-9))
-    assert readings.settling_periods([0.5, 0.1]) == pytest.approx(10 / math.log(2))
-    assert readings.settling_periods([1.0]) == math.inf
+    assert factor_of_three.settling_periods([0.5, 0.1]) == pytest.approx(10 / math.log(2))
+    assert factor_of_three.settling_periods([1.0]) == math.inf
 
 
 def test_calibration_takes_dataclasses_and_reports_per_wing_term():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from beerepro.physics.stability import eq62, memo, readings as rd
+from beerepro.physics.stability import eq62, factor_of_three as rd, memo
 
 
 @pytest.fixture

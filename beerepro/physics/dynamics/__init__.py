@@ -19,7 +19,7 @@ Modules, in the order they import one another (each imports only modules above i
   forces            body fluid loads and joint torques of one state, by the kernels
   printed           the check of the printed eqs. 12 and 22-26
   simulate          the ODE right-hand side, integration, run summaries (Text S7.2 stability)
-  runs              RunSettings and the runs of the swim, swim-sweep and hover experiments (calibration by brentq)
+  scenarios         RunSettings and the runs of the swim, swim-sweep and hover experiments (calibration by brentq)
 """
 from . import printed  # noqa: F401
 from .params import Planform, RobotParams, RobotSpec, default_planform  # noqa: F401

@@ -105,10 +105,3 @@ class Frames:
         """Angular-velocity Jacobian (B, 3, 10) of the body with coordinate ``mask``."""
         J = np.swapaxes(self.A * mask[None, :, None], -1, -2).copy()
         return J
-
-
-def wing_point_local(P: RobotParams, r, chord_frac=0.0, chord=None):
-    """A point in wing axes: span r along +y, ``chord_frac`` of the local chord down along -z."""
-    r = np.asarray(r, float)
-    c = chord if chord is not None else 0.0
-    return np.stack([np.zeros_like(r), r, -chord_frac * c * np.ones_like(r)], axis=-1)

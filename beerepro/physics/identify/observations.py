@@ -23,7 +23,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ...params import choice, quantity
-from ..dynamics import runs
+from ..dynamics import scenarios
 from ..dynamics.simulate import METHODS, summarize
 from .constrained import solve_drive
 
@@ -103,7 +103,7 @@ FAILED = 10.0  # objective of a point whose 9 Hz run failed or could not be buil
 
 
 def _swim(P, s, f: float, keep: bool) -> tuple[dict, object]:
-    sim = runs.run(replace(P, frequency=f), s)
+    sim = scenarios.run(replace(P, frequency=f), s)
     summ = summarize(sim, s.steady_periods)
     tilt = np.radians(max(summ["max_abs_pitch_deg"], summ["max_abs_roll_deg"]))
     ok = sim.status == "ok"
@@ -198,7 +198,7 @@ def measure_solved(job: tuple) -> dict:
             if tag == "low":
                 out["final_rise_low"] = float(sim.q[-1, 2] - sim.q[0, 2]) if sim.q.size else nan
         air = replace(Pa, frequency=o.flight_frequency, fluid_density=o.air_density)
-        h = runs.hover(air, replace(s, duration=o.flight_duration, solver=o.flight_solver, rtol=o.flight_rtol),
+        h = scenarios.hover(air, replace(s, duration=o.flight_duration, solver=o.flight_solver, rtol=o.flight_rtol),
                        clamp_body=True)
         out["lift_to_weight_air"] = h.lift_to_weight if h.complete else nan
         out["others_run"] = True
@@ -220,7 +220,7 @@ def lift_spread(job: tuple) -> dict:
     for c in changes:
         air = replace(P, frequency=o.flight_frequency, fluid_density=o.air_density,
                       actuator_amplitude=P.actuator_amplitude * (1.0 + float(c)))
-        h = runs.hover(air, flight, clamp_body=True)
+        h = scenarios.hover(air, flight, clamp_body=True)
         ratios.append(h.lift_to_weight if h.complete else float("nan"))
     r = np.asarray(ratios, float)
     f = r[np.isfinite(r)]

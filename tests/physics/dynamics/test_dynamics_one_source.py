@@ -14,7 +14,7 @@ from beerepro.physics.dynamics.blade_element import wing_loads
 from beerepro.physics.dynamics.forces import body_fluid_tau, joint_tau
 from beerepro.physics.dynamics.inertia import gravity_vector, mass_matrix_and_coriolis
 from beerepro.physics.dynamics.kinematics import Frames
-from beerepro.physics.dynamics.runs import RunSettings, swim
+from beerepro.physics.dynamics.scenarios import RunSettings, swim
 
 SPEC = RobotSpec(frequency=12.0, wing_added_mass=1.0, strips=8, hinge_stop=np.radians(70))
 SETTINGS = RunSettings(duration=0.4, steady_periods=2, samples_per_period=20)

@@ -1,9 +1,9 @@
-"""runs.py: the experiments' runs from RobotParams + RunSettings (short, numpy route)."""
+"""scenarios.py: the experiments' runs from RobotParams + RunSettings (short, numpy route)."""
 import numpy as np
 import pytest
 
-from beerepro.physics.dynamics import RobotParams, runs
-from beerepro.physics.dynamics.runs import RunSettings
+from beerepro.physics.dynamics import RobotParams, scenarios
+from beerepro.physics.dynamics.scenarios import RunSettings
 
 P = RobotParams(frequency=20.0, strips=4, wing_added_mass=1.0)
 S = RunSettings(duration=0.1, steady_periods=2, samples_per_period=20, backend="numpy")
@@ -11,15 +11,15 @@ S = RunSettings(duration=0.1, steady_periods=2, samples_per_period=20, backend="
 
 @pytest.mark.slow
 def test_run_starts_from_the_initial_attitude():
-    sim = runs.run(P, RunSettings(duration=0.02, initial_pitch=0.1, initial_roll=-0.05, backend="numpy"))
+    sim = scenarios.run(P, RunSettings(duration=0.02, initial_pitch=0.1, initial_roll=-0.05, backend="numpy"))
     assert sim.q[0, 3] == pytest.approx(-0.05) and sim.q[0, 4] == pytest.approx(0.1)
     assert sim.method == "RK45"
 
 
 @pytest.mark.slow
 def test_sweep_point_row_follows_the_trajectory():
-    row = runs.sweep_point(P, S)
-    sim = runs.run(P, S)
+    row = scenarios.sweep_point(P, S)
+    sim = scenarios.run(P, S)
     m = sim.t >= sim.t_end - 2 / 20 - 1e-12
     assert row["frequency_hz"] == 20.0 and row["status"] == "ok"
     assert row["stroke_amplitude_deg"] == pytest.approx(np.degrees(0.5 * np.ptp(sim.q[m, 6])))
@@ -28,7 +28,7 @@ def test_sweep_point_row_follows_the_trajectory():
 
 @pytest.mark.slow
 def test_hover_reports_an_incomplete_run():
-    h = runs.hover(RobotParams(fluid_density=1.2, frequency=265.0, strips=4),
+    h = scenarios.hover(RobotParams(fluid_density=1.2, frequency=265.0, strips=4),
                    RunSettings(duration=1.5 / 265, steady_periods=2, samples_per_period=20, backend="numpy"))
     assert not h.complete and np.isnan(h.mean_lift)
     assert h.weight == pytest.approx(175e-6 * 9.8, rel=1e-3)
@@ -36,7 +36,7 @@ def test_hover_reports_an_incomplete_run():
 
 @pytest.mark.slow
 def test_swim_net_weight_and_printed_checks():
-    r = runs.swim(P, S, np.random.default_rng(6))
+    r = scenarios.swim(P, S, np.random.default_rng(6))
     assert r.net_weight == pytest.approx((P.total_mass - 1000.0 * P.displaced_volume) * 9.8)
     assert r.wing_force.shape == (r.sim.t.size, 3)
     assert r.mean_wing_vertical_force is not None
