@@ -102,6 +102,8 @@ def describe(ref: str | Path, params: dict[str, Any] | None = None) -> dict[str,
         out["parameters"].append(item)
     for name, decl in r.analysis.inputs.items():
         out["inputs"].append({"name": name, "columns": list(decl.columns), "doc": decl.doc,
+                              "ranges": {c: [lo, hi, unit] for c, (lo, hi, unit) in decl.ranges.items()},
+                              "whole": list(decl.integer),
                               "optional": decl.optional, "path": str(r.inputs[name]) if name in r.inputs else None,
                               "basis": r.input_basis.get(name)})
     for k in r.sweep:

@@ -35,7 +35,16 @@ def _param_line(p: dict, tag: str = "") -> str:
 def _input_line(i: dict) -> str:
     opt = " (optional)" if i["optional"] else ""
     doc = f"; {i['doc']}" if i["doc"] else ""
-    return f"columns {', '.join(i['columns'])}{opt}{doc}"
+    return f"columns {', '.join(_column_text(i, c) for c in i['columns'])}{opt}{doc}"
+
+
+def _column_text(i: dict, col: str) -> str:
+    """A column as ``fit --help`` lists it: its name, and the plausible range the reader holds it to."""
+    if col not in i.get("ranges", {}):
+        return col
+    lo, hi, unit = i["ranges"][col]
+    whole = ", whole" if col in i.get("whole", ()) else ""
+    return f"{col} [{lo:g} to {hi:g} {unit}{whole}]"
 
 
 def _claims_records(claims) -> list[dict]:

@@ -14,32 +14,28 @@ from ..plots import table_s1_mass as _figures  # noqa: F401  (registers the figu
 
 #: more of one component than any insect-scale robot could carry is a typo, not a mass budget
 MAX_QUANTITY = 1000
+#: a component heavier than a kilogram is no part of a 175 mg robot
+MAX_MASS_MG = 1e6
 
 
 def _check_rows(ctx, df) -> None:
-    """Refuse a component row that is no mass budget: a quantity that is not a whole number in
-    0..MAX_QUANTITY, a negative mass, or a low end above the high end (file:line: column: what)."""
-    import math
-
+    """Refuse a component row whose low end lies above its high end (file:line: column: what); a quantity
+    that is no whole number of pieces, and a mass outside 0..MAX_MASS_MG, are refused on reading (the
+    input's declared ranges)."""
     path = ctx.resolved.inputs.get("data")
     first = len(header_lines(path)) + 2 if path is not None else 2  # 1-based line of the first data row
     where = str(path) if path is not None else "data"
     for i, r in enumerate(df.itertuples()):
-        at = f"{where}:{first + i}"
-        q = float(r.quantity)
-        if not (math.isfinite(q) and q == int(q) and 0 <= q <= MAX_QUANTITY):
-            raise SpecError(f"quantity must be a whole number from 0 to {MAX_QUANTITY}, got {q:g}", where=at,
-                            key="quantity")
-        for col in ("mass_mg_low", "mass_mg_high"):
-            if getattr(r, col) < 0:
-                raise SpecError(f"negative mass {getattr(r, col):g} mg", where=at, key=col)
         if r.mass_mg_low > r.mass_mg_high:
-            raise SpecError(f"low end {r.mass_mg_low:g} mg is above the high end {r.mass_mg_high:g} mg", where=at,
-                            key="mass_mg_low")
+            raise SpecError(f"low end {r.mass_mg_low:g} mg is above the high end {r.mass_mg_high:g} mg",
+                            where=f"{where}:{first + i}", key="mass_mg_low")
 
 
 @analysis("table-s1", params=mass.MassParams,
-          inputs={"data": Input(("component", "quantity", "mass_mg_low", "mass_mg_high"), text=("component",), key=("component",))})
+          inputs={"data": Input(("component", "quantity", "mass_mg_low", "mass_mg_high"), text=("component",), key=("component",),
+                                integer=("quantity",), ranges={"quantity": (0, MAX_QUANTITY, "(pieces)"),
+                                                               "mass_mg_low": (0.0, MAX_MASS_MG, "mg"),
+                                                               "mass_mg_high": (0.0, MAX_MASS_MG, "mg")})})
 def mass_budget(ctx) -> Result:
     """Sum quantity × mass over the components (low and high ends of stated ranges)."""
     p: mass.MassParams = ctx.params

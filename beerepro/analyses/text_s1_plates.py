@@ -14,6 +14,9 @@ from ..physics import plates as pl
 from ..plots import text_s1_plates as _figures  # noqa: F401  (registers the figures)
 
 COLUMNS = ("plate", "width_mm", "gap_mm", "voltage_v", "current_a")
+#: plausible ranges of a plate sweep: millimetre-scale electrodes, a bench supply's volts and amperes
+RANGES = {"width_mm": (0.0, 1e3, "mm"), "gap_mm": (0.0, 1e3, "mm"), "voltage_v": (-1e3, 1e3, "V"),
+          "current_a": (-1e2, 1e2, "A")}
 IV_POINTS = 200  # points on each example's fitted I–V curve
 
 
@@ -70,7 +73,7 @@ def _data_error(ctx, exc: pl.PlateDataError) -> SpecError:
     return SpecError(str(exc), where=where, key=exc.column)
 
 
-@analysis("plate-resistance", params=pl.PlateParams, inputs={"data": Input(COLUMNS, text=("plate",))})
+@analysis("plate-resistance", params=pl.PlateParams, inputs={"data": Input(COLUMNS, text=("plate",), ranges=RANGES)})
 def plate_resistance(ctx) -> Result:
     """Per-plate resistance (ohmic part, onset handled), then r = C(w+g) and r = r0 + C(w+g)."""
     p: pl.PlateParams = ctx.params

@@ -11,7 +11,10 @@ from beerepro.engine.store.result import Result
 from ..physics.takeoff import momentum as mom
 from ..physics.takeoff.signals import DataError
 from ..plots import text_s4_momentum as _figures  # noqa: F401  (registers the figure)
-from .text_s4_pressure import TRACE, calibrated_basis, trace_error, use_optional
+from .text_s4_pressure import TRACE, TRACE_RANGES, calibrated_basis, trace_error, use_optional
+
+#: plausible ranges of a tracked rise out of the water: a recording of hours at most, within 100 m
+TRAJECTORY_RANGES = {"t_s": (-1e4, 1e4, "s"), "z_m": (-1e2, 1e2, "m")}
 
 CASES = (("data", "pressure", "trajectory", ""),  # case, pressure input, trajectory input, value prefix
          ("reference", "reference_pressure", "reference_trajectory", "reference_"))
@@ -47,10 +50,10 @@ def solve_case(ctx, pname: str, tname: str, reference: bool) -> mom.CaseResult:
 
 
 @analysis("water-momentum", params=mom.MomentumParams, inputs={
-    "pressure": Input(TRACE),
-    "trajectory": Input(("t_s", "z_m"), optional=True),
-    "reference_pressure": Input(TRACE, optional=True),
-    "reference_trajectory": Input(("t_s", "z_m"), optional=True),
+    "pressure": Input(TRACE, ranges=TRACE_RANGES),
+    "trajectory": Input(("t_s", "z_m"), ranges=TRAJECTORY_RANGES, optional=True),
+    "reference_pressure": Input(TRACE, ranges=TRACE_RANGES, optional=True),
+    "reference_trajectory": Input(("t_s", "z_m"), ranges=TRAJECTORY_RANGES, optional=True),
 })
 def water_momentum(ctx) -> Result:
     """Integrate every force of eq. 2 over [0, t_exit] and solve for the water momentum p_w; report each

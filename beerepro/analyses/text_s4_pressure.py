@@ -12,6 +12,8 @@ from ..physics.takeoff.signals import DataError
 from ..plots import text_s4_pressure as _figures  # noqa: F401  (registers the figure)
 
 TRACE = ("t_s", "pressure_pa")
+#: plausible ranges of a chamber's pressure trace: a recording of hours at most, gauge pressure within 1000 bar
+TRACE_RANGES = {"t_s": (-1e4, 1e4, "s"), "pressure_pa": (-1e8, 1e8, "Pa")}
 SIGNAL_COLUMN = {"time": "t_s", "pressure": "pressure_pa"}
 EVENT_LABELS = {"ignition": 1, "rise": 2, "peak": 3, "fall": 4}
 STDERR_DOC = "standard error from the noise level (redrawn noise) and the sampling (docs/takeoff.md)"
@@ -38,8 +40,8 @@ def trace_error(ctx, name: str, exc: DataError):
 
 
 @analysis("pressure", params=pp.PressureParams, inputs={
-    "data": Input(TRACE),
-    "reference": Input(TRACE, optional=True, doc="a second trace to compare with (the paper: sealed chamber as reference)")})
+    "data": Input(TRACE, ranges=TRACE_RANGES),
+    "reference": Input(TRACE, ranges=TRACE_RANGES, optional=True, doc="a second trace to compare with (the paper: sealed chamber as reference)")})
 def pressure(ctx) -> Result:
     """Ignition, start of rise, peak and first fall below zero; peak pressure, positive-pulse width and
     positive impulse of a trace, and, with a reference trace, how much lower the peak and wider the pulse are."""

@@ -15,6 +15,8 @@ from ..plots import text_s4_takeoff as _figures  # noqa: F401  (registers the fi
 
 COLUMNS = ("trial", "group", "t_s", "x_m", "z_m")
 SIGNAL_COLUMN = {"time": "t_s", "position": "z_m"}
+#: plausible ranges of a tracked take-off: a video of hours at most, a robot within 100 m of its start
+RANGES = {"t_s": (-1e4, 1e4, "s"), "x_m": (-1e2, 1e2, "m"), "z_m": (-1e2, 1e2, "m")}
 CLAIM_REDUCTIONS = (("s4-chamber-vz-57pct", "vz_reduction_chamber"), ("s4-robot-vx-83pct", "vx_reduction_robot"),
                     ("s4-robot-vz-37pct", "vz_reduction_robot"))
 EXAMPLES = ("chamber-sealed", "chamber-openings")
@@ -43,7 +45,7 @@ def reduction_stem(r: sp.Reduction) -> str:
     return snake(a[: -len("sealed")]) if a.endswith("sealed") and b.endswith("openings") else f"{snake(a)}_to_{snake(b)}"
 
 
-@analysis("takeoff-speed", params=sp.TakeoffSpeedParams, inputs={"data": Input(COLUMNS, text=("trial", "group"))})
+@analysis("takeoff-speed", params=sp.TakeoffSpeedParams, inputs={"data": Input(COLUMNS, text=("trial", "group"), ranges=RANGES)})
 def takeoff_speed(ctx) -> Result:
     """Initial horizontal and vertical speed of each tracked trial, group mean ± std, and the percent
     reductions between groups with bootstrap intervals."""

@@ -42,12 +42,15 @@ MODELS = (("paper", 0.0), ("added-mass", 1.0))  # wing_added_mass of each model
 SET_COLUMNS = ("model", "parameter", "value", "unit", "range_low", "range_high")
 INPUTS = {
     "identified": Input(SET_COLUMNS, doc="the identified set of each model (beerepro identify swim)",
-                        text=("model", "parameter", "unit"), optional=True),
+                        text=("model", "parameter", "unit"), optional=True,
+                        ranges={c: (-1e6, 1e6, "(the row's unit)") for c in ("value", "range_low", "range_high")}),
     "samples": Input(("model", "stage", "start", "objective", "feasible"), doc="every point of that search and the "
                      "reference reruns", numeric=(), optional=True),
     "starts": Input(("model", "start", "stop", "generations", "converged", "refines"), doc="how each start of that search "
                     "stopped (refines: the start a refinement continues, -1 for the first phase)", text=("model", "stop"),
-                    numeric=("start", "generations", "refines"), optional=True),
+                    numeric=("start", "generations", "refines"), optional=True, integer=("start", "generations", "refines"),
+                    ranges={"start": (0, 1e6, "(start number)"), "generations": (0, 1e9, "(generations)"),
+                            "refines": (-1, 1e6, "(start number)")}),
     "front": Input(("model", "target_ascent_speed_cm_s", "pitch_amplitude_deg"), doc="the 9 Hz front of that "
                    "search", numeric=(), optional=True),
     "pilot": Input(("model", "parameter", "S1_pitch_9hz"), doc="the pilot's sensitivity of the 9 Hz pitch",

@@ -26,6 +26,8 @@ SUMMARY_COLUMNS = ("max_abs_pitch_deg", "max_abs_roll_deg", "pitch_amplitude_deg
                    "mean_ascent_speed_mps", "stable")
 PLANFORM_COLUMNS = ("span_fraction", "chord_fraction")
 PLANFORM_INPUT = {"planform": Input(PLANFORM_COLUMNS, doc="wing outline: chord / mean chord against span fraction",
+                                    ranges={"span_fraction": (0.0, 1.0, "of the span"),
+                                            "chord_fraction": (0.0, 10.0, "of the mean chord")},
                                     optional=True)}
 
 

@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from beerepro.engine.spec.data import header_lines
+from beerepro.engine.spec.registry import Input
 from beerepro.engine.spec.yamlio import clip
 from ..errors import SpecError
 from ..physics.tracking import PoseData
@@ -18,9 +19,15 @@ from ..plots.text_s6_pose import frame_image_paths
 LABEL_COLUMNS = ("frame", "point", "u_px", "v_px")
 GEOMETRY_COLUMNS = ("point", "x_m", "y_m", "z_m")
 CENTROID = "centroid"
-#: bounds that keep the fit's sums of squares finite: a body frame in metres, an image in pixels, frame counts
-#: that a float holds exactly
-MAX_COORD_M, MAX_PIXEL, MAX_FRAME = 1e3, 1e7, 2**53
+#: plausible ranges, which also keep the fit's sums of squares finite: a body frame in metres (a robot is
+#: centimetres across), an image in pixels (the largest sensors are ~10^4 px a side), frame numbers that a
+#: float holds exactly
+MAX_COORD_M, MAX_PIXEL, MAX_FRAME = 1.0, 1e6, 2**53 - 1
+LABELS = Input(LABEL_COLUMNS, "labelled pixels: frame, point, u_px, v_px", text=("point",), integer=("frame",),
+               ranges={"frame": (0, MAX_FRAME, "(frame number)"), "u_px": (-MAX_PIXEL, MAX_PIXEL, "px"),
+                       "v_px": (-MAX_PIXEL, MAX_PIXEL, "px")})
+GEOMETRY = Input(GEOMETRY_COLUMNS, "body-frame points relative to the centroid [m]", text=("point",),
+                 ranges={c: (-MAX_COORD_M, MAX_COORD_M, "m") for c in ("x_m", "y_m", "z_m")})
 #: the widest field a frame-image pattern may ask for (a file name has at most 255 characters)
 MAX_FIELD_WIDTH = 64
 
@@ -56,11 +63,6 @@ def read_geometry(ctx) -> pd.DataFrame:
             raise _line_error(where, line0 + i, "the centroid is the origin of the body frame; its x_m, y_m, z_m "
                               "must be 0 (give the other points relative to it)")
         g = g[~c]
-    big = ~(np.abs(g[["x_m", "y_m", "z_m"]].to_numpy(float)) <= MAX_COORD_M).all(1)
-    if big.any():
-        i = _first(big)
-        raise _line_error(where, line0 + int(g.index[i]), f"point {g['point'].iloc[i]!r} lies more than "
-                          f"{MAX_COORD_M:g} m from the centroid; give the body frame in metres", key="x_m")
     if len(g) < 3:
         raise ctx.data_error("geometry", f"{len(g)} reference point(s) besides the centroid; at least 3 are needed "
                              "to fix roll, pitch and yaw", key="point")
@@ -83,23 +85,7 @@ def read_labels(ctx, names: list[str]):
     lab = ctx.data["labels"].copy()
     lab["point"] = lab["point"].astype(str).str.strip()
     where, line0 = _located(ctx, "labels")
-    fr = lab["frame"].to_numpy(float)
-    bad = fr != np.round(fr)
-    if bad.any():
-        i = _first(bad)
-        raise _line_error(where, line0 + i, f"frame must be a whole number, got {fr[i]:g}", key="frame")
-    big = ~(np.abs(fr) < MAX_FRAME)
-    if big.any():
-        i = _first(big)
-        raise _line_error(where, line0 + i, f"frame number {fr[i]:.6g} is too large: frame numbers must be below "
-                          "2^53", key="frame")
-    for c in ("u_px", "v_px"):
-        far = ~(np.abs(lab[c].to_numpy(float)) <= MAX_PIXEL)
-        if far.any():
-            i = _first(far)
-            raise _line_error(where, line0 + i, f"{lab[c].iloc[i]:.6g} px is not a pixel position (beyond "
-                              f"{MAX_PIXEL:g} px)", key=c)
-    lab["frame"] = fr.astype(np.int64)
+    lab["frame"] = lab["frame"].to_numpy(float).astype(np.int64)  # whole and in range: checked on reading
     known = set(names) | {CENTROID}
     unknown = ~lab["point"].isin(known)
     if unknown.any():

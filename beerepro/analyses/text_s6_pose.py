@@ -19,14 +19,13 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.spec.registry import analysis
 from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..params import text
 from ..physics import tracking
 from ..plots import text_s6_pose as _figures  # noqa: F401  (registers the figures)
-from .text_s6_labels import (GEOMETRY_COLUMNS, LABEL_COLUMNS, check_frame_images, check_image_pattern, read_pose_data,
-                             segments)
+from .text_s6_labels import GEOMETRY, LABELS, check_frame_images, check_image_pattern, read_pose_data, segments
 
 
 @dataclass(frozen=True)
@@ -46,8 +45,8 @@ AMPLITUDE_COLUMNS = ["method", "amplitude_deg", "stderr_deg", "frame_a", "frame_
 
 
 @analysis("pose", params=PoseExperimentParams, inputs={
-    "labels": Input(LABEL_COLUMNS, "labelled pixels: frame, point, u_px, v_px", text=("point",)),
-    "geometry": Input(GEOMETRY_COLUMNS, "body-frame points relative to the centroid [m]", text=("point",)),
+    "labels": LABELS,
+    "geometry": GEOMETRY,
 })
 def pose(ctx) -> Result:
     """Per-frame roll, pitch, yaw by eq. 49 (multi-start, bounded), errors, status, pitch amplitude."""

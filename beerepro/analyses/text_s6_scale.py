@@ -12,16 +12,16 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
-from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.spec.registry import analysis
 from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..errors import SpecError
 from ..physics.tracking import scale as sc
 from ..plots import text_s6_scale as _figures  # noqa: F401  (registers the figure)
-from .text_s6_labels import LABEL_COLUMNS, read_point_pair
+from .text_s6_labels import LABELS, read_point_pair
 
 
-@analysis("scale", params=sc.ScaleParams, inputs={"labels": Input(LABEL_COLUMNS, "labelled pixels", text=("point",))})
+@analysis("scale", params=sc.ScaleParams, inputs={"labels": LABELS})
 def scale(ctx) -> Result:
     """Length per pixel (eq. 51's s) from the known distance between two labelled points."""
     p = ctx.params

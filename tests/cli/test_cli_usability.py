@@ -87,7 +87,8 @@ def test_fit_help_for_one_experiment_lists_its_inputs_and_parameters(cli):
     r = cli.invoke(main, ["fit", "pressure", "--help"])
     assert r.exit_code == 0, r.output
     flat = " ".join(r.output.split())
-    for needle in ("--reference FILE", "--exit-time VALUE", "t_s, pressure_pa", "1.1 ms", "(optional)"):
+    for needle in ("--reference FILE", "--exit-time VALUE", "t_s [-10000 to 10000 s], pressure_pa [-1e+08 to 1e+08 Pa]",
+                   "1.1 ms", "(optional)"):
         assert needle in flat, needle
     r = cli.invoke(main, ["fit", "--help"])
     assert r.exit_code == 0 and "plate-resistance" in r.output and "fit NAME --help" in r.output
@@ -96,8 +97,10 @@ def test_fit_help_for_one_experiment_lists_its_inputs_and_parameters(cli):
 def test_show_lists_input_columns_parameter_ranges_and_sources(cli):
     r = cli.invoke(main, ["show", "pose"])
     assert r.exit_code == 0, r.output
-    assert "columns frame, point, u_px, v_px" in r.output
-    assert "columns point, x_m, y_m, z_m" in r.output
+    flat = " ".join(r.output.split())
+    # each numeric column with the plausible range the reader holds it to
+    assert "columns frame [0 to 9.0072e+15 (frame number), whole], point, u_px [-1e+06 to 1e+06 px]" in flat
+    assert "columns point, x_m [-1 to 1 m], y_m [-1 to 1 m], z_m [-1 to 1 m]" in flat
     assert "range 30 Hz – 240 Hz" in r.output        # an assumption's stated range
     assert "(> 0 mm)" in r.output                      # a declared bound, in the parameter's unit
     r = cli.invoke(main, ["show", "fig-s12"])

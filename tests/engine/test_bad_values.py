@@ -210,12 +210,12 @@ def test_pose_frame_number_beyond_int64_and_far_pixels(tmp_path):
     big = [rows[0], "99999999999999999999999" + rows[1][rows[1].index(","):]] + rows[2:]
     p = _spec(tmp_path, "\n".join([head] + big) + "\n", "labels.csv")
     line = refused(["fit", "pose", *GEOMETRY, "--labels", p, "--results", tmp_path / "res"], tmp_path)
-    assert "labels.csv:3: frame: frame number 1e+23 is too large" in line
+    assert "labels.csv:3: frame: 1e+23 is outside the plausible range 0 to" in line
     cells = rows[0].split(",")
     cells[2] = "1e300"
     p = _spec(tmp_path, "\n".join([head, ",".join(cells)] + rows[1:]) + "\n", "labels.csv")
     line = refused(["fit", "pose", *GEOMETRY, "--labels", p, "--results", tmp_path / "res"], tmp_path)
-    assert "labels.csv:2: u_px:" in line and "not a pixel position" in line
+    assert "labels.csv:2: u_px: 1e+300 is outside the plausible range -1e+06 to 1e+06 px" in line
 
 
 def test_pose_geometry_with_1e300(tmp_path):
@@ -228,7 +228,7 @@ def test_pose_geometry_with_1e300(tmp_path):
         out.append(ln)
     p = _spec(tmp_path, "\n".join(out) + "\n", "geometry.csv")
     line = refused(["fit", "pose", "--geometry", p, "--labels", DATA / "pose_labels_synthetic.csv", "--results", tmp_path / "res"], tmp_path)
-    assert "geometry.csv:" in line and "x_m" in line and "1000 m" in line
+    assert "geometry.csv:" in line and "x_m: 1e+300 is outside the plausible range -1 to 1 m" in line
 
 
 def test_pose_scale_1e400_mm(tmp_path):

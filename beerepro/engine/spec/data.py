@@ -104,6 +104,23 @@ def header_lines(path: Path) -> list[str]:
     return out
 
 
+def _check_ranges(df: pd.DataFrame, decl: Input, where: str, first_data_line: int) -> None:
+    """Every value lies in its column's plausible range, and every declared whole-number column holds whole
+    numbers: the first offender is refused at its line, naming the column, the value and the range."""
+    for col, (low, high, unit) in decl.ranges.items():
+        v = df[col].to_numpy(float)
+        out = ~((v >= low) & (v <= high))
+        if out.any():
+            i = int(np.flatnonzero(out)[0])
+            raise SpecError(f"{v[i]:.6g} is outside the plausible range {low:g} to {high:g} {unit} of this column "
+                            "(a typo, or a file in other units?)", where=f"{where}:{first_data_line + i}", key=col)
+    for col in decl.integer:
+        v = df[col].to_numpy(float)
+        bad = v != np.round(v)
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            raise SpecError(f"must be a whole number, got {v[i]:g}", where=f"{where}:{first_data_line + i}", key=col)
+
 def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataFrame:
     """Read a CSV input and check it against its declaration."""
     where = label or str(path)
@@ -145,7 +162,7 @@ def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataF
                         where=f"{where}:{n_comments + 1}", key=missing[0])
     if df.empty:
         raise SpecError("data file has a header but no rows", where=where)
-    numeric = decl.numeric if decl.numeric is not None else tuple(c for c in decl.columns if c not in decl.text)
+    numeric = decl.numeric_columns()
     first_data_line = n_comments + 2  # 1-based line of first data row
     for col in decl.columns:
         s = df[col]
@@ -163,6 +180,7 @@ def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataF
         if col in numeric and not np.isfinite(df[col].to_numpy()).all():
             i = int(np.flatnonzero(~np.isfinite(df[col].to_numpy()))[0])
             raise SpecError("infinite value", where=f"{where}:{first_data_line + i}", key=col)
+    _check_ranges(df, decl, where, first_data_line)
     if decl.key:
         again = df.duplicated(list(decl.key), keep="first").to_numpy()
         if again.any():

@@ -40,6 +40,24 @@ class Input:
     # columns naming a row (a component, a label): two rows with the same key are refused, naming both lines;
     # none for readings that may be repeated (a sweep, a trace), where a repeat is data
     key: tuple[str, ...] = ()
+    # every numeric column's plausible physical range, in the unit the column is written in:
+    # {column: (low, high, unit)}; a value outside it is refused at its line (a typo, or a file of other units)
+    ranges: dict[str, tuple[float, float, str]] = field(default_factory=dict)
+    integer: tuple[str, ...] = ()  # numeric columns that hold whole numbers (a frame, a count)
+
+    def __post_init__(self):
+        numeric = self.numeric_columns()
+        for col, bound in self.ranges.items():
+            if col not in numeric:
+                raise ValueError(f"a range for {col!r}, which is not a numeric column of this input")
+            if len(bound) != 3 or not bound[0] < bound[1]:
+                raise ValueError(f"{col!r}: a range is (low, high, unit) with low below high, not {bound!r}")
+        for col in self.integer:
+            if col not in numeric:
+                raise ValueError(f"{col!r} is declared whole-numbered but is not a numeric column of this input")
+
+    def numeric_columns(self) -> tuple[str, ...]:
+        return self.numeric if self.numeric is not None else tuple(c for c in self.columns if c not in self.text)
 
 
 @dataclass
