@@ -3,11 +3,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
 import pandas as pd
 
 from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..params import flag
 from ..physics.dynamics import scenarios
@@ -21,6 +21,10 @@ class HoverParams(SwimParams):
     clamp_body: bool = flag("hold the body fixed (tethered) so only the wings move")
 
 
+LIFT_UNITS = {"stroke_amplitude_deg": "deg", "hinge_pitch_amplitude_deg": "deg", "mean_lift_mn": "mN",
+              "weight_mn": "mN"}
+
+
 @analysis("hover", params=HoverParams, inputs=PLANFORM_INPUT, check=robot)
 def hover(ctx) -> Result:
     """The same model in air at the flight frequency: wing kinematics and cycle-mean lift against the weight."""
@@ -32,12 +36,12 @@ def hover(ctx) -> Result:
         raise SpecError(f"the hover run did not reach {K} full periods ({h.sim.status}: {h.sim.message})",
                         key="duration", param="duration")
     res = Result()
-    res.add_table("kinematics", pd.DataFrame({"phase": h.phase, **{f"{k}_deg": np.degrees(v)
-                                                                    for k, v in h.wing_angles.items()}}))
+    res.add_table("kinematics", pd.DataFrame({"phase": h.phase, **{f"{k}_deg": v for k, v in h.wing_angles.items()}}),
+                  units={f"{k}_deg": "deg" for k in h.wing_angles})
     res.add_table("lift", pd.DataFrame([{
-        "frequency_hz": p.frequency, "stroke_amplitude_deg": np.degrees(h.stroke_amplitude),
-        "hinge_pitch_amplitude_deg": np.degrees(h.hinge_pitch_amplitude), "mean_lift_mn": h.mean_lift * 1e3,
-        "weight_mn": h.weight * 1e3, "lift_to_weight": h.lift_to_weight}]))
+        "frequency_hz": p.frequency, "stroke_amplitude_deg": h.stroke_amplitude,
+        "hinge_pitch_amplitude_deg": h.hinge_pitch_amplitude, "mean_lift_mn": h.mean_lift,
+        "weight_mn": h.weight, "lift_to_weight": h.lift_to_weight}]), units=LIFT_UNITS)
     # numerical resolution: the same run at rtol/10 with twice the output samples (not in nudged reruns)
     f = None if getattr(ctx, "nudged", False) else scenarios.hover(P, rz.fine_settings(p), clamp_body=p.clamp_body)
     rtol_f = p.rtol / rz.RTOL_FACTOR
@@ -58,15 +62,15 @@ def hover(ctx) -> Result:
                   derived_from=("mean_lift",), description="cycle-mean lift above the weight beyond resolution")
     if r_lift is not None:
         res.note_claim("movie-s1-lift-carries-weight",
-                       (f"Flat: lift − weight = {(h.mean_lift - h.weight) * 1e3:+.3g} mN is within the numerical "
-                        f"resolution ({r_lift * 1e3:.2g} mN), so the model says neither that it hovers nor that it "
-                        "does not. " if side == "flat" else "")
-                       + f"Cycle-mean lift {h.mean_lift * 1e3:.4g} ± {r_lift * 1e3:.2g} mN against the "
-                         f"{h.weight * 1e3:.4g} mN weight.")
+                       (f"Flat: lift − weight = {fmt_q(h.mean_lift - h.weight, 'mN', '+.3g')} is within the "
+                        f"numerical resolution ({fmt_q(r_lift, 'mN', '.2g')}), so the model says neither that it "
+                        "hovers nor that it does not. " if side == "flat" else "")
+                       + f"Cycle-mean lift {fmt_q(h.mean_lift, 'mN', '.4g', bare=True)} ± {fmt_q(r_lift, 'mN', '.2g')} "
+                         f"against the {fmt_q(h.weight, 'mN', '.4g')} weight.")
     res.notes.append(
         f"In a fluid of {p.fluid_density:g} kg/m³ at {p.frequency:g} Hz "
         f"({'body clamped' if p.clamp_body else 'free body'}), over the last {K} periods: stroke "
-        f"±{np.degrees(h.stroke_amplitude):.1f}°, hinge pitch ±{np.degrees(h.hinge_pitch_amplitude):.1f}°, "
-        f"cycle-mean lift {h.mean_lift * 1e3:.3f} mN = {h.lift_to_weight:.2f}× the {P.total_mass * 1e6:.0f} mg "
-        f"weight ({h.weight * 1e3:.3f} mN).")
+        f"±{fmt_q(h.stroke_amplitude, 'deg', '.1f')}, hinge pitch ±{fmt_q(h.hinge_pitch_amplitude, 'deg', '.1f')}, "
+        f"cycle-mean lift {fmt_q(h.mean_lift, 'mN', '.3f')} = {h.lift_to_weight:.2f}× the "
+        f"{fmt_q(P.total_mass, 'mg', '.0f')} weight ({fmt_q(h.weight, 'mN', '.3f')}).")
     return res

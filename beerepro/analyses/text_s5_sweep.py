@@ -7,13 +7,14 @@ import numpy as np
 import pandas as pd
 
 from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.quantities import fmt_q, si_of
 from beerepro.engine.store.result import Result
 from ..params import flag, quantity
 from ..physics.identify.observations import fitted_to_ascent
 from ..physics.dynamics import scenarios
 from ..plots import text_s5_sweep as _figures  # noqa: F401  (registers the figures)
 from . import resolution as rz
-from .text_s5_swim import PLANFORM_INPUT, SwimParams, planform, robot
+from .text_s5_swim import PLANFORM_INPUT, SwimParams, column_units, in_si, planform, robot
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -35,8 +36,17 @@ def _nearest(table: pd.DataFrame, f: float) -> pd.Series:
 
 
 def _sweep_table(ctx, jobs) -> pd.DataFrame:
+    """One row per job (:func:`scenarios.run_point`), by frequency: angles in degrees, as the resolution
+    checks (:mod:`.resolution`) read them; :func:`_written` is what a table holds."""
     scenarios.warm_kernels()  # compile once here, not once per worker process
     return pd.DataFrame(ctx.map(scenarios.run_point, jobs)).sort_values("frequency_hz").reset_index(drop=True)
+
+
+def _written(table: pd.DataFrame, extra: pd.DataFrame | None = None) -> tuple[pd.DataFrame, dict[str, str]]:
+    """A sweep table as a Result holds it, in SI, with ``extra`` (SI) beside it, and its columns' units."""
+    t = in_si(table.drop(columns=["wall_s"], errors="ignore"))
+    t = t if extra is None else pd.concat([t, extra], axis=1)
+    return t, column_units(t.columns)
 
 
 def _stable_list(t: pd.DataFrame) -> str:
@@ -98,8 +108,8 @@ def _trends(t: pd.DataFrame, p: SweepParams, fine: dict[float, dict]):
         "low_frequency_unstable": (float(cond["low"].stable == "fails"), "1", None),
         "high_frequency_stable": (float(cond["high"].stable == "holds"), "1", None),
         "resonant_stable": (float(cond["resonant"].stable == "holds"), "1", None),
-        "resonant_pitch_amplitude": (np.radians(fr["pitch_amplitude_deg"]), "rad",
-                                     None if res_amp is None else np.radians(res_amp)),
+        "resonant_pitch_amplitude": (si_of(fr["pitch_amplitude_deg"], "deg"), "rad",
+                                     None if res_amp is None else si_of(res_amp, "deg")),
         "resonant_ascent_speed": (fr["mean_ascent_speed_mps"], "m/s", rf.get("mean_ascent_speed_mps")),
     }
     notes = {}
@@ -135,16 +145,15 @@ def swim_sweep(ctx) -> Result:
     points = [(robot(q, pf), q) for q in ctx.points()]
     table = _sweep_table(ctx, points)
     P = robot(p, pf)
-    eq62 = scenarios.eq62_beside(np.radians(table["stroke_amplitude_deg"].to_numpy(float)),
-                            table["frequency_hz"].to_numpy(float), P) if p.compare_eq62 else None
+    eq62 = scenarios.eq62_beside(si_of(table["stroke_amplitude_deg"].to_numpy(float), "deg"),
+                                 table["frequency_hz"].to_numpy(float), P) if p.compare_eq62 else None
+    beside = None
     if eq62 is not None:
         amp, bias, status = eq62
-        table = pd.concat([table, pd.DataFrame({"eq62_pitch_amplitude_deg": np.degrees(amp),
-                                                "eq62_pitch_bias_deg": np.degrees(bias), "eq62_status": status})],
-                          axis=1)
+        beside = pd.DataFrame({"eq62_pitch_amplitude_deg": amp, "eq62_pitch_bias_deg": bias, "eq62_status": status})
     res = Result()
     res.add_timing("sweep_wall_s", float(table["wall_s"].sum()))
-    res.add_table("sweep", table.drop(columns=["wall_s"]))
+    res.add_table("sweep", *_written(table, beside))
     cb = "calibrated"  # the wing scale is calibrated to the hover lift (see experiments/swim.yaml)
     trends, notes = _trends(table, p, _fine_rows(ctx, table, points, p))
     for k in ("low_frequency_unstable", "high_frequency_stable", "resonant_stable", "resonant_pitch_amplitude",
@@ -170,7 +179,7 @@ def swim_sweep(ctx) -> Result:
         f"{len(table)} frequencies from {table['frequency_hz'].min():g} to {table['frequency_hz'].max():g} Hz, "
         f"{p.duration:g} s each from rest; stable at {_stable_list(table)} Hz. "
         f"At {fr['frequency_hz']:g} Hz: pitch amplitude {fr['pitch_amplitude_deg']:.2f}°, ascent speed "
-        f"{fr['mean_ascent_speed_mps'] * 100:.2f} cm/s, stroke ±{fr['stroke_amplitude_deg']:.1f}°.")
+        f"{fmt_q(fr['mean_ascent_speed_mps'], 'cm/s', '.2f')}, stroke ±{fr['stroke_amplitude_deg']:.1f}°.")
     if p.compare_eq62 and eq62 is None:
         res.notes.append("The eq. 62 comparison was skipped: beerepro.physics.stability is not available.")
     elif eq62 is not None:
@@ -201,20 +210,20 @@ def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
     target = p.target_ascent_speed
     cal = scenarios.calibrate_amplitude(replace(P, frequency=p.resonant_frequency), p, target)
     A = cal.amplitude
-    res.add_table("calibration", pd.DataFrame(cal.tried, columns=["actuator_amplitude_unm", "mean_ascent_speed_mps"])
-                  .assign(actuator_amplitude_unm=lambda d: d["actuator_amplitude_unm"] * 1e6))
+    res.add_table("calibration", pd.DataFrame(cal.tried, columns=["actuator_amplitude_unm", "mean_ascent_speed_mps"]),
+                  units={"actuator_amplitude_unm": "uN*m", "mean_ascent_speed_mps": "m/s"})
     # the drive is fitted to the Fig. S2 A ascent speed: a claim of that speed under it is a round trip
     fits = fitted_to_ascent(target)
     res.add_value("calibrated_actuator_amplitude", A, "N*m", basis="calibrated", fitted_to=fits)
     if not np.isfinite(A):
-        why = (f"no actuator amplitude up to 8x {p.actuator_amplitude * 1e6:g} µN·m gives "
-               f"{target * 100:g} cm/s at {p.resonant_frequency:g} Hz")
+        why = (f"no actuator amplitude up to 8x {fmt_q(p.actuator_amplitude, 'uN*m')} gives "
+               f"{fmt_q(target, 'cm/s')} at {p.resonant_frequency:g} Hz")
         res.notes.append(f"Calibration: {why}.")
         _no_calibration(res, why)
         return
     jobs = [(replace(Pq, actuator_amplitude=A), q) for Pq, q in points]
     t = _sweep_table(ctx, jobs)
-    res.add_table("sweep_calibrated", t.drop(columns=["wall_s"], errors="ignore"))
+    res.add_table("sweep_calibrated", *_written(t))
     trends, notes = _trends(t, p, _fine_rows(ctx, t, jobs, p))
     for k in CAL_VALUES:
         value, unit, r = trends[k]
@@ -223,7 +232,7 @@ def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
         _note_value(ctx, res, f"cal_{k}", notes.get(k, ""))
     fr = _nearest(t, p.resonant_frequency)
     res.notes.append(
-        f"Calibrated drive: A = {A * 1e6:.1f} µN·m gives {fr['mean_ascent_speed_mps'] * 100:.2f} cm/s at "
+        f"Calibrated drive: A = {fmt_q(A, 'uN*m', '.1f')} gives {fmt_q(fr['mean_ascent_speed_mps'], 'cm/s', '.2f')} at "
         f"{fr['frequency_hz']:g} Hz (stroke ±{fr['stroke_amplitude_deg']:.1f}°, hinge ±"
         f"{fr['hinge_pitch_amplitude_deg']:.1f}°, pitch amplitude {fr['pitch_amplitude_deg']:.2f}°); with it the "
         f"sweep is stable at {_stable_list(t)} Hz.")

@@ -8,11 +8,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
 import pandas as pd
 
 from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import Input, analysis
+from beerepro.engine.store.quantities import fmt_q, si_of
 from beerepro.engine.store.result import Result
 from ..params import declarations
 from ..physics.dynamics import kernels, scenarios
@@ -25,6 +25,23 @@ from . import resolution as rz
 SUMMARY_COLUMNS = ("max_abs_pitch_deg", "max_abs_roll_deg", "pitch_amplitude_deg", "pitch_bias_deg",
                    "mean_ascent_speed_mps", "stable")
 PLANFORM_COLUMNS = ("span_fraction", "chord_fraction")
+#: the units of the Text S5 tables' angle and speed columns, named by the column's suffix
+SUFFIX_UNITS = {"_deg": "deg", "_mps": "m/s"}
+WING_LOAD_UNITS = {f"force_{a}_mn": "mN" for a in "xyz"} | {f"torque_{a}_unm": "uN*m" for a in "xyz"}
+
+
+def column_units(columns) -> dict[str, str]:
+    """The written unit of every angle (``*_deg``) and speed (``*_mps``) column among ``columns``."""
+    return {c: u for c in columns for suffix, u in SUFFIX_UNITS.items() if str(c).endswith(suffix)}
+
+
+def in_si(rows):
+    """A summary row (dict) or table of the dynamics as :func:`summarize` and the sweep's run points give
+    it, angles in degrees, with every ``*_deg`` entry in SI (rad): what the tables hold and the values take."""
+    if isinstance(rows, pd.DataFrame):
+        return rows.assign(**{c: si_of(rows[c].to_numpy(float), "deg") for c in rows.columns
+                              if str(c).endswith("_deg")})
+    return {k: si_of(v, "deg") if str(k).endswith("_deg") else v for k, v in rows.items()}
 PLANFORM_INPUT = {"planform": Input(PLANFORM_COLUMNS, doc="wing outline: chord / mean chord against span fraction",
                                     ranges={"span_fraction": (0.0, 1.0, "of the span"),
                                             "chord_fraction": (0.0, 10.0, "of the mean chord")},
@@ -87,24 +104,27 @@ def swim(ctx) -> Result:
     r = scenarios.swim(P, p, ctx.rng())
     sim, summ = r.sim, r.summary
     res = Result()
-    res.add_table("trajectory", pd.DataFrame(trajectory_columns(sim)))
-    res.add_table("summary", pd.DataFrame([{k: summ[k] for k in SUMMARY_COLUMNS}]))
+    trajectory = in_si(pd.DataFrame(trajectory_columns(sim)))
+    res.add_table("trajectory", trajectory, units=column_units(trajectory.columns))
+    si = in_si({k: summ[k] for k in SUMMARY_COLUMNS})
+    res.add_table("summary", pd.DataFrame([si]), units=column_units(SUMMARY_COLUMNS))
     res.add_table("status", pd.DataFrame([{
         "status": sim.status, "message": sim.message, "simulated_s": sim.t_end, "requested_s": p.duration,
         "solver": sim.method, "rhs_evaluations": sim.nfev}]))
     F, G = r.wing_force, r.wing_torque
     res.add_table("wing_loads", pd.DataFrame({
-        "t_s": sim.t, "force_x_mn": F[:, 0] * 1e3, "force_y_mn": F[:, 1] * 1e3, "force_z_mn": F[:, 2] * 1e3,
-        "torque_x_unm": G[:, 0] * 1e6, "torque_y_unm": G[:, 1] * 1e6, "torque_z_unm": G[:, 2] * 1e6}))
+        "t_s": sim.t, "force_x_mn": F[:, 0], "force_y_mn": F[:, 1], "force_z_mn": F[:, 2],
+        "torque_x_unm": G[:, 0], "torque_y_unm": G[:, 1], "torque_z_unm": G[:, 2]}), units=WING_LOAD_UNITS)
     res.add_table("planform", planform_table(P))
     # the wing scale is calibrated (hover lift at 265 Hz balances 175 mg), so every dynamic result rests on it
     basis = "calibrated"
     fine = fine_run(ctx, P, p)
     rtol_f = p.rtol / rz.RTOL_FACTOR
     reso = rz.row_resolution(summ, fine[0], rtol_f) if fine else dict.fromkeys(rz.SUMMARY_SI, 0.0)
+    reso_si = in_si(reso)
     for name in ("max_abs_pitch", "max_abs_roll", "pitch_amplitude", "pitch_bias"):
-        res.add_value(name, np.radians(summ[f"{name}_deg"]), "rad", basis=basis,
-                      resolution=np.radians(reso[f"{name}_deg"]) if fine else None,
+        res.add_value(name, si[f"{name}_deg"], "rad", basis=basis,
+                      resolution=reso_si[f"{name}_deg"] if fine else None,
                       description=f"resolution: {rz.HOW}" if name == "max_abs_pitch" else "")
     res.add_value("mean_ascent_speed", summ["mean_ascent_speed_mps"], "m/s", basis=basis,
                   resolution=reso.get("mean_ascent_speed_mps"))
@@ -133,14 +153,15 @@ def swim(ctx) -> Result:
     res.notes.append(
         f"{p.frequency:g} Hz in a fluid of {p.fluid_density:g} kg/m³ for {sim.t_end:.3g} s "
         f"(status {sim.status}; {sim.nfev} right-hand-side evaluations): "
-        f"pitch amplitude {summ['pitch_amplitude_deg']:.2f}°, bias {summ['pitch_bias_deg']:.2f}°, "
-        f"max |pitch| {summ['max_abs_pitch_deg']:.2f}°, max |roll| {summ['max_abs_roll_deg']:.2g}°, "
-        f"mean ascent speed {summ['mean_ascent_speed_mps'] * 100:.2f} cm/s over the last {p.steady_periods} "
+        f"pitch amplitude {fmt_q(si['pitch_amplitude_deg'], 'deg', '.2f')}, "
+        f"bias {fmt_q(si['pitch_bias_deg'], 'deg', '.2f')}, max |pitch| {fmt_q(si['max_abs_pitch_deg'], 'deg', '.2f')}, "
+        f"max |roll| {fmt_q(si['max_abs_roll_deg'], 'deg', '.2g')}, "
+        f"mean ascent speed {fmt_q(si['mean_ascent_speed_mps'], 'cm/s', '.2f')} over the last {p.steady_periods} "
         f"periods; stable (Text S7.2) = {summ['stable']}.")
     if r.mean_wing_vertical_force is not None:
         res.notes.append(
-            f"Cycle-mean vertical fluid force of the wings {r.mean_wing_vertical_force * 1e3:.3f} mN "
-            f"against the weight net of buoyancy {r.net_weight * 1e3:.3f} mN (body drag balances the rest).")
+            f"Cycle-mean vertical fluid force of the wings {fmt_q(r.mean_wing_vertical_force, 'mN', '.3f')} "
+            f"against the weight net of buoyancy {fmt_q(r.net_weight, 'mN', '.3f')} (body drag balances the rest).")
     if sim.status != "ok":
         res.notes.append(f"The run did not complete: {sim.message}.")
     return res

@@ -5,11 +5,13 @@ import numpy as np
 
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
+from beerepro.engine.store.quantities import fmt_q, in_unit, symbol
 from ..physics.dynamics.kinematics import Frames
 from ..physics.dynamics.params import Planform, RobotParams
 
 ANGLE_COLUMNS = ["roll_deg", "pitch_deg", "yaw_deg", "stroke_right_deg", "pitch_right_deg", "stroke_left_deg",
                  "pitch_left_deg"]
+LENGTH = "mm"  # the unit heights and the sketch are drawn in
 
 
 @figure("swim")
@@ -18,14 +20,14 @@ def swim_attitude(s):
     fig, axes = figs.new(3, 1, width=figs.SINGLE, height=5.2, sharex=True)
     t = tr["t_s"]
     for col, lab, c in (("roll_deg", "roll φ", "C0"), ("pitch_deg", "pitch θ", "C3"), ("yaw_deg", "yaw ψ", "C2")):
-        axes[0].plot(t, tr[col], color=c, lw=0.9, label=lab)
-    axes[0].set_ylabel("body attitude (°)")
+        axes[0].plot(t, s.column("trajectory", col, s.unit("trajectory", col)), color=c, lw=0.9, label=lab)
+    axes[0].set_ylabel(f"body attitude ({s.symbol('trajectory', 'pitch_deg')})")
     axes[0].legend(loc="upper right", ncol=3)
-    axes[1].plot(t, tr["z_m"] * 1e3, color="k", lw=1.0)
-    axes[1].set_ylabel("height of COM (mm)")
-    axes[2].plot(t, tr["stroke_right_deg"], color="C0", lw=0.8, label="stroke α_r")
-    axes[2].plot(t, tr["pitch_right_deg"], color="C1", lw=0.8, label="hinge pitch β_r")
-    axes[2].set_ylabel("right wing (°)")
+    axes[1].plot(t, in_unit(tr["z_m"], LENGTH, si="m"), color="k", lw=1.0)
+    axes[1].set_ylabel(f"height of COM ({symbol(LENGTH)})")
+    for col, lab, c in (("stroke_right_deg", "stroke α_r", "C0"), ("pitch_right_deg", "hinge pitch β_r", "C1")):
+        axes[2].plot(t, s.column("trajectory", col, s.unit("trajectory", col)), color=c, lw=0.8, label=lab)
+    axes[2].set_ylabel(f"right wing ({s.symbol('trajectory', 'stroke_right_deg')})")
     axes[2].set_xlabel("time (s)")
     axes[2].legend(loc="upper right", ncol=2)
     for ax, letter in zip(axes, "ABC"):
@@ -49,9 +51,9 @@ def _sketch_points(q, P: RobotParams):
 
 
 def _project(pts):
-    """Oblique view (m -> mm): x to the right, z up, the y axis drawn receding up-right."""
+    """Oblique view (m -> LENGTH): x to the right, z up, the y axis drawn receding up-right."""
     pts = np.atleast_2d(pts)
-    return (pts[:, 0] + 0.5 * pts[:, 1]) * 1e3, (pts[:, 2] + 0.3 * pts[:, 1]) * 1e3
+    return in_unit(pts[:, 0] + 0.5 * pts[:, 1], LENGTH, si="m"), in_unit(pts[:, 2] + 0.3 * pts[:, 1], LENGTH, si="m")
 
 
 @figure("swim")
@@ -60,12 +62,12 @@ def swim_sketch(s):
     P = s.params.robot_params(Planform(tuple(pf["span_fraction"]), tuple(pf["chord_fraction"])))
     tr = s.tables["trajectory"]
     idx = np.linspace(0, len(tr) - 1, 6).round().astype(int)
+    angles = np.column_stack([s.si("trajectory", c) for c in ANGLE_COLUMNS])  # rad, whatever they were written in
     fig, ax = figs.new(width=figs.DOUBLE, height=2.6)
     gap = 32e-3
     for k, i in enumerate(idx):
         row = tr.iloc[i]
-        ang = np.radians(row[ANGLE_COLUMNS].to_numpy(float))
-        qq = np.concatenate([[k * gap, 0.0, 0.0], ang])  # each instant drawn about its own COM
+        qq = np.concatenate([[k * gap, 0.0, 0.0], angles[i]])  # each instant drawn about its own COM
         body, wings = _sketch_points(qq, P)
         for w, c in zip(wings, ("C0", "C1")):
             hx, hz = _project(w)
@@ -74,12 +76,13 @@ def swim_sketch(s):
         ax.plot(bx, bz, color="k", lw=2.2, solid_capstyle="round")
         cx, cz = _project(qq[:3])
         ax.plot(cx, cz, "o", color="C3", ms=3, zorder=5)
-        ax.annotate(f"t = {row['t_s']:.2f} s\nz = {row['z_m'] * 1e3:.0f} mm\nθ = {row['pitch_deg']:.1f}°",
+        ax.annotate(f"t = {row['t_s']:.2f} s\nz = {fmt_q(row['z_m'], LENGTH, '.0f', si='m')}\n"
+                    f"θ = {fmt_q(angles[i, ANGLE_COLUMNS.index('pitch_deg')], 'deg', '.1f', si='rad')}",
                     (cx[0], 0), xycoords=("data", "axes fraction"), xytext=(0, 2), textcoords="offset points",
                     ha="center", va="bottom", fontsize=6)
     ax.set_aspect("equal")
-    ax.set_xlabel("x (mm; instants drawn 32 mm apart)")
-    ax.set_ylabel("z − z_COM (mm)")
+    ax.set_xlabel(f"x ({symbol(LENGTH)}; instants drawn {fmt_q(gap, LENGTH, '.0f')} apart)")
+    ax.set_ylabel(f"z − z_COM ({symbol(LENGTH)})")
     ax.set_title("oblique view: body axis (black), COM (red), right wing (blue), left wing (orange)", pad=4)
-    ax.set_ylim(-32, 18)
+    ax.set_ylim(in_unit(-gap, LENGTH), in_unit(18e-3, LENGTH))
     return fig
