@@ -26,6 +26,9 @@ CONVERTED = (
     "analyses/text_s6_pose.py", "plots/text_s6_pose.py",
     "analyses/text_s6_scale.py", "plots/text_s6_scale.py",
     "analyses/text_s6_labels.py",
+    "analyses/text_s5_swim.py", "plots/text_s5_swim.py",
+    "analyses/text_s5_sweep.py", "plots/text_s5_sweep.py",
+    "analyses/text_s5_hover.py", "plots/text_s5_hover.py",
 )
 
 
