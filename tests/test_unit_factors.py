@@ -1,7 +1,8 @@
 """No hand-written unit factor in the analyses and figures that declare their units: a table column's unit is
 declared once (Result.add_table(units=...)), a note's quantity goes through fmt_q, a figure reads the stored
 unit.  Found by the syntax tree: ``x * 1e3``, ``x / 1e6``, ``1e-3 * x``, ``np.degrees``/``np.radians``/
-``np.rad2deg``/``np.deg2rad`` (called or aliased) and ``* 180 / np.pi``, in code and inside f-strings."""
+``np.rad2deg``/``np.deg2rad`` and ``math.degrees``/``math.radians`` (called, aliased or imported by name)
+and ``* 180 / np.pi``, in code and inside f-strings."""
 import ast
 from pathlib import Path
 
@@ -29,6 +30,10 @@ CONVERTED = (
     "analyses/text_s5_swim.py", "plots/text_s5_swim.py",
     "analyses/text_s5_sweep.py", "plots/text_s5_sweep.py",
     "analyses/text_s5_hover.py", "plots/text_s5_hover.py",
+    "analyses/text_s7_eq62.py", "plots/text_s7_eq62.py",
+    "analyses/text_s7_freefall.py", "plots/text_s7_freefall.py",
+    "analyses/text_s7_stability_map.py", "analyses/text_s7_sweep.py",
+    "analyses/resolution.py",
 )
 
 
@@ -62,6 +67,8 @@ def hand_factors(source: str) -> list[tuple[int, bool, str]]:
                                                               or (_is_pi(child.left) and _is_180(child.right))))
             elif isinstance(child, ast.Attribute) and child.attr in ANGLE_FUNCTIONS:
                 hit = True
+            elif isinstance(child, ast.ImportFrom) and child.module in ("math", "numpy"):
+                hit = any(a.name in ANGLE_FUNCTIONS for a in child.names)  # from math import degrees
             if hit:
                 found.append((child.lineno, inside, ast.unparse(child)))
             visit(child, inside)
@@ -81,6 +88,11 @@ def counts(rel: str) -> tuple[int, int]:
     ("y = x / 1e3", [(1, False, "x / 1000.0")]),
     ("deg = np.degrees\ny = deg(a)", [(1, False, "np.degrees")]),
     ("y = np.radians(d)", [(1, False, "np.radians")]),
+    # math's are hand factors too, and so is either taken by name
+    ("y = math.degrees(a) + math.radians(b)", [(1, False, "math.degrees"), (1, False, "math.radians")]),
+    ("from math import degrees as d\ny = d(a)", [(1, False, "from math import degrees as d")]),
+    ("from numpy import rad2deg", [(1, False, "from numpy import rad2deg")]),
+    ("from math import pi, sin", []),
     ("y = a * 180 / np.pi", [(1, False, "a * 180 / np.pi")]),
     ("y = a * (180 / np.pi)", [(1, False, "180 / np.pi")]),
     ("s = f'{x * 1e3:.1f} mN'", [(1, True, "x * 1000.0")]),
@@ -99,8 +111,8 @@ def test_no_hand_factor_in_converted_modules(rel):
 
 def test_report_the_rest(capsys):
     """The modules not yet converted: their counts, printed (pytest -s) for the issue's tally."""
-    rest = sorted(str(p.relative_to(PACKAGE)) for d in ("analyses", "plots") for p in (PACKAGE / d).glob("*.py")
-                  if str(p.relative_to(PACKAGE)) not in CONVERTED)
+    every = {str(p.relative_to(PACKAGE)) for d in ("analyses", "plots") for p in (PACKAGE / d).glob("*.py")}
+    rest = sorted(every - set(CONVERTED))
     table = {rel: counts(rel) for rel in rest}
     with capsys.disabled():
         for rel, (code, fstr) in table.items():
@@ -108,4 +120,4 @@ def test_report_the_rest(capsys):
                 print(f"\n  {rel}: {code} in code, {fstr} in f-strings", end="")
         print(f"\n  not yet converted: {sum(c for c, _ in table.values())} in code, "
               f"{sum(f for _, f in table.values())} in f-strings")
-    assert all(rel in table for rel in ("analyses/text_s5_identify.py", "analyses/text_s7_eq62.py"))
+    assert set(CONVERTED) <= every, f"CONVERTED names modules that do not exist: {set(CONVERTED) - every}"

@@ -12,6 +12,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from beerepro.engine.store.quantities import fmt_q
+
 #: the fine run's relative tolerance is the spec's rtol divided by this ...
 RTOL_FACTOR = 10.0
 #: ... and it samples its output this many times more densely (the summary's maxima are sampled)
@@ -19,11 +21,10 @@ SAMPLES_FACTOR = 2
 #: Text S7.2's first condition: max |pitch| and max |roll| below this (deg)
 UPRIGHT_LIMIT_DEG = 90.0
 
-#: summary columns (degrees or m/s) -> (SI factor, SI unit)
-SUMMARY_SI = {"max_abs_pitch_deg": (math.pi / 180, "rad"), "max_abs_roll_deg": (math.pi / 180, "rad"),
-              "pitch_amplitude_deg": (math.pi / 180, "rad"), "pitch_bias_deg": (math.pi / 180, "rad"),
-              "mean_ascent_speed_mps": (1.0, "m/s"), "stroke_amplitude_deg": (math.pi / 180, "rad"),
-              "hinge_pitch_amplitude_deg": (math.pi / 180, "rad")}
+#: the numeric summary columns whose resolution is estimated -> the unit each is written in (pint's spelling)
+SUMMARY_SI = {"max_abs_pitch_deg": "deg", "max_abs_roll_deg": "deg", "pitch_amplitude_deg": "deg",
+              "pitch_bias_deg": "deg", "mean_ascent_speed_mps": "m/s", "stroke_amplitude_deg": "deg",
+              "hinge_pitch_amplitude_deg": "deg"}
 
 HOW = (f"rerun at rtol/{RTOL_FACTOR:g} with {SAMPLES_FACTOR}x the output samples: |coarse - fine| plus the fine "
        "run's relative tolerance times |fine|")
@@ -87,7 +88,8 @@ def conditions(row: dict, res: dict[str, float], complete: bool) -> Conditions:
     rising = {"above": "holds", "below": "fails", "flat": "flat"}[margin(v, 0.0, rv)]
     text = (f"max |pitch| {row['max_abs_pitch_deg']:.4g}° ± {res.get('max_abs_pitch_deg', math.nan):.2g}° and max "
             f"|roll| {row['max_abs_roll_deg']:.3g}° ± {res.get('max_abs_roll_deg', math.nan):.2g}° against "
-            f"{UPRIGHT_LIMIT_DEG:g}° (upright: {up}); mean ascent speed {v * 100:+.4g} ± {rv * 100:.2g} cm/s "
+            f"{UPRIGHT_LIMIT_DEG:g}° (upright: {up}); mean ascent speed {fmt_q(v, 'cm/s', '+.4g', bare=True)} ± "
+            f"{fmt_q(rv, 'cm/s', '.2g')} "
             f"(rising: {rising})")
     if not complete:
         text += "; the run did not complete"

@@ -11,12 +11,20 @@ import pandas as pd
 
 from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..params import quantity
 from ..physics import stability as st
 from ..physics.stability import factor_of_three as rd
 from ..plots import text_s7_eq62 as _figures  # noqa: F401  (registers the figures)
-from .text_s7_sweep import Batching, run_sweep
+from .text_s7_sweep import SWEEP_UNITS, Batching, rounded_in, run_sweep
+
+#: the columns a run from rest adds to the sweep table (rad in the table), written in degrees
+REST_UNITS = {c: "deg" for c in ("bias_averaged_balance_deg", "bias_from_rest_deg", "amplitude_from_rest_deg")}
+#: the angle columns of the readings of the factor of three (rad in the table), written in degrees
+READING_UNITS = {c: "deg" for c in ("amplitude_low_deg", "amplitude_high_deg", "bias_low_deg", "bias_high_deg")}
+#: the calibration grid's (R, R', α0) columns (SI in the table) and the units they are written in
+GRID_UNITS = {"wing_span_mm": "mm", "mean_chord_mm": "mm", "stroke_amplitude_deg": "deg"}
 
 
 @dataclass(frozen=True)
@@ -40,13 +48,15 @@ def _failed_note(res: Result, table: pd.DataFrame) -> None:
     bad = table[table["status"] != "periodic"]
     if len(bad):
         res.notes.append("Sweep points without an attracting periodic orbit: " + "; ".join(
-            f"f = {r.frequency_hz:g} Hz, α0 = {r.stroke_amplitude_deg:g}° ({r.status})" for r in bad.itertuples())
+            f"f = {r.frequency_hz:g} Hz, α0 = {fmt_q(r.stroke_amplitude_deg, 'deg')} ({r.status})"
+            for r in bad.itertuples())
             + ". They are marked in the table's status column; the rest of the sweep is unaffected.")
 
 
 def _reading(name, amp, ratio, bias) -> dict:
-    return {"reading": name, "amplitude_low_deg": math.degrees(amp[0]), "amplitude_high_deg": math.degrees(amp[1]),
-            "ratio": ratio, "bias_low_deg": math.degrees(bias[0]), "bias_high_deg": math.degrees(bias[1])}
+    """One row of the readings table (angles in rad, written in degrees: READING_UNITS)."""
+    return {"reading": name, "amplitude_low_deg": float(amp[0]), "amplitude_high_deg": float(amp[1]),
+            "ratio": ratio, "bias_low_deg": float(bias[0]), "bias_high_deg": float(bias[1])}
 
 
 def _with_rest_columns(p: Fig12Params, table: pd.DataFrame) -> pd.DataFrame:
@@ -58,11 +68,11 @@ def _with_rest_columns(p: Fig12Params, table: pd.DataFrame) -> pd.DataFrame:
     out = table.copy()
     out["from_rest_error_rad"] = [float(f"{v:.2g}") for v in rest.error]
     out["slow_mode_time_s"] = np.round(rd.slow_mode_time(f, table["floquet_max_abs"]), 6)
-    out["bias_averaged_balance_deg"] = np.degrees(rd.averaged_bias(p, np.radians(table["pitch_amplitude_deg"])))
-    out["bias_from_rest_deg"] = np.degrees(rest.window.mean)
-    out["amplitude_from_rest_deg"] = np.degrees(rest.window.whole)
-    for col in ("bias_averaged_balance_deg", "bias_from_rest_deg", "amplitude_from_rest_deg"):
-        out[col] = out[col].round(7)
+    out["bias_averaged_balance_deg"] = rd.averaged_bias(p, table["pitch_amplitude_deg"].to_numpy())
+    out["bias_from_rest_deg"] = rest.window.mean
+    out["amplitude_from_rest_deg"] = rest.window.whole
+    for col, unit in REST_UNITS.items():
+        out[col] = rounded_in(out[col], unit, 7)
     return out
 
 
@@ -83,9 +93,9 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
         rest_c = rd.from_rest(p, freqs, T, n_steps=N, corners=True).window.mean
     else:
         fine, c_amp, c_bias, rest_c = None, np.zeros((0, 8)), np.zeros((0, 8)), np.zeros((0, 8))
-    amp = np.radians(good["pitch_amplitude_deg"].to_numpy())
-    bias = np.abs(np.radians(good["pitch_bias_deg"].to_numpy()))
-    rest = np.abs(np.radians(good["bias_from_rest_deg"].to_numpy()))
+    amp = good["pitch_amplitude_deg"].to_numpy()
+    bias = np.abs(good["pitch_bias_deg"].to_numpy())
+    rest = np.abs(good["bias_from_rest_deg"].to_numpy())
     cases = (
         ("s7-amplitude-monotonic", "amplitude_monotonic_decreasing", "amplitude", "steady amplitude", amp,
          rd.resolution(amp, fine.amplitude, p.tolerance) if fine is not None else amp, c_amp, ("amplitude_low", "amplitude_high")),
@@ -110,11 +120,11 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
                                   "box, over every interval of the sweep, by a visible share of its level")
         n = {k: kinds.count(k) for k in ("falls", "rises", "flat")}
         res.note_claim(claim, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the {label} changes by "
-                              f"{math.degrees(total):+.3g}° in all ({total / level:+.2%} of its mean "
-                              f"{math.degrees(level):.3g}°; a change shows on the figure from {p.visible_change:.0%} of the level: "
+                              f"{fmt_q(total, 'deg', '+.3g')} in all ({total / level:+.2%} of its mean "
+                              f"{fmt_q(level, 'deg', '.3g')}; a change shows on the figure from {p.visible_change:.0%} of the level: "
                               f"{'visible' if seen else 'not visible, so the curve is flat'}); of {len(kinds)} "
                               f"intervals {n['falls']} fall, {n['rises']} rise and {n['flat']} are flat ({noise} "
-                              f"within the numerical error, largest {math.degrees(float(r.max())) if r.size else math.nan:.2g}°"
+                              f"within the numerical error, largest {fmt_q(float(r.max()) if r.size else math.nan, 'deg', '.2g')}"
                               + ("; the rest of one sign at some corners of the plausible R, R', α0 box and of the "
                                  "other at others; a step counts only when every corner agrees)."
                                  if n["flat"] > noise else ")."))
@@ -129,17 +139,18 @@ def _bias_finding(res: Result, p: Fig12Params, good: pd.DataFrame, steady: str) 
     tau = good["slow_mode_time_s"].to_numpy()
     rest = good["bias_from_rest_deg"].to_numpy()
     f = good["frequency_hz"].to_numpy()
-    res.add_value("bias_balance_error_max", float(np.max(np.abs(np.radians(pred - b)))), "rad",
+    res.add_value("bias_balance_error_max", float(np.max(np.abs(pred - b))), "rad",
                   description="largest |steady bias − asin(−τ_o / (F_b,b l J0(a)))| over the sweep")
     res.add_value("slow_mode_time_low_f", float(tau[0]), "s", description="slowest mode's e-folding time, lowest f")
     res.add_value("slow_mode_time_high_f", float(tau[-1]), "s",
                   description="slowest mode's e-folding time, highest f")
     text = (f"The steady bias is pinned by the period-averaged balance sin b = −τ_o / (F_b,b l J0(a)), where f "
             f"enters only through the amplitude a: that balance gives the steady bias within "
-            f"{np.max(np.abs(pred - b)):.2g}° at every frequency. The slowest Floquet mode, the bias relaxing towards "
+            f"{fmt_q(np.max(np.abs(pred - b)), 'deg', '.2g')} at every frequency. The slowest Floquet mode, the bias relaxing towards "
             f"it, decays with an e-folding time of {tau[0]:.2g} s at {f[0]:g} Hz and {tau[-1]:.2g} s at {f[-1]:g} Hz "
             f"(longer at high f), so a {p.trace_duration:g} s run from rest is far from the steady bias, and "
-            f"further at high f: its mean θ is {rest[0]:.3g}° at {f[0]:g} Hz and {rest[-1]:.3g}° at {f[-1]:g} Hz. "
+            f"further at high f: its mean θ is {fmt_q(rest[0], 'deg', '.3g')} at {f[0]:g} Hz and "
+            f"{fmt_q(rest[-1], 'deg', '.3g')} at {f[-1]:g} Hz. "
             "Fig. S12 F's falling bias is what such a window shows (s7-bias-monotonic-from-rest), not the steady "
             "state. ")
     res.note_claim("s7-bias-monotonic", text + steady)
@@ -155,12 +166,12 @@ def fig_s12(ctx) -> Result:
     res = Result()
     points = ctx.points()
     table = _with_rest_columns(p, run_sweep(ctx, points, p.batch_size))
-    res.add_table("pitch_vs_frequency", table)
+    res.add_table("pitch_vs_frequency", table, units={**SWEEP_UNITS, **REST_UNITS})
     _failed_note(res, table)
     f_lo, f_hi = p.low_frequency, p.high_frequency
     # the same sweep read with a torque-limited stroke: α0(f) = α0 · f_high / f (capped at 180°)
     res.add_table("pitch_vs_frequency_torque_limited", run_sweep(ctx, rd.torque_limited_points(points, f_hi),
-                                                                 p.batch_size))
+                                                                 p.batch_size), units=SWEEP_UNITS)
 
     # --- the model as printed, nominal assumptions, steady state
     sol = rd.solve(p)
@@ -213,16 +224,17 @@ def fig_s12(ctx) -> Result:
     steady = (f"Both are steady states (shooting; slowest Floquet multiplier {mu.min():.2f}–{mu.max():.2f} per "
               f"period, so a run from rest needs ~{sol.settling_periods_high:.0f} periods to settle).")
     if direction == "flat":
-        lo_c, hi_c = (math.degrees(float(np.nanmin(d_corners))), math.degrees(float(np.nanmax(d_corners))))
+        lo_c, hi_c = float(np.nanmin(d_corners)), float(np.nanmax(d_corners))
         why = (f"only {abs(d_amp) / mean_amp:.2%} of the mean amplitude, below the {p.visible_change:.0%} a reader "
                "of the figure could see" if unseen else
-               f"within the numerical error ({math.degrees(thr):.2g}°)" if not abs(d_amp) > thr else
+               f"within the numerical error ({fmt_q(thr, 'deg', '.2g')})" if not abs(d_amp) > thr else
                f"of one sign at some corners of the plausible R, R', α0 box and of the other at others "
-               f"({lo_c:+.3g}° to {hi_c:+.3g}°)")
-        text = (f"Flat: amp({f_hi:g} Hz) − amp({f_lo:g} Hz) = {math.degrees(d_amp):+.3g}° is {why}, so the "
+               f"({fmt_q(lo_c, 'deg', '+.3g')} to {fmt_q(hi_c, 'deg', '+.3g')})")
+        text = (f"Flat: amp({f_hi:g} Hz) − amp({f_lo:g} Hz) = {fmt_q(d_amp, 'deg', '+.3g')} is {why}, so the "
                 "model supports neither direction. ")
     else:
-        text = f"The model's amplitude {direction} from {f_lo:g} to {f_hi:g} Hz by {math.degrees(abs(d_amp)):.3g}°. "
+        text = (f"The model's amplitude {direction} from {f_lo:g} to {f_hi:g} Hz by "
+                f"{fmt_q(abs(d_amp), 'deg', '.3g')}. ")
     for cid in ("s7-text-direction", "s7-caption-direction"):
         res.note_claim(cid, text + steady)
     _monotonic_claims(res, p, table, steady)
@@ -237,8 +249,8 @@ def fig_s12(ctx) -> Result:
     read = [_reading("steady state, model as printed", pair.amplitude, ratio, pair.bias)]
     tl, tl_ratio = sol.torque_limited, sol.torque_limited_ratio
     if tl is not None:
-        a_low = math.degrees(sol.torque_limited_stroke)
-        read.append(_reading(f"steady state, torque-limited stroke α0 ∝ 1/f ({a_low:.0f}° at {f_lo:g} Hz)",
+        a_low = fmt_q(sol.torque_limited_stroke, "deg", ".0f")
+        read.append(_reading(f"steady state, torque-limited stroke α0 ∝ 1/f ({a_low} at {f_lo:g} Hz)",
                              tl.amplitude, tl_ratio, tl.bias))
     res.add_value("torque_limited_ratio", tl_ratio, "1")
     read.append(_reading(f"fixed {p.fixed_duration:g} s from rest, whole window", win.whole, win.ratio_whole, win.mean))
@@ -249,48 +261,50 @@ def fig_s12(ctx) -> Result:
     res.add_value("calibration_found", float(cal.found), "1", basis="calibrated")
     b = cal.best
     read.append({"reading": "steady state, closest (R, R', α0) in the plausible box "
-                            f"(R = {b.wing_span * 1e3:.2f} mm, R' = {b.mean_chord * 1e3:.2f} mm, "
-                            f"α0 = {math.degrees(b.stroke_amplitude):.1f}°)",
+                            f"(R = {fmt_q(b.wing_span, 'mm', '.2f')}, R' = {fmt_q(b.mean_chord, 'mm', '.2f')}, "
+                            f"α0 = {fmt_q(b.stroke_amplitude, 'deg', '.1f')})",
                  "amplitude_low_deg": math.nan, "amplitude_high_deg": math.nan, "ratio": cal.best_ratio,
                  "bias_low_deg": math.nan, "bias_high_deg": math.nan})
     readings = pd.DataFrame(read)
     for col in readings.columns[1:]:
-        readings[col] = readings[col].astype(float).round(6)
-    res.add_table("factor_of_three_readings", readings)
+        readings[col] = (rounded_in(readings[col], READING_UNITS[col], 6) if col in READING_UNITS
+                         else readings[col].astype(float).round(6))
+    res.add_table("factor_of_three_readings", readings, units=READING_UNITS)
     g = cal.grid
-    res.add_table("calibration_grid", pd.DataFrame({
-        "wing_span_mm": g.wing_span * 1e3, "mean_chord_mm": g.mean_chord * 1e3,
-        "stroke_amplitude_deg": np.degrees(g.stroke_amplitude), "amplitude_ratio": g.ratio,
-    }).round(7))
+    grid = pd.DataFrame({"wing_span_mm": g.wing_span, "mean_chord_mm": g.mean_chord,
+                         "stroke_amplitude_deg": g.stroke_amplitude, "amplitude_ratio": g.ratio})
+    for col in grid.columns:
+        grid[col] = rounded_in(grid[col], GRID_UNITS[col], 7) if col in GRID_UNITS else grid[col].round(7)
+    res.add_table("calibration_grid", grid, units=GRID_UNITS)
 
     # --- notes
     frac = sol.buoyancy_weight_fraction
     sens = ", ".join(f"{k} {v:+.2e}" for k, v in asdict(cal.sensitivity).items())
     res.notes.append(
-        f"Eq. 62 as printed, nominal assumptions: steady pitch amplitude {math.degrees(amp_lo):.3f}° at {f_lo:g} Hz "
-        f"and {math.degrees(amp_hi):.3f}° at {f_hi:g} Hz (ratio {ratio:.4f}); bias {math.degrees(bias_lo):.3f}° and "
-        f"{math.degrees(bias_hi):.3f}°. Every term of eq. 62 except F_b,b l sin θ and τ_o scales with f² at fixed α0, "
+        f"Eq. 62 as printed, nominal assumptions: steady pitch amplitude {fmt_q(amp_lo, 'deg', '.3f')} at {f_lo:g} Hz "
+        f"and {fmt_q(amp_hi, 'deg', '.3f')} at {f_hi:g} Hz (ratio {ratio:.4f}); bias {fmt_q(bias_lo, 'deg', '.3f')} and "
+        f"{fmt_q(bias_hi, 'deg', '.3f')}. Every term of eq. 62 except F_b,b l sin θ and τ_o scales with f² at fixed α0, "
         f"so once A0 ω² ≫ F_b,b l (ω0 = {sol.natural_frequency / (2 * math.pi):.2f} Hz) "
         "the periodic response hardly depends on f: the factor of three is not reproduced.")
     res.notes.append(
-        f"Over the plausible box (R {p.wing_span_min * 1e3:g}–{p.wing_span_max * 1e3:g} mm, R' "
-        f"{p.mean_chord_min * 1e3:g}–{p.mean_chord_max * 1e3:g} mm, α0 {math.degrees(p.stroke_amplitude_min):g}–"
-        f"{math.degrees(p.stroke_amplitude_max):g}°; R and α0 enter only as R α0) the steady ratio stays in "
+        f"Over the plausible box (R {fmt_q(p.wing_span_min, 'mm', bare=True)}–{fmt_q(p.wing_span_max, 'mm')}, R' "
+        f"{fmt_q(p.mean_chord_min, 'mm', bare=True)}–{fmt_q(p.mean_chord_max, 'mm')}, α0 "
+        f"{fmt_q(p.stroke_amplitude_min, 'deg', bare=True)}–{fmt_q(p.stroke_amplitude_max, 'deg')}; R and α0 enter only as R α0) the steady ratio stays in "
         f"{cal.ratio_range[0]:.4f}–{cal.ratio_range[1]:.4f}; d ln(ratio)/d ln x at the nominal point: {sens}.")
     res.notes.append(
         f"Readings: a torque-limited stroke (α0 ∝ 1/f) gives a ratio of {tl_ratio:.3f}; a {p.fixed_duration:g} s "
         f"simulation from rest gives {win.ratio_whole:.3f} (whole window) and {win.ratio_last:.3f} (last period). "
         "None gives three; `beerepro calibrate fig-s12` finds how fast the stroke would have to fall.")
     res.notes.append(
-        f"F_b,b = {p.buoyancy_force * 1e3:g} mN is {100 * frac:.1f} % of the "
-        f"{p.robot_mass * 1e6:g} mg robot's weight, not 25 %; 25 % would hold for a "
-        f"{sol.mass_for_stated_fraction * 1e6:.0f} mg robot.")
+        f"F_b,b = {fmt_q(p.buoyancy_force, 'mN')} is {fmt_q(frac, '%', '.1f')} of the "
+        f"{fmt_q(p.robot_mass, 'mg')} robot's weight, not 25 %; 25 % would hold for a "
+        f"{fmt_q(sol.mass_for_stated_fraction, 'mg', '.0f')} robot.")
     res.note_claim("s7-text-direction",
                    f"The torque-limited reading (α0 ∝ 1/f) gives a ratio of {tl_ratio:.2f}, the caption's direction; "
                    "the text's 'reduces from 10 Hz to 5 Hz' is most likely the slip.")
     res.note_claim("s7-buoyancy-fraction",
-                   f"{100 * frac:.1f} % of {p.robot_mass * 1e6:g} mg; 25 % would be a "
-                   f"{sol.mass_for_stated_fraction * 1e6:.0f} mg robot.")
+                   f"{fmt_q(frac, '%', '.1f')} of {fmt_q(p.robot_mass, 'mg')}; 25 % would be a "
+                   f"{fmt_q(sol.mass_for_stated_fraction, 'mg', '.0f')} robot.")
     res.note_claim("s7-factor-three", f"Steady ratio {ratio:.4f}; torque-limited stroke {tl_ratio:.3f}; fixed "
                                       f"window {win.ratio_whole:.3f}; closest calibrated {cal.best_ratio:.4f}.")
 
@@ -300,13 +314,20 @@ def fig_s12(ctx) -> Result:
     parts = []
     for i, f in enumerate((f_lo, f_hi)):
         keep = t[::step, i] <= p.trace_duration * (1 + 1e-12)
-        parts.append(pd.DataFrame({"frequency_hz": f, "t_s": t[::step, i][keep],
-                                   "theta_deg": np.degrees(th[::step, i][keep])}))
-    res.add_table("pitch_traces", pd.concat(parts, ignore_index=True).round(9))
+        parts.append(pd.DataFrame({"frequency_hz": f, "t_s": t[::step, i][keep], "theta_deg": th[::step, i][keep]}))
+    traces = pd.concat(parts, ignore_index=True)
+    for col in traces.columns:
+        traces[col] = rounded_in(traces[col], "deg", 9) if col == "theta_deg" else traces[col].round(9)
+    res.add_table("pitch_traces", traces, units={"theta_deg": "deg"})
     return res
 
 
 # --------------------------------------------------------------------- calibration report (calibrate fig-s12)
+
+
+def _deg(angle: float, fmt: str = "g") -> str:
+    """An angle (rad) as the number of degrees alone: the plain-text report spells the unit "deg"."""
+    return fmt_q(angle, "deg", fmt, bare=True)
 
 
 def calibration_report(p: Fig12Params, *, target: float = 3.0, grid: int | None = None) -> tuple[str, dict]:
@@ -337,13 +358,13 @@ def calibration_report(p: Fig12Params, *, target: float = 3.0, grid: int | None 
     b = cal.best
     lines += [
         f"Search over the plausible box on a {n} x {n} grid of (R·α0, R'):",
-        f"  R {box.low.wing_span * 1e3:g}-{box.high.wing_span * 1e3:g} mm, R' "
-        f"{box.low.mean_chord * 1e3:g}-{box.high.mean_chord * 1e3:g} mm, α0 "
-        f"{math.degrees(box.low.stroke_amplitude):g}-{math.degrees(box.high.stroke_amplitude):g} deg",
+        f"  R {fmt_q(box.low.wing_span, 'mm', bare=True)}-{fmt_q(box.high.wing_span, 'mm')}, R' "
+        f"{fmt_q(box.low.mean_chord, 'mm', bare=True)}-{fmt_q(box.high.mean_chord, 'mm')}, α0 "
+        f"{_deg(box.low.stroke_amplitude)}-{_deg(box.high.stroke_amplitude)} deg",
         f"  steady ratio over the box: {cal.ratio_range[0]:.4f} to {cal.ratio_range[1]:.4f} (nominal {nominal:.4f})",
         ("  FOUND" if cal.found else "  NOT FOUND: no plausible values give the factor;")
-        + f" closest ratio {cal.best_ratio:.4f} at R = {b.wing_span * 1e3:.2f} mm, R' = {b.mean_chord * 1e3:.2f} mm,"
-          f" α0 = {math.degrees(b.stroke_amplitude):.1f} deg",
+        + f" closest ratio {cal.best_ratio:.4f} at R = {fmt_q(b.wing_span, 'mm', '.2f')}, "
+          f"R' = {fmt_q(b.mean_chord, 'mm', '.2f')}, α0 = {_deg(b.stroke_amplitude, '.1f')} deg",
         "  sensitivity d ln(ratio)/d ln(x) at the nominal point: "
         + ", ".join(f"{k} {v:+.2e}" for k, v in asdict(cal.sensitivity).items()), ""]
     # readings
@@ -354,12 +375,12 @@ def calibration_report(p: Fig12Params, *, target: float = 3.0, grid: int | None 
                                          n_steps=N, p_max=3.0)
     lines += [
         "Reading: stroke amplitude falling with frequency (fixed actuator torque against quadratic drag, α0 ∝ 1/f):",
-        f"  α0 = {math.degrees(a_hi * f_hi / f_lo):.0f} deg at {f_lo:g} Hz, {math.degrees(a_hi):.0f} deg at {f_hi:g} Hz:"
+        f"  α0 = {_deg(a_hi * f_hi / f_lo, '.0f')} deg at {f_lo:g} Hz, {_deg(a_hi, '.0f')} deg at {f_hi:g} Hz:"
         f" ratio {tl:.3f}",
         f"  exponent p of α0 ∝ f^-p giving {target:g}: "
-        + (f"{p_nom:.2f} with α0({f_hi:g} Hz) = {math.degrees(a_hi):g} deg" if math.isfinite(p_nom) else
-           f"none with α0({f_hi:g} Hz) = {math.degrees(a_hi):g} deg (the {f_lo:g} Hz stroke it needs tumbles)")
-        + "; " + (f"{p_low:.2f} with α0({f_hi:g} Hz) = {math.degrees(p.stroke_amplitude_min):g} deg"
+        + (f"{p_nom:.2f} with α0({f_hi:g} Hz) = {_deg(a_hi)} deg" if math.isfinite(p_nom) else
+           f"none with α0({f_hi:g} Hz) = {_deg(a_hi)} deg (the {f_lo:g} Hz stroke it needs tumbles)")
+        + "; " + (f"{p_low:.2f} with α0({f_hi:g} Hz) = {_deg(p.stroke_amplitude_min)} deg"
                   if math.isfinite(p_low) else "none at the lowest α0"), ""]
     lines.append("Reading: a simulation of fixed length from rest (not the steady state):")
     wm = st.stack([p.at(f_lo), p.at(f_hi)])
@@ -368,7 +389,7 @@ def calibration_report(p: Fig12Params, *, target: float = 3.0, grid: int | None 
         whole, last, mean = st.window_amplitude(wm, T, n_steps=N)
         fixed[T] = whole[0] / whole[1]
         lines.append(f"  {T:>4g} s: ratio {whole[0] / whole[1]:.3f} (whole window), {last[0] / last[1]:.3f} (last period);"
-                     f" window-mean bias {math.degrees(mean[0]):.2f} / {math.degrees(mean[1]):.2f} deg")
+                     f" window-mean bias {_deg(mean[0], '.2f')} / {_deg(mean[1], '.2f')} deg")
     # outside the box: how strong would the frequency-independent terms have to be?
     ks = np.geomspace(1, 1000, 31)
     rk = st.amplitude_ratio(p, f_lo, f_hi, n_steps=N, buoyancy_force=p.buoyancy_force * ks,

@@ -1,16 +1,19 @@
 """Text S7.1 / Fig. S12 A: passive upright stability in unpowered free fall (experiment ``freefall``)."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pandas as pd
 
 from beerepro.engine.spec.registry import analysis
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..physics.stability import freefall as ff
 from . import resolution as rz
 from ..plots import text_s7_freefall as _figures  # noqa: F401  (registers the figures)
+
+#: the pitch columns of the traces and of the eq. 57 tables (rad in the tables), written in degrees
+TRACE_UNITS = {"theta_linear_deg": "deg", "theta_nonlinear_deg": "deg"}
+EQ57_UNITS = {"theta_closed_form_deg": "deg", "theta_numeric_deg": "deg"}
 
 
 @analysis("freefall", params=ff.FreefallParams)
@@ -22,10 +25,10 @@ def freefall(ctx) -> Result:
     tr, e57, e58 = sol.traces, sol.eq57, sol.eq58
     res = Result()
     res.add_table("freefall_traces", pd.DataFrame({
-        "t_s": tr.t, "theta_linear_deg": np.degrees(tr.theta_linear),
-        "theta_nonlinear_deg": np.degrees(tr.theta_nonlinear), "lyapunov_j": tr.lyapunov,
+        "t_s": tr.t, "theta_linear_deg": tr.theta_linear,
+        "theta_nonlinear_deg": tr.theta_nonlinear, "lyapunov_j": tr.lyapunov,
         "lyapunov_rate_numeric_w": tr.lyapunov_rate_numeric, "lyapunov_rate_eq56_w": tr.lyapunov_rate_eq56,
-        "energy_nonlinear_j": tr.energy, "energy_rate_w": tr.energy_rate}))
+        "energy_nonlinear_j": tr.energy, "energy_rate_w": tr.energy_rate}), units=TRACE_UNITS)
     res.add_value("alpha1", sol.alpha1, "N*m", description="α1 = c1 ż² r")
     res.add_value("alpha2", sol.alpha2, "J*s", description="α2 = c2 |θ̇0|")
     res.add_value("natural_frequency", sol.natural_frequency, "Hz")
@@ -79,12 +82,11 @@ def freefall(ctx) -> Result:
                   description="amplitude left after the window, √(V_end/V_0)")
 
     # --- eq. 57: ż = -g t
-    res.add_table("eq57", pd.DataFrame({"t_s": e57.t, "theta_closed_form_deg": np.degrees(e57.closed),
-                                        "theta_numeric_deg": np.degrees(e57.numeric),
-                                        "difference_rad": e57.closed - e57.numeric}))
-    res.add_table("eq57_early", pd.DataFrame({"t_s": e57.t_early,
-                                              "theta_closed_form_deg": np.degrees(e57.closed_early),
-                                              "theta_numeric_deg": np.degrees(e57.numeric_early)}))
+    res.add_table("eq57", pd.DataFrame({"t_s": e57.t, "theta_closed_form_deg": e57.closed,
+                                        "theta_numeric_deg": e57.numeric,
+                                        "difference_rad": e57.closed - e57.numeric}), units=EQ57_UNITS)
+    res.add_table("eq57_early", pd.DataFrame({"t_s": e57.t_early, "theta_closed_form_deg": e57.closed_early,
+                                              "theta_numeric_deg": e57.numeric_early}), units=EQ57_UNITS)
     res.add_value("eq57_peak_pitch", e57.peak_pitch, "rad", description="largest |θ| of eq. 57 (small-angle validity)")
     res.add_value("eq57_a", e57.a, "1/s")
     res.add_value("eq57_b", e57.b, "1/s^4")
@@ -142,6 +144,7 @@ def freefall(ctx) -> Result:
         "was swapped into the derived solution alone, and each one breaks it (tables/eq58_errata.csv).")
     res.notes.append(
         f"With ż = -g t there is no restoring torque at release (b t² = 0), so a tumble rate of "
-        f"{math.degrees(abs(p.initial_pitch_rate)):g}°/s carries eq. 57 to {math.degrees(e57.peak_pitch):.0f}° before "
+        f"{fmt_q(abs(p.initial_pitch_rate), 'deg/s', bare=True)}°/s carries eq. 57 to "
+        f"{fmt_q(e57.peak_pitch, 'deg', '.0f')} before "
         "the drag builds up; beyond about 30° the linear model is only a mathematical check.")
     return res

@@ -1,5 +1,6 @@
 """Fig. S12 D–F and the stability map (Text S7.2, eq. 62), drawn from ``results/fig-s12/`` and
-``results/stability-map/``."""
+``results/stability-map/``.  Angles are read from the stored tables in :data:`ANGLE`, whatever unit the
+analysis wrote them in."""
 from __future__ import annotations
 
 import math
@@ -9,6 +10,8 @@ import numpy as np
 from beerepro.engine.store import figures as figs
 from beerepro.engine.spec.registry import figure
 
+ANGLE = "deg"  # the unit every angle of these figures is drawn in (the axis labels say "deg")
+
 
 @figure("fig-s12")
 def fig_s12_de(s):
@@ -16,9 +19,10 @@ def fig_s12_de(s):
     fig, axes = figs.new(1, 2, width=figs.DOUBLE, height=2.6, sharey=True)
     for ax, f, col, side, letter in ((axes[0], p.low_frequency, "C3", "low", "D"),
                                      (axes[1], p.high_frequency, "C2", "high", "E")):
-        d = tr[tr["frequency_hz"] == f]
-        ax.plot(d["t_s"], d["theta_deg"], color=col, lw=0.6, label=f"θ(t) at {f:g} Hz, from rest")
-        b, a = math.degrees(s.value(f"bias_{side}")), math.degrees(s.value(f"amplitude_{side}"))
+        here = (tr["frequency_hz"] == f).to_numpy()
+        theta = s.column("pitch_traces", "theta_deg", ANGLE)[here]
+        ax.plot(tr["t_s"].to_numpy()[here], theta, color=col, lw=0.6, label=f"θ(t) at {f:g} Hz, from rest")
+        b, a = s.value_in(f"bias_{side}", ANGLE), s.value_in(f"amplitude_{side}", ANGLE)
         ax.axhline(b, color="k", lw=0.6, ls=":", label=f"bias {b:.2f}°")
         ax.axhspan(b - a, b + a, color="0.85", lw=0, zorder=0, label=f"steady orbit ±{a:.2f}°")
         ax.set_xlabel("time (s)")
@@ -35,14 +39,18 @@ def fig_s12_f(s):
     for ax, name, title, letter in (
             (axes[0], "pitch_vs_frequency", "eq. 62 as printed, α0 fixed", "F"),
             (axes[1], "pitch_vs_frequency_torque_limited", "reading: torque-limited stroke, α0 ∝ 1/f", "")):
-        t = s.tables[name].sort_values("frequency_hz")
-        ok = t[t["status"] == "periodic"]
-        ax.plot(ok["frequency_hz"], ok["pitch_amplitude_deg"], "-", color="k", marker="o", ms=2.5,
-                label="amplitude")
-        ax.plot(ok["frequency_hz"], ok["pitch_bias_deg"].abs(), ":", color="k", marker="s", ms=2.5,
-                label="|bias|")
+        t = s.tables[name]
+        order = np.argsort(t["frequency_hz"].to_numpy(), kind="stable")
+        f = t["frequency_hz"].to_numpy()[order]
+        ok = (t["status"] == "periodic").to_numpy()[order]
+
+        def angle(col):
+            return s.column(name, col, ANGLE)[order]
+
+        ax.plot(f[ok], angle("pitch_amplitude_deg")[ok], "-", color="k", marker="o", ms=2.5, label="amplitude")
+        ax.plot(f[ok], np.abs(angle("pitch_bias_deg")[ok]), ":", color="k", marker="s", ms=2.5, label="|bias|")
         if "bias_from_rest_deg" in t:
-            ax.plot(t["frequency_hz"], t["bias_from_rest_deg"].abs(), "--", color="C0", marker="^", ms=2.5,
+            ax.plot(f, np.abs(angle("bias_from_rest_deg")), "--", color="C0", marker="^", ms=2.5,
                     label=f"|mean θ|, first {s.params.trace_duration:g} s from rest")
         for r in t[t["status"] != "periodic"].itertuples():
             ax.axvline(r.frequency_hz, color="C3", lw=0.6, alpha=0.5)
@@ -68,14 +76,16 @@ def stability_map(s):
     import matplotlib.colors as mcolors
 
     t = s.tables["stability_map"]
-    fs = np.sort(t["frequency_hz"].unique())
-    aa = np.sort(t["stroke_amplitude_deg"].unique())
+    freq = t["frequency_hz"].to_numpy()
+    stroke = s.column("stability_map", "stroke_amplitude_deg", ANGLE)
+    peak = s.column("stability_map", "max_abs_pitch_deg", ANGLE)
+    fs, aa = np.unique(freq), np.unique(stroke)
     z = np.full((len(aa), len(fs)), np.nan)
     lost = np.zeros_like(z, dtype=bool)  # no periodic orbit found (tumbling or not converged)
-    for r in t.itertuples():
-        i, j = np.searchsorted(aa, r.stroke_amplitude_deg), np.searchsorted(fs, r.frequency_hz)
-        if r.status == "periodic":
-            z[i, j] = r.max_abs_pitch_deg
+    for k, periodic in enumerate((t["status"] == "periodic").to_numpy()):
+        i, j = np.searchsorted(aa, stroke[k]), np.searchsorted(fs, freq[k])
+        if periodic:
+            z[i, j] = peak[k]
         else:
             lost[i, j] = True
     # the colour scale ends where the data end (rounded up to 10°), and always shows the 90° criterion

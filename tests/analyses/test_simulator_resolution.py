@@ -109,8 +109,8 @@ def test_stability_map_borderline_points_are_its_resolution():
     grid = {"sweep.frequency": [4, 9], "sweep.stroke_amplitude": ["20 deg", "40 deg"]}
     out = beerepro.run("stability-map", grid, write=False)
     assert out.result.values["stable_fraction"].resolution == 0  # every point far from 90°
-    t = out.result.tables["stability_map"]
-    edge = float(t["max_abs_pitch_deg"].iloc[0])  # put the criterion on one point's max |θ| (rounded to 1e-7°)
+    t = out.tables["stability_map"]  # as written: max |θ| in degrees, rounded to 1e-7°
+    edge = float(t["max_abs_pitch_deg"].iloc[0])  # put the criterion on one point's max |θ|
     out2 = beerepro.run("stability-map", {**grid, "max_pitch": f"{edge} deg"}, write=False)
     assert out2.result.values["stable_fraction"].resolution == pytest.approx(1 / len(t))
     assert any("not resolved" in n for n in out2.result.notes)

@@ -103,7 +103,27 @@ def test_a_point_that_raises_is_marked_failed_and_the_batch_survives():
     bad = dataclasses.replace(good, A0="not a number")
     rows = solve_batch(([good, bad], ShootingOptions(steps_per_period=200, tolerance=1e-9, warmup_periods=20)))
     assert [r["status"] for r in rows] == ["periodic", "failed"]
-    assert rows[0]["pitch_amplitude_deg"] == pytest.approx(17.73, abs=0.01)
+    # the rows hold SI (the table declares the column's unit, the writer converts it)
+    assert rows[0]["pitch_amplitude_deg"] == pytest.approx(math.radians(17.73), abs=math.radians(0.01))
+
+
+def test_rounding_in_the_written_unit_is_what_the_writer_writes():
+    import numpy as np
+
+    from beerepro.analyses.text_s7_sweep import rounded_in
+    from beerepro.engine.store.quantities import in_unit
+    from beerepro.engine.store.writer import CSV_KW
+
+    x = np.random.default_rng(3).uniform(-3.2, 3.2, 20000)
+    for decimals in (6, 9):
+        shown = np.round(np.degrees(x), decimals)  # what the table showed when it held degrees
+        written = in_unit(rounded_in(x, "deg", decimals), "deg")
+        assert np.abs(written - shown).max() <= np.spacing(np.abs(shown)).max()  # a float at most
+        fmt = CSV_KW["float_format"]
+        assert [fmt % v for v in written] == [fmt % v for v in shown]
+    assert np.isnan(rounded_in(np.array([np.nan]), "deg", 7)).all()
+    # a length in mm: 1.23456789 mm rounded to 3 places is 1.235 mm
+    assert in_unit(rounded_in(np.array([1.23456789e-3]), "mm", 3), "mm")[0] == pytest.approx(1.235, abs=1e-12)
 
 
 def test_batches_are_sized_as_points_over_workers():
