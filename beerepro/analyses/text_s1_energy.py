@@ -72,7 +72,7 @@ def energy_budget(ctx) -> Result:
         f"({fmt_q(onset.current, 'mA', '.1f')} above a {p.onset_voltage:g} V onset), which would fill the "
         f"chamber in {ohm.time_to_fill:.0f} s ({onset.time_to_fill:.0f} s), not {p.fill_time:g} s, "
         f"for {ohm.energy:.0f} J ({onset.energy:.0f} J).")
-    res.note_claim("s1-energy-16j", f"V·I·T with the Faraday current gives {sol.reading('faraday').energy:.1f} J; "
+    res.explain("measured_energy", f"V·I·T with the Faraday current gives {sol.reading('faraday').energy:.1f} J; "
                    f"with Ohm's law {ohm.energy:.1f} J; 16 J needs {fmt_q(paper.current, 'mA', '.1f')}, "
                    f"i.e. {fe} Faradaic efficiency.")
     return res

@@ -133,6 +133,6 @@ def plate_resistance(ctx) -> Result:
                      f"error: r0 = {aw.values[0]:.1f} ± {aw.stderr[0]:.1f} Ω, C = {fmt_q(aw.values[1], 'ohm/mm', '.0f', bare=True)} ± "
                      f"{fmt_q(aw.stderr[1], 'ohm/mm', '.0f')}, χ²/dof = {pl.chi2_reduced(aw):.2f} (affine) and "
                      f"{pl.chi2_reduced(pw):.1f} (proportional).")
-    res.note_claim("s1-r59", f"fitted {small.resistance:.1f} ± {small.stderr:.1f} Ω ({small.how}).")
-    res.note_claim("s1-r98", f"fitted {design.resistance:.1f} ± {design.stderr:.1f} Ω ({design.how}).")
+    res.explain("resistance_small", f"fitted {small.resistance:.1f} ± {small.stderr:.1f} Ω ({small.how}).")
+    res.explain("resistance_design", f"fitted {design.resistance:.1f} ± {design.stderr:.1f} Ω ({design.how}).")
     return res

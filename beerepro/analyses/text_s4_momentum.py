@@ -119,8 +119,9 @@ def water_momentum(ctx) -> Result:
             res.add_value(f"reference_{k}", float("nan"), res.values[k].unit, basis=calibrated_basis(ctx, "pressure"),
                           description="no reference trace")
         res.notes.append("No reference pressure trace: the reference case is not computed (its values are NaN).")
-        for cid in ("s4-pw-sealed-7", "s4-fexpl-several-n-sealed", "s4-eq8-sealed"):
-            res.note_claim(cid, "Not computed: no reference pressure trace was given.")
+        for name in ("reference_water_momentum", "reference_stated_momentum_fraction",
+                     "reference_mean_explosion_force_first_ms", "reference_eq8_exit_speed"):
+            res.explain(name, "Not computed: no reference pressure trace was given.")
     res.add_table("impulse_budget", pd.DataFrame(budget_rows), units={"impulse_mn_s": "mN*s"})
     res.add_table("profile_sensitivity", pd.DataFrame(prof_rows),
                   units={c: "mN*s" for c in ("viscous_mn_s", "drag_mn_s", "net_impulse_mn_s", "water_momentum_mn_s")})

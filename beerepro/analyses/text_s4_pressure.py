@@ -117,8 +117,8 @@ def pressure(ctx) -> Result:
                      ("negative_before_exit", "1")):
             res.add_value(f"reference_{k}", float("nan"), u, basis=cb, description="no reference trace")
         res.notes.append("No reference trace: the comparisons (peak ratio, width change) are not computed.")
-        for cid in ("s4-peak-3.4x", "s4-width-39pct", "s4-sealed-negative-before-exit"):
-            res.note_claim(cid, "Not computed: no reference trace was given.")
+        for name in ("peak_reduction_factor", "pulse_width_increase", "reference_negative_before_exit"):
+            res.explain(name, "Not computed: no reference trace was given.")
     res.add_value("peak_reduction_factor", red, "1", basis=cb, description="reference peak / data peak")
     res.add_value("pulse_width_increase", wid, "1", basis=cb, description="data width / reference width - 1")
     res.add_value("peak_reduction_factor_stderr", red_se, "1", basis=cb, description=STDERR_DOC)

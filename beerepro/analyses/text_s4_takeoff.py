@@ -17,8 +17,7 @@ COLUMNS = ("trial", "group", "t_s", "x_m", "z_m")
 SIGNAL_COLUMN = {"time": "t_s", "position": "z_m"}
 #: plausible ranges of a tracked take-off: a video of hours at most, a robot within 100 m of its start
 RANGES = {"t_s": (-1e4, 1e4, "s"), "x_m": (-1e2, 1e2, "m"), "z_m": (-1e2, 1e2, "m")}
-CLAIM_REDUCTIONS = (("s4-chamber-vz-57pct", "vz_reduction_chamber"), ("s4-robot-vx-83pct", "vx_reduction_robot"),
-                    ("s4-robot-vz-37pct", "vz_reduction_robot"))
+REDUCTIONS = ("vz_reduction_chamber", "vx_reduction_robot", "vz_reduction_robot")  # the values the paper states
 EXAMPLES = ("chamber-sealed", "chamber-openings")
 TRIAL_UNITS = {"window_start_ms": "ms", "window_end_ms": "ms", "rms_residual_x_um": "um", "rms_residual_z_um": "um"}
 
@@ -111,13 +110,13 @@ def takeoff_speed(ctx) -> Result:
             "The shipped trials are SYNTHETIC, generated to the paper's summary numbers (beerepro.synthetic.takeoff). "
             "Recovering them shows that the pipeline (tracked points → ballistic fits → group statistics) returns "
             "its inputs within the stated uncertainty; it is no evidence for the paper's numbers.")
-    for cid, nm in CLAIM_REDUCTIONS:
+    for nm in REDUCTIONS:
         hit = [r for r in sol.reductions if r.axis == ("horizontal" if nm.startswith("vx") else "vertical")
                and r.from_group.startswith(nm.split("_")[-1])]
         if hit:
             r = hit[0]
-            res.note_claim(cid, f"fitted {r.reduction_pct:.1f} % ({100 * r.confidence:g} % CI {r.ci_low_pct:.1f}–"
-                                f"{r.ci_high_pct:.1f} %).")
+            res.explain(nm, f"fitted {r.reduction_pct:.1f} % ({100 * r.confidence:g} % CI {r.ci_low_pct:.1f}–"
+                            f"{r.ci_high_pct:.1f} %).")
     return res
 
 
@@ -126,16 +125,15 @@ def _paper_statements(res: Result, sol: sp.TakeoffSpeedResult, basis: str) -> No
     for nm in ("vz_reduction_chamber", "vx_reduction_chamber", "vx_reduction_robot", "vz_reduction_robot"):
         if nm not in res.values:
             res.add_value(nm, float("nan"), "1", basis=basis, description="groups not in the data")
-    for cid, nm in CLAIM_REDUCTIONS:
+    for nm in REDUCTIONS:
         if not np.isfinite(res.values[nm].value):
             stem = nm.split("_")[-1]
-            res.note_claim(cid, f"Not computed: the data has no {stem}-sealed and {stem}-openings groups.")
+            res.explain(nm, f"Not computed: the data has no {stem}-sealed and {stem}-openings groups.")
     for g in EXAMPLES:
         if sol.group(g) is None:
-            res.note_claim(f"s4-example-{g.split('-')[1]}-{'2.0' if g.endswith('sealed') else '1.4'}",
-                           f"Not computed: the data has no {g} group.")
+            res.explain(f"example_vz_{snake(g)}", f"Not computed: the data has no {g} group.")
     if not any(tf.group.startswith("chamber") for tf in sol.fits):
-        res.note_claim("s4-chamber-vx-sixth", "Not computed: the data has no chamber-* groups.")
+        res.explain("vz_over_vx_chamber", "Not computed: the data has no chamber-* groups.")
     res.add_value("vz_over_vx_chamber", sol.pooled_vz_over_vx("chamber"), "1", basis=basis,
                   description="pooled mean vz / pooled mean |vx| of the chamber trials")
     for g in EXAMPLES:

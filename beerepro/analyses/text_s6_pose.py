@@ -128,8 +128,8 @@ def pose(ctx) -> Result:
                     "are the two most noise-inflated of the sequence, so they overestimate the amplitude.")
         res.notes.append(txt)
     if basis == "synthetic" and per:
-        res.note_claim("s6-synthetic-pitch-amplitude",
-                       f"periodic fit {fmt_q(per['amplitude'], 'deg', '.3f', bare=True)} ± "
-                       f"{fmt_q(per['stderr'], 'deg', '.3f')}; extreme frames "
-                       f"{fmt_q(ext['amplitude'], 'deg', '.3f', bare=True)} ± {fmt_q(ext['stderr'], 'deg', '.3f')}.")
+        res.explain("pitch_amplitude_periodic",
+                    f"periodic fit {fmt_q(per['amplitude'], 'deg', '.3f', bare=True)} ± "
+                    f"{fmt_q(per['stderr'], 'deg', '.3f')}; extreme frames "
+                    f"{fmt_q(ext['amplitude'], 'deg', '.3f', bare=True)} ± {fmt_q(ext['stderr'], 'deg', '.3f')}.")
     return res

@@ -51,5 +51,5 @@ def scale(ctx) -> Result:
                      f"{fmt_q(p.known_length, 'cm')}, so s = {fmt_q(out.scale, 'mm', '.5f', bare=True)}{se} mm/px "
                      f"({out.pixels_per_mm:.3f} px/mm). Give it to the pose experiment as its scale parameter: "
                      f"\"{fmt_q(out.scale, 'mm', '.5g')}\".")
-    res.note_claim("s6-scale-roundtrip", f"{fmt_q(out.scale, 'mm', '.5f', bare=True)}{se} mm/px from {n} frame(s).")
+    res.explain("scale", f"{fmt_q(out.scale, 'mm', '.5f', bare=True)}{se} mm/px from {n} frame(s).")
     return res

@@ -215,6 +215,9 @@ def render_note(template: str, resolved: Resolved, result: Result, where: str, k
 
 
 def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
+    unknown = sorted(set(result.explanations) - set(result.values))
+    if unknown:  # the analysis's own mistake, not the user's: a text said of a value it never added
+        raise ValueError(f"explanations of values the analysis did not add: {', '.join(unknown)}")
     rows, committed = [], {}
     for i, c in enumerate(resolved.spec.claims):
         if c.shipped_only and resolved.user_fit:
@@ -249,6 +252,8 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
                                          f"claims.{i}.{field_name}"))
         if c.id in result.claim_notes:
             notes.append(result.claim_notes[c.id])
+        if c.computed in result.explanations:
+            notes.append(result.explanations[c.computed])
         own_data = resolved.user_fit and "user-data" in resolved.input_basis.values()
         fitted = sorted(set(val.fitted_to) & set(c.observes or [c.id]))
         target = c.target and not own_data  # a fit on a copy of the shipped file reads the same targets back

@@ -37,6 +37,8 @@ class Result:
     notes: list[str] = field(default_factory=list)
     texts: dict[str, str] = field(default_factory=dict)
     claim_notes: dict[str, str] = field(default_factory=dict)
+    # {value name: sentences}: what the analysis says of a value; every claim that computes the value shows it
+    explanations: dict[str, str] = field(default_factory=dict)
     claims: pd.DataFrame | None = None
     timings: dict[str, float] = field(default_factory=dict)  # clock times: manifest only, never a CSV
     params_read: list[str] = field(default_factory=list)  # recorded by the engine (engine/run/depends.py)
@@ -89,6 +91,15 @@ class Result:
     def add_text(self, name: str, text: str) -> None:
         """A text artefact (e.g. a fit report), written as ``NAME.txt``."""
         self.texts[name] = text
+
+    def explain(self, value: str, text: str) -> None:
+        """Say ``text`` of the value named ``value``: the note of every claim that computes it (``computed:``
+        in the spec) carries the text, whatever the claim is called, so no claim id is written in code.  Said
+        twice, the texts join in order; an empty text says nothing."""
+        if not text:
+            return
+        prev = self.explanations.get(value)
+        self.explanations[value] = f"{prev} {text}" if prev else text
 
     def note_claim(self, claim_id: str, note: str) -> None:
         """Attach an analysis-side explanation to a claim's note."""

@@ -1,0 +1,80 @@
+"""What an analysis says of a value reaches the note of every claim that computes it, whatever the spec calls
+that claim: notes are bound to claims by the spec (its ``computed:``), never by claim ids written in code."""
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+import yaml
+
+import beerepro
+from beerepro.engine.store.result import Result
+
+from ..conftest import EXPERIMENTS
+
+PACKAGE = Path(beerepro.__file__).parent
+#: analyses whose claim notes are still attached by claim id (converted in turn; the list only shrinks)
+PENDING: tuple[str, ...] = ("text_s5_hover.py", "text_s5_identify.py", "text_s5_sweep.py", "text_s5_swim.py",
+                            "text_s7_eq62.py", "text_s7_freefall.py")
+
+
+def _note(out, claim_id):
+    return out.claims.set_index("claim_id").loc[claim_id, "note"]
+
+
+def test_an_explanation_joins_in_order_and_an_empty_one_says_nothing():
+    r = Result()
+    r.explain("x", "First.")
+    r.explain("x", "")
+    r.explain("x", "Second.")
+    assert r.explanations == {"x": "First. Second."}
+
+
+def test_a_renamed_claim_keeps_the_analysis_explanation(tmp_path):
+    text = (EXPERIMENTS / "plate-resistance.yaml").read_text().replace("id: s1-r59", "id: my-own-name")
+    spec = tmp_path / "plate-resistance.yaml"
+    spec.write_text(text)
+    (tmp_path / "data").symlink_to(EXPERIMENTS / "data")
+    out = beerepro.run(spec, write=False)
+    note = _note(out, "my-own-name")
+    small = out.values["resistance_small"]
+    assert f"fitted {small:.1f} ±" in note and "Ω" in note
+
+
+def test_an_explanation_of_a_value_the_analysis_never_added_is_its_own_mistake(monkeypatch):
+    from beerepro.analyses import text_s1_plates
+
+    real = Result.add_value
+
+    def forget(self, name, *a, **k):
+        if name != "resistance_small":
+            real(self, name, *a, **k)
+
+    monkeypatch.setattr(Result, "add_value", forget)
+    with pytest.raises(ValueError, match="explanations of values the analysis did not add: resistance_small"):
+        beerepro.run("plate-resistance", write=False, force=True)
+    assert text_s1_plates  # the analysis whose values were withheld
+
+
+def _claim_ids() -> set[str]:
+    ids = set()
+    for path in EXPERIMENTS.glob("*.yaml"):
+        ids |= {c["id"] for c in yaml.safe_load(path.read_text()).get("claims") or []}
+    return ids
+
+
+def _string_constants(source: str) -> set[str]:
+    return {n.value for n in ast.walk(ast.parse(source)) if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+
+
+@pytest.mark.parametrize("path", sorted((PACKAGE / "analyses").glob("*.py")), ids=lambda p: p.name)
+def test_no_analysis_names_a_claim(path):
+    if path.name in PENDING:
+        pytest.skip("notes still attached by claim id")
+    named = _string_constants(path.read_text(encoding="utf-8")) & _claim_ids()
+    assert not named, f"{path.name} names claims {sorted(named)}: explain the value the claim computes instead"
+
+
+def test_the_check_finds_a_claim_id_in_code():
+    assert _string_constants('res.note_claim("s1-r59", "x")') & _claim_ids() == {"s1-r59"}
