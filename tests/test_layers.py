@@ -231,7 +231,9 @@ def test_the_cycle_search_finds_a_circle():
 #              bound to the two halves);
 #   cos2       cos 2α from the components, (b² - a²) / (b² + a²);
 #   double     sin or cos of twice an angle (eqs. 34-35 as printed);
-#   euler      Euler angles read off a rotation matrix: arctan2 of two entries of one matrix.
+#   euler      Euler angles read off a rotation matrix: arctan2 of two entries of one matrix;
+#   eq62       the pitch acceleration of eq. 62: one sum holding two quadratic drags |v| v (the abs taken in
+#              place or through a name bound to it) and a sine restoring term, A1 |x| x + A2 |θ̇| θ̇ + F l sin θ.
 
 ONE_DEFINITION = {
     "rotation": {("beerepro/physics/rotations.py", "fill_rotation")},
@@ -239,6 +241,7 @@ ONE_DEFINITION = {
     "cos2": {("beerepro/physics/dynamics/kernel_loads.py", "force_coefficients")},
     "double": set(),
     "euler": {("beerepro/physics/rotations.py", "euler_from_matrix")},
+    "eq62": {("beerepro/physics/stability/_eq62_rhs.py", "acceleration")},
 }
 
 
@@ -342,6 +345,35 @@ def _square(node) -> str | None:
     return None
 
 
+def _abs_of(node, names) -> str | None:
+    """The operand of ``node`` if it is abs(v) (abs, np.abs, np.absolute, math.fabs) or a name bound to one."""
+    if isinstance(node, ast.Name) and node.id in names:
+        return _abs_of(names[node.id], {})
+    if _call_name(node) in ("abs", "absolute", "fabs") and len(node.args) == 1:
+        return _d(node.args[0])
+    return None
+
+
+def _chain(node, op) -> list:
+    """The operands of a chain of one operator, (a op b) op c -> [a, b, c]."""
+    if isinstance(node, ast.BinOp) and isinstance(node.op, op):
+        return _chain(node.left, op) + _chain(node.right, op)
+    return [node]
+
+
+def _is_eq62(node, names) -> bool:
+    """A sum with two quadratic drags |v| v and a sine term among its terms (eq. 62's acceleration)."""
+    if not (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Add)):
+        return False
+    drags = sines = 0
+    for term in _chain(node, ast.Add):
+        factors = _chain(term, ast.Mult)
+        operands = {_abs_of(f, names) for f in factors} - {None}
+        drags += any(_d(f) in operands for f in factors)
+        sines += any(_call_name(f) == "sin" for f in factors)
+    return drags >= 2 and sines >= 1
+
+
 def _formulas(fn) -> set[str]:
     found = set()
     if _is_rotation(fn):
@@ -371,6 +403,8 @@ def _formulas(fn) -> set[str]:
                 all(isinstance(x, ast.Subscript) and isinstance(x.slice, ast.Tuple) for x in node.args) and \
                 _d(node.args[0].value) == _d(node.args[1].value):
             found.add("euler")
+        if _is_eq62(node, names):
+            found.add("eq62")
     return found
 
 
@@ -395,8 +429,8 @@ def formula_sites(paths, root: Path = PKG.parent) -> dict[str, set[tuple[str, st
 
 def test_rotations_and_eqs_34_35_written_once():
     """The elementary rotation (and any matrix written out from cosines and sines), the Euler angles of a rotation
-    matrix and the drag and lift laws of eqs. 34-35 each occur exactly once in the package, wherever and under
-    whatever name a copy is written."""
+    matrix, the drag and lift laws of eqs. 34-35 and the pitch acceleration of eq. 62 each occur exactly once in
+    the package, wherever and under whatever name a copy is written."""
     assert formula_sites(sorted(PKG.rglob("*.py"))) == ONE_DEFINITION
 
 
@@ -433,7 +467,36 @@ def angles(M):
     return np.arctan2(M[..., 2, 1], M[..., 2, 2]), -np.arcsin(M[..., 2, 0])
 def harmless(t, w):
     return np.column_stack([np.ones_like(t), np.cos(w * t), np.sin(w * t)]), np.cos(t) ** 2 - np.sin(t) ** 2
+def eq62_inline(y, x, A0, A1, A2, Fl, tau):
+    return -(A1 * abs(x) * x + A2 * abs(y[1]) * y[1] + Fl * math.sin(y[0]) + tau) / A0
+class Kernel:
+    def acc(self, th, om, cs):
+        x = self.Ra0w * cs + self.Rp * om
+        ax, aw = np.abs(x), np.abs(om)
+        return -(self.A1 * ax * x + self.A2 * aw * om + self.Fl * np.sin(th) + self.tau) * self.invA0
+def eq52_like(th, om, c1, c2):
+    return -(c2 * np.abs(om) * om + c1 * np.sin(th))  # one quadratic drag: eq. 52, not eq. 62
 ''')
     sites = {k: {fn for _, fn in v} for k, v in formula_sites([src], tmp_path).items()}
     assert sites == {"rotation": {"a", "b", "zyx"}, "eq35": {"printed", "kernel_like"}, "cos2": {"kernel_like"},
-                     "double": {"printed"}, "euler": {"angles"}}
+                     "double": {"printed"}, "euler": {"angles"}, "eq62": {"eq62_inline", "acc"}}
+
+
+def test_eq62_written_twice_is_caught(tmp_path):
+    """A second copy of eq. 62's acceleration beside the one in _eq62_rhs.py (as _eq62_rk4.py once held its
+    own) makes the package's formula sites differ from ONE_DEFINITION."""
+    copy = tmp_path / "beerepro" / "physics" / "stability" / "_eq62_rk4.py"
+    copy.parent.mkdir(parents=True)
+    copy.write_text('''
+def _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, cs):
+    x = Ra0w * cs + Rp * om
+    ax = abs(x)
+    aw = abs(om)
+    a = -(A1 * ax * x + A2 * aw * om + Fl * np.sin(th) + tau) * invA0
+    return a, ax, aw
+''')
+    here = formula_sites(sorted(PKG.rglob("*.py")))
+    planted = {k: v | formula_sites([copy], tmp_path)[k] for k, v in here.items()}
+    assert here["eq62"] == ONE_DEFINITION["eq62"]
+    assert planted["eq62"] == ONE_DEFINITION["eq62"] | {("beerepro/physics/stability/_eq62_rk4.py", "_acc")}
+    assert planted != ONE_DEFINITION

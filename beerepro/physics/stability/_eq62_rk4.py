@@ -1,7 +1,8 @@
 """numba-compiled RK4 over whole drive periods for eq. 62: the same arithmetic as the numpy route.
 
 :func:`.shooting.integrate_periods_numpy` with :class:`.eq62.Eq62Kernel` is the reference; this
-module runs the same RK4 stages, the same variational equations and the same operation order,
+module compiles the very functions of eq. 62 that route calls (``_eq62_rhs``: θ̈ and its derivatives,
+written once) and runs the same RK4 stages, the same variational equations and the same operation order,
 one point at a time with its state in registers, so the per-step numpy overhead (a few dozen
 array operations per step, whatever the batch size) is gone.  Every point's arithmetic is its
 own, as in the numpy route.  ``tests/physics/test_stability.py`` requires the two routes to
@@ -13,20 +14,11 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import available, njit  # noqa: F401  (available: for this module's users)
+from . import _eq62_rhs
 
-
-@njit(cache=True)
-def _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, cs):
-    x = Ra0w * cs + Rp * om  # wing chord speed R α̇ + R' θ̇ (eq. 60)
-    ax = abs(x)
-    aw = abs(om)
-    a = -(A1 * ax * x + A2 * aw * om + Fl * np.sin(th) + tau) * invA0
-    return a, ax, aw
-
-
-@njit(cache=True)
-def _jac(A1, A2, invA0, Fl, Rp, th, ax, aw):
-    return -Fl * np.cos(th) * invA0, -(2 * A1 * ax * Rp + 2 * A2 * aw) * invA0
+# eq. 62 itself, θ̈ and its derivatives: the numpy route's own functions, compiled for one point's floats
+_acc = njit(cache=True)(_eq62_rhs.acceleration)
+_jac = njit(cache=True)(_eq62_rhs.jacobian)
 
 
 @njit(cache=True)

@@ -17,6 +17,7 @@ from typing import Sequence
 import numpy as np
 
 from ...params import integer, quantity
+import beerepro.physics.stability._eq62_rhs as _eq62_rhs
 import beerepro.physics.stability.memo as memo
 import beerepro.physics.stability.shooting as shooting
 from .shooting import SteadyState
@@ -69,7 +70,8 @@ def torque_limited_stroke(stroke_amplitude, frequency, reference_frequency):
 
 
 class Eq62Kernel:
-    """θ̈ of eq. 62 and its partial derivatives, vectorised over points.
+    """θ̈ of eq. 62 and its partial derivatives, vectorised over points (the functions of ``_eq62_rhs``,
+    which the compiled route compiles).
 
     ``acc(θ, θ̇, cos ωt)`` returns (θ̈, cache); ``jac(θ, cache)`` returns (∂θ̈/∂θ, ∂θ̈/∂θ̇).
     ``integrate_periods`` is the same RK4 compiled with numba (None without numba).
@@ -88,15 +90,13 @@ class Eq62Kernel:
         self._tables: dict[int, np.ndarray] = {}  # the drive table per step count, built once
 
     def acc(self, th, om, cs):
-        x = self.Ra0w * cs + self.Rp * om  # wing chord speed R α̇ + R' θ̇ (eq. 60)
-        ax, aw = np.abs(x), np.abs(om)
-        a = -(self.A1 * ax * x + self.A2 * aw * om + self.Fl * np.sin(th) + self.tau) * self.invA0
+        a, ax, aw = _eq62_rhs.acceleration(self.A1, self.A2, self.invA0, self.Fl, self.tau, self.Ra0w, self.Rp,
+                                           th, om, cs)
         return a, (ax, aw)
 
     def jac(self, th, cache):
         ax, aw = cache
-        return (-self.Fl * np.cos(th) * self.invA0,
-                -(2 * self.A1 * ax * self.Rp + 2 * self.A2 * aw) * self.invA0)
+        return _eq62_rhs.jacobian(self.A1, self.A2, self.invA0, self.Fl, self.Rp, th, ax, aw)
 
     def _table(self, n_steps: int) -> np.ndarray:
         if n_steps not in self._tables:
@@ -134,7 +134,7 @@ def compiled_kernels():
 
         import beerepro.physics._numba as _numba  # start-up time
 
-        cache = _numba.cache_dir(__file__, ("_eq62_rk4.py",))
+        cache = _numba.cache_dir(__file__, ("_eq62_rk4.py", "_eq62_rhs.py"))  # an edit of either compiles afresh
         if _numba.available() and not (_numba.cached(cache, "_eq62_rk4.integrate-")
                                        and _numba.cached(cache, "_eq62_rk4.window-")):
             print("compiling eq. 62 kernels (first use on this machine; cached for later runs)…", file=sys.stderr,
