@@ -52,7 +52,25 @@ def _columns_text(cols) -> str:
     return ", ".join(shown) + more
 
 
-def _duplicate_column(path: Path, n_comments: int) -> tuple[str, int, int] | None:
+#: the separators a CSV input may use; a spreadsheet set to a language with decimal commas writes ``;``
+SEPARATORS = (",", ";", "\t")
+
+
+def separator(path: Path, n_comments: int) -> str:
+    """The file's field separator, read off its header line: ``;`` or a tab when the header holds one and no
+    comma (a European spreadsheet's export, or a tab-separated file), else a comma."""
+    with open(path, encoding="utf-8", newline="") as fh:
+        for _ in range(n_comments):
+            fh.readline()
+        header = fh.readline()
+    if "," not in header:
+        for sep in SEPARATORS[1:]:
+            if sep in header:
+                return sep
+    return ","
+
+
+def _duplicate_column(path: Path, n_comments: int, sep: str = ",") -> tuple[str, int, int] | None:
     """(name, first, second) 1-based positions of a column named twice in the header, or None."""
     import csv
 
@@ -60,7 +78,7 @@ def _duplicate_column(path: Path, n_comments: int) -> tuple[str, int, int] | Non
         for _ in range(n_comments):
             fh.readline()
         try:
-            header = next(csv.reader([fh.readline()], skipinitialspace=True), [])
+            header = next(csv.reader([fh.readline()], delimiter=sep, skipinitialspace=True), [])
         except csv.Error as exc:  # a field longer than the csv module reads
             raise SpecError(f"cannot parse the CSV header ({cut(str(exc), 80)})",
                             where=f"{path}:{n_comments + 1}") from None
@@ -72,7 +90,7 @@ def _duplicate_column(path: Path, n_comments: int) -> tuple[str, int, int] | Non
     return None
 
 
-def _longer_row(path: Path, n_comments: int) -> tuple[int, int, int] | None:
+def _longer_row(path: Path, n_comments: int, sep: str = ",") -> tuple[int, int, int] | None:
     """(line, fields, header fields) of the first row with more fields than the header, or None.
 
     pandas would take such a row's first field as an index and shift every column left (a wrong
@@ -82,7 +100,7 @@ def _longer_row(path: Path, n_comments: int) -> tuple[int, int, int] | None:
     with open(path, encoding="utf-8", newline="") as fh:
         for _ in range(n_comments):
             fh.readline()
-        reader = csv.reader(fh, skipinitialspace=True)
+        reader = csv.reader(fh, delimiter=sep, skipinitialspace=True)
         try:
             width = len(next(reader, []))
             for row in reader:
@@ -127,19 +145,22 @@ def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataF
     try:
         _sniff(path)
         n_comments = len(header_lines(path))
-        dup = _duplicate_column(path, n_comments)
+        sep = separator(path, n_comments)
+        dup = _duplicate_column(path, n_comments, sep)
         if dup:
             raise SpecError(f"column named twice (columns {dup[1]} and {dup[2]}); each column needs its own name",
                             where=f"{where}:{n_comments + 1}", key=clip(dup[0], COLUMN_CHARS).strip("'"))
-        longer = _longer_row(path, n_comments)
+        longer = _longer_row(path, n_comments, sep)
         if longer:
             raise SpecError(f"row has {longer[1]} fields but the header names {longer[2]} columns",
                             where=f"{where}:{longer[0]}")
         # text columns are labels: read as written ("02" stays "02", "2" is not "2.0"); never an index column
         with warnings.catch_warnings():  # index_col=False drops the extra fields of a longer row, with a warning
             warnings.simplefilter("error", pd.errors.ParserWarning)
-            df = pd.read_csv(path, skiprows=n_comments, skipinitialspace=True, dtype={c: str for c in decl.text},
-                             index_col=False)
+            # with ";" a decimal comma is read as the number it is: every declared column as text, converted below
+            as_text = decl.columns if sep == ";" else decl.text
+            df = pd.read_csv(path, sep=sep, skiprows=n_comments, skipinitialspace=True,
+                             dtype={c: str for c in as_text}, index_col=False)
     except pd.errors.ParserWarning:
         raise SpecError("a row has more fields than the header names columns", where=where) from None
     except FileNotFoundError:
@@ -167,7 +188,10 @@ def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataF
     for col in decl.columns:
         s = df[col]
         if col in numeric:
-            conv = pd.to_numeric(s, errors="coerce")
+            dotted = s
+            if sep == ";" and not pd.api.types.is_numeric_dtype(s):  # a decimal comma (1,5) is the number 1.5
+                dotted = s.where(s.isna(), s.astype(str).str.replace(",", ".", regex=False))
+            conv = pd.to_numeric(dotted, errors="coerce")
             bad = conv.isna() & s.notna()
             if bad.any():
                 i = int(np.flatnonzero(bad.to_numpy())[0])
