@@ -38,7 +38,7 @@ MUTATIONS = (
     Mutation("lift-coefficient", "the lift of eq. 34 1 % too large", "beerepro/physics/dynamics/kernel_loads.py",
              "lift = -2.0 * cl0 * nv", "lift = -2.0 * 1.01 * cl0 * nv", ("swim", "hover")),
     Mutation("eq62-sign", "the sign of the restoring term F_bb l sin θ of eq. 62",
-             "beerepro/physics/stability/_eq62_rk4.py", "+ Fl * np.sin(th) + tau", "- Fl * np.sin(th) + tau",
+             "beerepro/physics/stability/_eq62_rhs.py", "+ Fl * np.sin(th) + tau", "- Fl * np.sin(th) + tau",
              ("fig-s12",)),
     Mutation("capillary-factor", "the factor 2 of the capillary height h = 2γ cos θc/(ρ g r) as 1.998",
              "beerepro/physics/capillary.py",
