@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from beerepro.engine.claims import direction
 from beerepro.engine.store.quantities import fmt_q
 
 #: the fine run's relative tolerance is the spec's rtol divided by this ...
@@ -48,9 +49,8 @@ def row_resolution(coarse: dict, fine: dict, rtol_fine: float) -> dict[str, floa
     return {k: error(coarse[k], fine[k], rtol_fine) for k in SUMMARY_SI if k in coarse and k in fine}
 
 
-def classify(diffs, thresholds) -> list[str]:
-    """Each difference ``falls``, ``rises`` or is ``flat`` (within its threshold).  NaN is flat."""
-    return ["flat" if not abs(d) > t else ("falls" if d < 0 else "rises") for d, t in zip(diffs, thresholds)]
+#: each difference ``falls``, ``rises`` or is ``flat`` (within its threshold; NaN is flat): the claims' rule
+classify = direction.steps
 
 
 def margin(value: float, limit: float, resolution: float) -> str:

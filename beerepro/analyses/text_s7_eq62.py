@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from beerepro.errors import SpecError
+from beerepro.engine.claims import direction as dn
 from beerepro.engine.spec.registry import analysis
 from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
@@ -106,19 +107,16 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
          f"|mean θ| over {T:g} s from rest", rest, good["from_rest_error_rad"].to_numpy(), np.abs(rest_c), ()),
     )
     for claim, value, stem, label, coarse, r, corners, derived in cases:
-        thr = r[:-1] + r[1:]
-        kinds = rd.classify_over_box(np.diff(coarse), thr, np.diff(corners, axis=0))
-        noise = sum(not abs(d) > t for d, t in zip(np.diff(coarse), thr))
-        total = coarse[-1] - coarse[0] if len(coarse) else math.nan
-        level = float(np.mean(coarse)) if len(coarse) else math.nan
-        seen = rd.visible(total, level, p.visible_change)
+        tr = dn.trend(coarse, r, corners, p.visible_change)  # the decision: engine/claims/direction.py
+        total, level, seen, noise = tr.total, tr.level, tr.seen, tr.within_resolution
         res.add_value(f"{stem}_relative_change", total / level if level else math.nan, "1",
                       description=f"{label}: change over the sweep as a share of its mean")
-        holds = enough and all(k == "falls" for k in kinds) and seen
-        res.add_value(value, float(holds), "1", derived_from=derived + (f"{stem}_relative_change", "visible_change"),
+        res.add_value(value, float(tr.monotonic(dn.FALLS, complete=enough)), "1",
+                      derived_from=derived + (f"{stem}_relative_change", "visible_change"),
                       description=f"{label} falling beyond the numerical error, at every corner of the plausible "
                                   "box, over every interval of the sweep, by a visible share of its level")
-        n = {k: kinds.count(k) for k in ("falls", "rises", "flat")}
+        kinds = tr.kinds
+        n = {k: tr.count(k) for k in dn.KINDS}
         res.note_claim(claim, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the {label} changes by "
                               f"{fmt_q(total, 'deg', '+.3g')} in all ({total / level:+.2%} of its mean "
                               f"{fmt_q(level, 'deg', '.3g')}; a change shows on the figure from {p.visible_change:.0%} of the level: "
@@ -206,30 +204,30 @@ def fig_s12(ctx) -> Result:
     for name, fn in (("amplitude_difference_min_over_box", np.min), ("amplitude_difference_max_over_box", np.max)):
         res.add_value(name, float(fn(d_corners)) if np.isfinite(d_corners).all() else math.nan, "rad",
                       description="amp(high f) - amp(low f) over the corners of the plausible (R, R', α0) box")
-    direction = rd.classify_over_box([d_amp], [thr], [d_corners])[0]
     mean_amp = 0.5 * (amp_lo + amp_hi)
-    unseen = direction != "flat" and not rd.visible(d_amp, mean_amp, p.visible_change)
-    direction = "flat" if unseen else direction
+    verdict = dn.change(d_amp, thr, d_corners, mean_amp, p.visible_change)  # the decision: engine/claims
+    direction = verdict.kind
     res.add_value("visible_change", p.visible_change, "1",
                   description="smallest change a reader of Fig. S12 F could see, as a share of the curve's level")
     amps = ("amplitude_difference", "amplitude_difference_min_over_box", "amplitude_difference_max_over_box",
             "visible_change")
-    res.add_value("text_direction_holds", float(direction == "rises"), "1", derived_from=amps,
+    res.add_value("text_direction_holds", float(direction == dn.RISES), "1", derived_from=amps,
                   description="amplitude lower at the low frequency (Text S7.2's wording), beyond resolution")
-    res.add_value("caption_direction_holds", float(direction == "falls"), "1", derived_from=amps,
+    res.add_value("caption_direction_holds", float(direction == dn.FALLS), "1", derived_from=amps,
                   description="amplitude lower at the high frequency (Fig. S12 E caption), beyond resolution")
     res.add_value("bias_nonzero", float(sol.bias_nonzero), "1", derived_from=("bias_low", "bias_high"),
                   description="|bias| above 0.1° at both frequencies")
     mu = np.abs(pair.multipliers).max(axis=1)
     steady = (f"Both are steady states (shooting; slowest Floquet multiplier {mu.min():.2f}–{mu.max():.2f} per "
               f"period, so a run from rest needs ~{sol.settling_periods_high:.0f} periods to settle).")
-    if direction == "flat":
+    if direction == dn.FLAT:
         lo_c, hi_c = float(np.nanmin(d_corners)), float(np.nanmax(d_corners))
-        why = (f"only {abs(d_amp) / mean_amp:.2%} of the mean amplitude, below the {p.visible_change:.0%} a reader "
-               "of the figure could see" if unseen else
-               f"within the numerical error ({fmt_q(thr, 'deg', '.2g')})" if not abs(d_amp) > thr else
-               f"of one sign at some corners of the plausible R, R', α0 box and of the other at others "
-               f"({fmt_q(lo_c, 'deg', '+.3g')} to {fmt_q(hi_c, 'deg', '+.3g')})")
+        why = {dn.NOT_VISIBLE: f"only {abs(d_amp) / mean_amp:.2%} of the mean amplitude, below the "
+                               f"{p.visible_change:.0%} a reader of the figure could see",
+               dn.WITHIN_RESOLUTION: f"within the numerical error ({fmt_q(thr, 'deg', '.2g')})",
+               dn.CORNERS_DISAGREE: f"of one sign at some corners of the plausible R, R', α0 box and of the other "
+                                    f"at others ({fmt_q(lo_c, 'deg', '+.3g')} to {fmt_q(hi_c, 'deg', '+.3g')})",
+               }[verdict.why]
         text = (f"Flat: amp({f_hi:g} Hz) − amp({f_lo:g} Hz) = {fmt_q(d_amp, 'deg', '+.3g')} is {why}, so the "
                 "model supports neither direction. ")
     else:

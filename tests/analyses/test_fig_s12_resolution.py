@@ -8,8 +8,7 @@ import beerepro
 from beerepro.physics.stability import eq62, factor_of_three as rd
 
 
-def test_classify_and_resolution():
-    assert rd.classify([-1.0, 1.0, 0.5, -0.5], [0.1, 0.1, 0.6, 0.5]) == ["falls", "rises", "flat", "flat"]
+def test_resolution_by_step_doubling():
     assert np.allclose(rd.resolution([1.0, 2.0], [1.1, 2.0], 1e-9), [0.1 + 1e-9, 1e-9])
 
 
@@ -100,12 +99,6 @@ def test_a_run_from_rest_beyond_the_explicit_limit_is_refined():
     assert not np.isfinite(eq62.window_amplitude(eq62.stack([q]), 3.0, n_steps=200)[2]).all()
     w = rd.from_rest(p, [10.0], 3.0, n_steps=200, corners=True)
     assert np.isfinite(w.window.mean).all() and w.steps[0, -1] > 200
-
-
-def test_a_step_counts_only_when_every_corner_agrees():
-    assert rd.classify_over_box([-1.0, -1.0, 1.0, 0.05], [0.1] * 4,
-                                [[-1, -2], [-1, 0.5], [1, 1], [1, 1]]) == ["falls", "flat", "rises", "flat"]
-    assert rd.classify_over_box([-1.0], [0.1], [[-1, np.nan]]) == ["flat"]  # a corner without an orbit
 
 
 def test_the_compiled_window_reads_exactly_what_the_recorded_samples_give():

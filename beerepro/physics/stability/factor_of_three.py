@@ -1,8 +1,9 @@
 """Text S7.2 / Fig. S12 D–F: the readings of the paper's factor of three, as one solve.
 
 The model as printed (steady state at two frequencies), a torque-limited stroke (α0 ∝ 1/f), a
-fixed-length simulation from rest, and the calibration search over the unstated (R, R', α0).
-SI units.
+fixed-length simulation from rest, and the calibration search over the unstated (R, R', α0), with the
+numbers a direction is judged on (step-doubled resolution, values at the box corners); the judging itself
+is engine/claims/direction.py's.  SI units.
 """
 from __future__ import annotations
 
@@ -162,21 +163,6 @@ def corner_values(p: FactorOfThreeParams, frequencies) -> tuple[np.ndarray, np.n
     return np.where(ok, ss.amplitude, np.nan).reshape(shape), np.where(ok, ss.bias, np.nan).reshape(shape)
 
 
-def classify_over_box(diffs, thresholds, corner_diffs) -> list[str]:
-    """Each nominal difference ``falls`` or ``rises`` only when it is beyond its numerical threshold and
-    has the same sign at every corner of the plausible box (row i of ``corner_diffs``); else ``flat``.
-    A corner without a periodic orbit (NaN) settles nothing, so that difference is flat."""
-    out = []
-    for d, t, dc in zip(diffs, thresholds, np.atleast_2d(corner_diffs)):
-        kind = classify([d], [t])[0]
-        if kind == "falls" and not np.all(dc < 0):
-            kind = "flat"
-        elif kind == "rises" and not np.all(dc > 0):
-            kind = "flat"
-        out.append(kind)
-    return out
-
-
 @dataclass(frozen=True)
 class FromRest:
     """Fixed-length runs from rest: the window's shape per point, its numerical error, the steps used."""
@@ -236,12 +222,6 @@ def slow_mode_time(frequency, floquet_max_abs) -> np.ndarray:
         return np.where((mu > 0) & (mu < 1), -1.0 / (np.asarray(frequency) * np.log(mu)), np.inf)
 
 
-def visible(total: float, level: float, share: float) -> bool:
-    """A change of ``total`` on a curve at ``level`` is one a reader of the figure could see: at least
-    ``share`` of |level|."""
-    return math.isfinite(total) and math.isfinite(level) and abs(total) >= share * abs(level)
-
-
 def step_doubled(points, opts: ShootingOptions) -> SteadyState:
     """The same orbits with twice the RK4 steps and half the shooting tolerance (for error estimates)."""
     return solve_points(points, ShootingOptions(2 * opts.steps_per_period, opts.tolerance / 2,
@@ -251,8 +231,3 @@ def step_doubled(points, opts: ShootingOptions) -> SteadyState:
 def resolution(coarse: np.ndarray, fine: np.ndarray, tolerance: float) -> np.ndarray:
     """Numerical error of ``coarse`` by step doubling: |coarse − fine| plus the shooting tolerance (rad)."""
     return np.abs(np.asarray(coarse) - np.asarray(fine)) + tolerance
-
-
-def classify(diffs, thresholds) -> list[str]:
-    """Each difference ``falls``, ``rises`` or is ``flat`` (within its threshold: noise or assumptions)."""
-    return ["flat" if not abs(d) > t else ("falls" if d < 0 else "rises") for d, t in zip(diffs, thresholds)]
