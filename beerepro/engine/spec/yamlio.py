@@ -12,6 +12,8 @@ A spec is read once into a node graph (PyYAML's composer), checked, then built i
 """
 from __future__ import annotations
 
+import re
+
 from pathlib import Path
 from typing import Any
 
@@ -177,10 +179,19 @@ def parse_value(text: str, where: str) -> Any:
         raise SpecError(f"a value of {len(text)} characters is not a parameter value", where=where)
     if not text.strip():
         return ""
+    shared = _SHARED_UNIT.fullmatch(text)
     try:
+        if shared:  # "[3, 3.5] Hz", as `show` prints a sweep: one unit for every number of the list
+            items = _load(f"[{shared.group(1)}]", where, located=False)[0]
+            if isinstance(items, list) and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in items):
+                return [f"{x} {shared.group(2).strip()}" for x in items]
         return _load(text, where, located=False)[0]
     except SpecError as exc:
         raise SpecError(f"cannot parse value {clip(text, 60)}: {exc.message}", where=where) from None
+
+
+#: a list of numbers followed by one unit for all of them
+_SHARED_UNIT = re.compile(r"\s*\[([^\[\]]*)\]\s*([^\s\[\]{},:#][^\[\]{},:#]*)")
 
 
 def _load(text: str, where: str, located: bool = True) -> tuple[Any, Any]:
