@@ -98,15 +98,15 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
     bias = np.abs(good["pitch_bias_deg"].to_numpy())
     rest = np.abs(good["bias_from_rest_deg"].to_numpy())
     cases = (
-        ("s7-amplitude-monotonic", "amplitude_monotonic_decreasing", "amplitude", "steady amplitude", amp,
+        ("amplitude_monotonic_decreasing", "amplitude", "steady amplitude", amp,
          rd.resolution(amp, fine.amplitude, p.tolerance) if fine is not None else amp, c_amp, ("amplitude_low", "amplitude_high")),
-        ("s7-bias-monotonic", "bias_monotonic_decreasing", "bias", "steady |bias|", bias,
+        ("bias_monotonic_decreasing", "bias", "steady |bias|", bias,
          rd.resolution(bias, np.abs(fine.bias), p.tolerance) if fine is not None else bias, np.abs(c_bias),
          ("bias_low", "bias_high")),
-        ("s7-bias-monotonic-from-rest", "bias_from_rest_monotonic_decreasing", "bias_from_rest",
+        ("bias_from_rest_monotonic_decreasing", "bias_from_rest",
          f"|mean θ| over {T:g} s from rest", rest, good["from_rest_error_rad"].to_numpy(), np.abs(rest_c), ()),
     )
-    for claim, value, stem, label, coarse, r, corners, derived in cases:
+    for value, stem, label, coarse, r, corners, derived in cases:
         tr = dn.trend(coarse, r, corners, p.visible_change)  # the decision: engine/claims/direction.py
         total, level, seen, noise = tr.total, tr.level, tr.seen, tr.within_resolution
         res.add_value(f"{stem}_relative_change", total / level if level else math.nan, "1",
@@ -117,16 +117,16 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
                                   "box, over every interval of the sweep, by a visible share of its level")
         kinds = tr.kinds
         n = {k: tr.count(k) for k in dn.KINDS}
-        res.note_claim(claim, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the {label} changes by "
-                              f"{fmt_q(total, 'deg', '+.3g')} in all ({total / level:+.2%} of its mean "
-                              f"{fmt_q(level, 'deg', '.3g')}; a change shows on the figure from {p.visible_change:.0%} of the level: "
-                              f"{'visible' if seen else 'not visible, so the curve is flat'}); of {len(kinds)} "
-                              f"intervals {n['falls']} fall, {n['rises']} rise and {n['flat']} are flat ({noise} "
-                              f"within the numerical error, largest {fmt_q(float(r.max()) if r.size else math.nan, 'deg', '.2g')}"
-                              + ("; the rest of one sign at some corners of the plausible R, R', α0 box and of the "
-                                 "other at others; a step counts only when every corner agrees)."
-                                 if n["flat"] > noise else ")."))
-    res.note_claim("s7-amplitude-monotonic", steady)
+        res.explain(value, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the {label} changes by "
+                           f"{fmt_q(total, 'deg', '+.3g')} in all ({total / level:+.2%} of its mean "
+                           f"{fmt_q(level, 'deg', '.3g')}; a change shows on the figure from {p.visible_change:.0%} of the level: "
+                           f"{'visible' if seen else 'not visible, so the curve is flat'}); of {len(kinds)} "
+                           f"intervals {n['falls']} fall, {n['rises']} rise and {n['flat']} are flat ({noise} "
+                           f"within the numerical error, largest {fmt_q(float(r.max()) if r.size else math.nan, 'deg', '.2g')}"
+                           + ("; the rest of one sign at some corners of the plausible R, R', α0 box and of the "
+                              "other at others; a step counts only when every corner agrees)."
+                              if n["flat"] > noise else ")."))
+    res.explain("amplitude_monotonic_decreasing", steady)
     if len(freqs):
         _bias_finding(res, p, good, steady)
 
@@ -151,8 +151,8 @@ def _bias_finding(res: Result, p: Fig12Params, good: pd.DataFrame, steady: str) 
             f"{fmt_q(rest[-1], 'deg', '.3g')} at {f[-1]:g} Hz. "
             "Fig. S12 F's falling bias is what such a window shows (s7-bias-monotonic-from-rest), not the steady "
             "state. ")
-    res.note_claim("s7-bias-monotonic", text + steady)
-    res.note_claim("s7-bias-monotonic-from-rest", text)
+    res.explain("bias_monotonic_decreasing", text + steady)
+    res.explain("bias_from_rest_monotonic_decreasing", text)
 
 
 @analysis("fig-s12", params=Fig12Params, sweeps=True, check=_check)
@@ -233,8 +233,8 @@ def fig_s12(ctx) -> Result:
     else:
         text = (f"The model's amplitude {direction} from {f_lo:g} to {f_hi:g} Hz by "
                 f"{fmt_q(abs(d_amp), 'deg', '.3g')}. ")
-    for cid in ("s7-text-direction", "s7-caption-direction"):
-        res.note_claim(cid, text + steady)
+    for name in ("text_direction_holds", "caption_direction_holds"):
+        res.explain(name, text + steady)
     _monotonic_claims(res, p, table, steady)
     res.add_value("buoyancy_weight_fraction", sol.buoyancy_weight_fraction, "1")
     res.add_value("mass_for_stated_fraction", sol.mass_for_stated_fraction, "kg",
@@ -297,14 +297,14 @@ def fig_s12(ctx) -> Result:
         f"F_b,b = {fmt_q(p.buoyancy_force, 'mN')} is {fmt_q(frac, '%', '.1f')} of the "
         f"{fmt_q(p.robot_mass, 'mg')} robot's weight, not 25 %; 25 % would hold for a "
         f"{fmt_q(sol.mass_for_stated_fraction, 'mg', '.0f')} robot.")
-    res.note_claim("s7-text-direction",
-                   f"The torque-limited reading (α0 ∝ 1/f) gives a ratio of {tl_ratio:.2f}, the caption's direction; "
-                   "the text's 'reduces from 10 Hz to 5 Hz' is most likely the slip.")
-    res.note_claim("s7-buoyancy-fraction",
-                   f"{fmt_q(frac, '%', '.1f')} of {fmt_q(p.robot_mass, 'mg')}; 25 % would be a "
-                   f"{fmt_q(sol.mass_for_stated_fraction, 'mg', '.0f')} robot.")
-    res.note_claim("s7-factor-three", f"Steady ratio {ratio:.4f}; torque-limited stroke {tl_ratio:.3f}; fixed "
-                                      f"window {win.ratio_whole:.3f}; closest calibrated {cal.best_ratio:.4f}.")
+    res.explain("text_direction_holds",
+                f"The torque-limited reading (α0 ∝ 1/f) gives a ratio of {tl_ratio:.2f}, the caption's direction; "
+                "the text's 'reduces from 10 Hz to 5 Hz' is most likely the slip.")
+    res.explain("buoyancy_weight_fraction",
+                f"{fmt_q(frac, '%', '.1f')} of {fmt_q(p.robot_mass, 'mg')}; 25 % would be a "
+                f"{fmt_q(sol.mass_for_stated_fraction, 'mg', '.0f')} robot.")
+    res.explain("amplitude_ratio", f"Steady ratio {ratio:.4f}; torque-limited stroke {tl_ratio:.3f}; fixed "
+                                   f"window {win.ratio_whole:.3f}; closest calibrated {cal.best_ratio:.4f}.")
 
     # --- traces from rest (Fig. S12 D/E)
     t, th = sol.traces

@@ -56,10 +56,10 @@ def freefall(ctx) -> Result:
         res.add_value(f"{key}_largest_rise", rise, "1", resolution=None if r is None else float(steps.max() / y.max()),
                       description=f"largest step-to-step rise of {what} / its maximum")
         n = {k: kinds.count(k) for k in ("falls", "rises", "flat")}
-        res.note_claim("s7-lyapunov-decreasing" if key == "lyapunov" else "s7-nonlinear-energy",
-                       f"Of {len(kinds)} steps of {what}, {n['falls']} fall, {n['flat']} are flat (within the numerical "
-                       f"resolution, at most {steps.max() / y.max():.2g} of its maximum) and {n['rises']} rise beyond "
-                       f"it; largest rise {rise:.2g} of the maximum.")
+        res.explain("lyapunov_nonincreasing" if key == "lyapunov" else "energy_nonincreasing",
+                    f"Of {len(kinds)} steps of {what}, {n['falls']} fall, {n['flat']} are flat (within the numerical "
+                    f"resolution, at most {steps.max() / y.max():.2g} of its maximum) and {n['rises']} rise beyond "
+                    f"it; largest rise {rise:.2g} of the maximum.")
     res.add_value("lyapunov_nonincreasing", float(checks["lyapunov"]), "1",
                   description="no step of V rises beyond the numerical resolution")
     r56 = reso("eq56_relative_error")
@@ -68,8 +68,8 @@ def freefall(ctx) -> Result:
     res.add_value("eq56_holds", float(side56 == "below"), "1",
                   description=f"dV/dt matches eq. 56 to below {ff.EQ56_TOLERANCE:g} (relative) beyond resolution")
     if r56 is not None:
-        res.note_claim("s7-eq56", ("Flat: within resolution of the bound. " if side56 == "flat" else "")
-                       + f"Relative error {sol.eq56_relative_error:.3g} ± {r56:.2g} against {ff.EQ56_TOLERANCE:g}.")
+        res.explain("eq56_holds", ("Flat: within resolution of the bound. " if side56 == "flat" else "")
+                    + f"Relative error {sol.eq56_relative_error:.3g} ± {r56:.2g} against {ff.EQ56_TOLERANCE:g}.")
     zeros = sol.pitch_rate_zeros
     res.add_value("pitch_rate_zeros", float(zeros), "1",
                   description="how often θ̇ passes through zero along eq. 54, where V̇ = -α2 θ̇² is zero")
@@ -100,8 +100,8 @@ def freefall(ctx) -> Result:
     res.add_value("eq57_closed_form_matches", float(side57 == "below"), "1",
                   description="closed form and numerics agree below the limit, beyond resolution")
     if r57 is not None:
-        res.note_claim("s7-eq57-closed-form", ("Flat: within resolution of the limit. " if side57 == "flat" else "")
-                       + f"Max difference {e57.max_error:.2g} ± {r57:.2g} rad against a limit of {limit57:.2g} rad.")
+        res.explain("eq57_closed_form_matches", ("Flat: within resolution of the limit. " if side57 == "flat" else "")
+                    + f"Max difference {e57.max_error:.2g} ± {r57:.2g} rad against a limit of {limit57:.2g} rad.")
     k1, k2 = e57.kummer
     res.add_text("eq57_closed_form", (
         "Eq. 57, θ'' + a θ' + b t² θ = 0, solved in closed form (derivation in docs/stability.md):\n"

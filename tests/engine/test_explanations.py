@@ -15,8 +15,7 @@ from ..conftest import EXPERIMENTS
 
 PACKAGE = Path(beerepro.__file__).parent
 #: analyses whose claim notes are still attached by claim id (converted in turn; the list only shrinks)
-PENDING: tuple[str, ...] = ("text_s5_hover.py", "text_s5_identify.py", "text_s5_sweep.py", "text_s5_swim.py",
-                            "text_s7_eq62.py", "text_s7_freefall.py")
+PENDING: tuple[str, ...] = ("text_s5_hover.py", "text_s5_identify.py", "text_s5_sweep.py", "text_s5_swim.py")
 
 
 def _note(out, claim_id):
@@ -65,7 +64,13 @@ def _claim_ids() -> set[str]:
 
 
 def _string_constants(source: str) -> set[str]:
-    return {n.value for n in ast.walk(ast.parse(source)) if isinstance(n, ast.Constant) and isinstance(n.value, str)}
+    """The string constants of ``source`` but those naming the observations a fit targeted (``fitted_to=``):
+    the paper's observations are what a calibration aims at, which the analysis that calibrates must say."""
+    tree = ast.parse(source)
+    said = {id(n) for kw in ast.walk(tree) if isinstance(kw, ast.keyword) and kw.arg == "fitted_to"
+            for n in ast.walk(kw.value)}
+    return {n.value for n in ast.walk(tree)
+            if isinstance(n, ast.Constant) and isinstance(n.value, str) and id(n) not in said}
 
 
 @pytest.mark.parametrize("path", sorted((PACKAGE / "analyses").glob("*.py")), ids=lambda p: p.name)
@@ -78,3 +83,4 @@ def test_no_analysis_names_a_claim(path):
 
 def test_the_check_finds_a_claim_id_in_code():
     assert _string_constants('res.note_claim("s1-r59", "x")') & _claim_ids() == {"s1-r59"}
+    assert _string_constants('res.add_value("r", 1.0, fitted_to=("s1-r59",))') & _claim_ids() == set()
