@@ -222,6 +222,7 @@ class StartRun:
     stop: str = ""
     history: list[float] = field(default_factory=list)   # best merit after each generation
     hint: object = None                     # what the evaluation of its best point returned third
+    best_at: int = -1                       # index of ``best`` in the outcome's points (-1: no finite merit yet)
 
     @property
     def feasible(self) -> bool:
@@ -300,6 +301,7 @@ def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, pops
                 start_of.append(i)
                 if m < r.best_merit:
                     r.best, r.best_objective, r.best_violations, r.best_merit = x.copy(), float(f), v, m
+                    r.best_at = len(points) - 1
                     if len(got) > 2:
                         hint[i] = r.hint = got[2]
             es_list[i].tell(xs, ms)

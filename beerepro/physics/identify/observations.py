@@ -230,7 +230,7 @@ def lift_spread(job: tuple) -> dict:
             "runs": len(r), "failed": int(len(r) - f.size)}
 
 
-def search_judgement(o: ObservationSettings, m: dict, sp: SolvedPoint, duration: float) -> tuple[float, dict]:
+def search_judgement(o: ObservationSettings, m: dict, duration: float) -> tuple[float, dict]:
     """The objective and the violation of every observation at one point of :func:`measure_solved`.
 
     objective: the 9 Hz pitch amplitude over its limit (feasible at most 1; 10 when the run failed).

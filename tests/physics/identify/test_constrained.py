@@ -178,3 +178,15 @@ def test_toy_drive_solve_meets_its_target_wherever_it_is_reachable(x0, target):
         assert abs(v - target) <= 1e-4
     else:
         assert a in (0.0, 2.0) or abs(v - target) > 1e-4
+
+
+def test_each_start_knows_where_its_best_point_is():
+    def evaluate(us, hints):  # a bowl at 0.3 in every coordinate, no constraint
+        return [(float(np.sum((u - 0.3) ** 2)), np.zeros(1)) for u in us]
+
+    out = cs.search(evaluate, np.array([[0.9, 0.9], [0.1, 0.8]]), max_evaluations=40, popsize=4, seed=1)
+    for i, r in enumerate(out.runs):
+        own = [k for k, s in enumerate(out.start_of) if s == i]
+        merits = [cs.merit(*out.values[k]) for k in own]
+        assert r.best_at == own[int(np.argmin(merits))]  # the first of its smallest merits
+        assert np.array_equal(out.points[r.best_at], r.best) and cs.merit(*out.values[r.best_at]) == r.best_merit

@@ -15,7 +15,7 @@ def judge(**m):
             "max_tilt_high": np.radians(20), "ascent_speed_high": 0.03, "lift_to_weight_air": 1.2,
             "max_tilt_low": np.pi / 2, "final_rise_low": -0.05}
     base.update(m)
-    return ob.search_judgement(O, base, SP, DUR)
+    return ob.search_judgement(O, base, DUR)
 
 
 def test_a_point_meeting_every_observation():
