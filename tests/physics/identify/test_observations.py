@@ -3,10 +3,9 @@ import numpy as np
 import pytest
 
 from beerepro.physics.identify import observations as ob
-from beerepro.physics.identify.observations import ObservationSettings, SolvedPoint
+from beerepro.physics.identify.observations import ObservationSettings
 
 O = ObservationSettings()
-SP = SolvedPoint(0.0125, 5e-4, 15e-6, 80e-6)
 DUR = 2.0
 
 
