@@ -33,17 +33,22 @@ def test_a_sample_is_the_run_with_those_values():
 
 
 @pytest.mark.slow
-def test_sample_verdicts_do_not_depend_on_their_batch_mates():
+def test_sample_verdicts_do_not_depend_on_their_batch_mates(shipped_run):
     """fig-s12 solves its sweep in vectorised batches: a sample run alone, in a serial batch and on a
-    process pool beside other samples gives the same verdicts and values, bit for bit."""
+    process pool beside other samples gives the same verdicts and values, bit for bit.  The samples take
+    the default run's dependency map, as `fragility` hands it to them (each tracing its own would cost
+    two thirds of every run and test nothing of the batches)."""
+    from beerepro.engine.run import runner
+
     p = frag.plan("fig-s12", samples=3, seed=11)
-    js = frag.jobs(p)
+    js = frag.jobs(p, runner.dependency_map(shipped_run("fig-s12").result))
     alone = frag.evaluate_sample(js[2])
-    serial = SerialExecutor().map(frag.evaluate_sample, js)
+    serial = SerialExecutor().map(frag.evaluate_sample, js[1:])
     pool = ProcessExecutor(2).map(frag.evaluate_sample, [js[3], js[2], js[1]])
-    assert serial[2] == alone
+    assert serial[1] == alone
     assert pool[1] == alone
-    assert serial[3] == pool[0]
+    assert serial[2] == pool[0] and serial[0] == pool[2]
+    assert len({str(x) for x in serial}) == 3  # three different samples: the comparison can fail
 
 
 @pytest.mark.slow

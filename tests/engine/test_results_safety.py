@@ -96,7 +96,7 @@ def _writer(res, n):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("n", [4, 8])
+@pytest.mark.parametrize("n", [8])  # eight writers on two cores: every race a smaller number meets, and more
 def test_concurrent_writers_all_succeed_and_leave_one_consistent_folder(tmp_path, n):
     res = tmp_path / "res"
     beerepro.run("fig-s4", results=res)
