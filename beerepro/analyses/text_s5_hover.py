@@ -61,12 +61,12 @@ def hover(ctx) -> Result:
     res.add_value("lift_supports_weight", float(side == "above"), "1", basis="calibrated",
                   derived_from=("mean_lift",), description="cycle-mean lift above the weight beyond resolution")
     if r_lift is not None:
-        res.note_claim("movie-s1-lift-carries-weight",
-                       (f"Flat: lift − weight = {fmt_q(h.mean_lift - h.weight, 'mN', '+.3g')} is within the "
-                        f"numerical resolution ({fmt_q(r_lift, 'mN', '.2g')}), so the model says neither that it "
-                        "hovers nor that it does not. " if side == "flat" else "")
-                       + f"Cycle-mean lift {fmt_q(h.mean_lift, 'mN', '.4g', bare=True)} ± {fmt_q(r_lift, 'mN', '.2g')} "
-                         f"against the {fmt_q(h.weight, 'mN', '.4g')} weight.")
+        res.explain("lift_supports_weight",
+                    (f"Flat: lift − weight = {fmt_q(h.mean_lift - h.weight, 'mN', '+.3g')} is within the "
+                     f"numerical resolution ({fmt_q(r_lift, 'mN', '.2g')}), so the model says neither that it "
+                     "hovers nor that it does not. " if side == "flat" else "")
+                    + f"Cycle-mean lift {fmt_q(h.mean_lift, 'mN', '.4g', bare=True)} ± {fmt_q(r_lift, 'mN', '.2g')} "
+                      f"against the {fmt_q(h.weight, 'mN', '.4g')} weight.")
     res.notes.append(
         f"In a fluid of {p.fluid_density:g} kg/m³ at {p.frequency:g} Hz "
         f"({'body clamped' if p.clamp_body else 'free body'}), over the last {K} periods: stroke "

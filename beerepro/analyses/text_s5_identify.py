@@ -395,7 +395,7 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
                     f"{drive / p.rated_torque:.2g} times the quoted actuator torque; lift/weight in air "
                     f"{ls['median']:.3g} (5-95 % {ls['p05']:.3g}-{ls['p95']:.3g} over {ls['runs']} drives within "
                     f"{p.lift_perturbation:.0e} of it).")
-        res.note_claim(f"identify-feasible-{model}", evidence)
+        res.explain(f"feasible_{key}", evidence)
         res.notes.append(f"Model {model}: {evidence}")
     res.add_table("observations", pd.DataFrame(rows))
     res.add_table("trajectories", pd.concat(traj, ignore_index=True) if traj else pd.DataFrame(

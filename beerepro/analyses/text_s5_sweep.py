@@ -130,13 +130,6 @@ def _trends(t: pd.DataFrame, p: SweepParams, fine: dict[float, dict]):
     return values, notes
 
 
-def _note_value(ctx, res: Result, value: str, text: str) -> None:
-    """Attach ``text`` to the note of every claim of the spec that computes ``value``."""
-    for c in ctx.resolved.spec.claims if text else ():
-        if c.computed == value:
-            res.note_claim(c.id, text)
-
-
 @analysis("swim-sweep", params=SweepParams, inputs=PLANFORM_INPUT, sweeps=True, check=robot)
 def swim_sweep(ctx) -> Result:
     """Frequency sweep of the swimming model: pitch amplitude, bias, ascent speed and stability."""
@@ -161,17 +154,17 @@ def swim_sweep(ctx) -> Result:
         value, unit, r = trends[k]
         res.add_value(k, value, unit, basis=cb, resolution=r,
                       description=f"resolution: {rz.HOW}" if r is not None else "")
-        _note_value(ctx, res, k, notes.get(k, ""))
+        res.explain(k, notes.get(k, ""))
     res.add_value("stable_points", float(table["stable"].sum()), "1")
     if not table["stable"].any():
-        res.note_claim("movie-s5-5hz-plunges", "Only trivially: no frequency of the sweep is stable with these "
-                       "assumptions (the robot sinks at every frequency), so 5 Hz failing says nothing about frequency.")
+        res.explain("low_frequency_unstable", "Only trivially: no frequency of the sweep is stable with these "
+                    "assumptions (the robot sinks at every frequency), so 5 Hz failing says nothing about frequency.")
     if (table["mean_ascent_speed_mps"] <= 0).all():
-        for cid in ("fig-s2-stable-9hz", "fig-s2-speed-2cm-s", "movie-s5-11hz-rises"):
-            res.note_claim(cid, "The modelled wings do not lift the robot's weight net of buoyancy at any swept "
-                           "frequency: the hinge barely pitches at low frequency (angle of attack near 90°, drag "
-                           "but little lift). A larger stroke makes it rise: see the calibrated-drive claims and "
-                           "docs/dynamics.md.")
+        for name in ("resonant_stable", "resonant_ascent_speed", "high_frequency_stable"):
+            res.explain(name, "The modelled wings do not lift the robot's weight net of buoyancy at any swept "
+                        "frequency: the hinge barely pitches at low frequency (angle of attack near 90°, drag "
+                        "but little lift). A larger stroke makes it rise: see the calibrated-drive claims and "
+                        "docs/dynamics.md.")
     sim_s, wall_s = table["simulated_s"].sum(), table["wall_s"].sum()
     res.add_timing("simulated_seconds_per_wall_second", sim_s / max(wall_s, 1e-12))
     fr = _nearest(table, p.resonant_frequency)
@@ -201,9 +194,8 @@ CAL_UNITS = {"resonant_ascent_speed": "m/s", "resonant_pitch_amplitude": "rad"}
 def _no_calibration(res: Result, why: str) -> None:
     for k in CAL_VALUES:
         res.add_value(f"cal_{k}", float("nan"), CAL_UNITS.get(k, "1"), basis="calibrated")
-    for cid in ("fig-s2-speed-calibrated", "fig-s2-pitch-under-5deg-calibrated", "movie-s5-5hz-plunges-calibrated",
-                "movie-s5-11hz-rises-calibrated", "fig-s12f-amplitude-falls-calibrated"):
-        res.note_claim(cid, f"Not evaluated: {why}.")
+    for k in CAL_VALUES:
+        res.explain(f"cal_{k}", f"Not evaluated: {why}.")
 
 
 def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
@@ -229,7 +221,7 @@ def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
         value, unit, r = trends[k]
         res.add_value(f"cal_{k}", value, unit, basis="calibrated", resolution=r, fitted_to=fits,
                       description=f"resolution: {rz.HOW}" if r is not None else "")
-        _note_value(ctx, res, f"cal_{k}", notes.get(k, ""))
+        res.explain(f"cal_{k}", notes.get(k, ""))
     fr = _nearest(t, p.resonant_frequency)
     res.notes.append(
         f"Calibrated drive: A = {fmt_q(A, 'uN*m', '.1f')} gives {fmt_q(fr['mean_ascent_speed_mps'], 'cm/s', '.2f')} at "

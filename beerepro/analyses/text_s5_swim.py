@@ -137,9 +137,8 @@ def swim(ctx) -> Result:
                   description="first Text S7.2 condition only: max |pitch|, |roll| < 90 deg beyond the numerical "
                               "resolution over a complete run")
     if fine:
-        res.note_claim("movie-s6-upright-11hz", rz.flat_sentence(rz.Conditions(cond.complete, cond.upright, "holds",
-                                                                              "")) + cond.text + ".")
-        res.note_claim("movie-s6-stable-ascent-11hz", rz.flat_sentence(cond) + cond.text + ".")
+        res.explain("upright", rz.flat_sentence(rz.Conditions(cond.complete, cond.upright, "holds", "")) + cond.text + ".")
+        res.explain("stable", rz.flat_sentence(cond) + cond.text + ".")
     res.add_value("run_complete", float(sim.status == "ok"), "1")
     res.add_timing("wall_time_per_simulated_second", sim.wall_s / max(sim.t_end, 1e-12))
     wing_force = r.mean_wing_vertical_force

@@ -14,8 +14,6 @@ from beerepro.engine.store.result import Result
 from ..conftest import EXPERIMENTS
 
 PACKAGE = Path(beerepro.__file__).parent
-#: analyses whose claim notes are still attached by claim id (converted in turn; the list only shrinks)
-PENDING: tuple[str, ...] = ("text_s5_hover.py", "text_s5_identify.py", "text_s5_sweep.py", "text_s5_swim.py")
 
 
 def _note(out, claim_id):
@@ -56,10 +54,16 @@ def test_an_explanation_of_a_value_the_analysis_never_added_is_its_own_mistake(m
     assert text_s1_plates  # the analysis whose values were withheld
 
 
-def _claim_ids() -> set[str]:
+def _claim_ids(module: str | None = None) -> set[str]:
+    """The claim ids of every shipped spec, or of the specs whose analysis ``module`` (a file name) registers."""
+    import beerepro.api_base  # noqa: F401  (the engine handed its analysis loader)
+    from beerepro.engine.spec import registry
+
     ids = set()
     for path in EXPERIMENTS.glob("*.yaml"):
-        ids |= {c["id"] for c in yaml.safe_load(path.read_text()).get("claims") or []}
+        data = yaml.safe_load(path.read_text())
+        if module is None or registry.get(data["analysis"]).module.rsplit(".", 1)[-1] + ".py" == module:
+            ids |= {c["id"] for c in data.get("claims") or []}
     return ids
 
 
@@ -75,12 +79,12 @@ def _string_constants(source: str) -> set[str]:
 
 @pytest.mark.parametrize("path", sorted((PACKAGE / "analyses").glob("*.py")), ids=lambda p: p.name)
 def test_no_analysis_names_a_claim(path):
-    if path.name in PENDING:
-        pytest.skip("notes still attached by claim id")
-    named = _string_constants(path.read_text(encoding="utf-8")) & _claim_ids()
+    own = _claim_ids(path.name)
+    named = _string_constants(path.read_text(encoding="utf-8")) & own
     assert not named, f"{path.name} names claims {sorted(named)}: explain the value the claim computes instead"
 
 
 def test_the_check_finds_a_claim_id_in_code():
+    assert "s1-r59" in _claim_ids("text_s1_plates.py") and "s1-r59" not in _claim_ids("text_s5_hover.py")
     assert _string_constants('res.note_claim("s1-r59", "x")') & _claim_ids() == {"s1-r59"}
     assert _string_constants('res.add_value("r", 1.0, fitted_to=("s1-r59",))') & _claim_ids() == set()

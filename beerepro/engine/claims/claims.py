@@ -250,8 +250,6 @@ def evaluate(resolved: Resolved, result: Result) -> pd.DataFrame:
                 notes.append(render_note(text.strip(), resolved, result,
                                          _where(resolved.path, resolved.lines, ("claims", i, field_name)),
                                          f"claims.{i}.{field_name}"))
-        if c.id in result.claim_notes:
-            notes.append(result.claim_notes[c.id])
         if c.computed in result.explanations:
             notes.append(result.explanations[c.computed])
         own_data = resolved.user_fit and "user-data" in resolved.input_basis.values()

@@ -36,7 +36,6 @@ class Result:
     values: dict[str, Value] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     texts: dict[str, str] = field(default_factory=dict)
-    claim_notes: dict[str, str] = field(default_factory=dict)
     # {value name: sentences}: what the analysis says of a value; every claim that computes the value shows it
     explanations: dict[str, str] = field(default_factory=dict)
     claims: pd.DataFrame | None = None
@@ -100,11 +99,6 @@ class Result:
             return
         prev = self.explanations.get(value)
         self.explanations[value] = f"{prev} {text}" if prev else text
-
-    def note_claim(self, claim_id: str, note: str) -> None:
-        """Attach an analysis-side explanation to a claim's note."""
-        prev = self.claim_notes.get(claim_id)
-        self.claim_notes[claim_id] = f"{prev} {note}" if prev else note
 
     def value(self, name: str) -> float:
         return self.values[name].value
