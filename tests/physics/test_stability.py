@@ -302,3 +302,15 @@ def test_calibration_takes_dataclasses_and_reports_per_wing_term():
 
 def test_eq57_coefficients():
     assert eq57.eq57_coefficients(2.0, 1.0, 3.0, 10.0, 0.5) == pytest.approx((0.5, 3.0 * 100 * 0.5 / 2.0))
+
+
+@pytest.mark.parametrize("spec", ["fig-s12", "stability-map"])
+def test_the_printed_eq62_coefficients_are_the_specs_stated_ones(spec):
+    """eq62.PRINTED (what the Text S5 sweep sets beside the 10-DOF model) and the two Text S7.2 specs state
+    the same numbers: written once in code, and the specs cannot drift from them unnoticed."""
+    import beerepro
+    from beerepro.physics.stability import PRINTED
+
+    shown = beerepro.show(spec)
+    for name, value in PRINTED.items():
+        assert shown.params[name] == pytest.approx(value, rel=1e-12), name

@@ -195,8 +195,7 @@ def eq62_beside(stroke_amplitude, frequency, P: RobotParams):
     ok = np.isfinite(a0)
     if not ok.any():
         return None
-    model = st.PitchModel(A0=1e-9, A1=2e-4, A2=5e-8, buoyancy_force=0.2e-3, buoyancy_arm=2e-3, bias_torque=1e-7,
-                          wing_span=P.wing_length, mean_chord=P.mean_chord,
+    model = st.PitchModel(**st.PRINTED, wing_span=P.wing_length, mean_chord=P.mean_chord,
                           stroke_amplitude=np.where(ok, a0, np.nanmean(a0)), frequency=np.asarray(frequency, float))
     ss = st.steady_state(model)
     return ss.amplitude, ss.bias, ss.status

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from .calibration import Calibration, Wing, WingBox, amplitude_ratio, calibrate_ratio, stroke_exponent_for_ratio
 from .eq57 import eq57_basis, eq57_closed_form, eq57_kummer_parameters, eq57_numeric, eq57_residual, eq58_variant
-from .eq62 import (MODEL_FIELDS, Eq62Kernel, PitchModel, ShootingOptions, kernel_for, natural_frequency,
+from .eq62 import (MODEL_FIELDS, PRINTED, Eq62Kernel, PitchModel, ShootingOptions, kernel_for, natural_frequency,
                    simulate, solve_points, stack, steady_state, torque_limited_stroke, window_amplitude)
 from .freefall import (characteristic_roots, energy_nonlinear, energy_rate_nonlinear, integrate_freefall,
                        linear_coefficients, linear_decay_rate, linear_solution, lyapunov_linear,

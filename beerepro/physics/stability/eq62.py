@@ -47,6 +47,10 @@ class PitchModel:
 #: the coefficients of eq. 62, in declaration order
 MODEL_FIELDS = tuple(f.name for f in dataclasses.fields(PitchModel))
 
+#: the values Text S7.2 prints for eq. 62's coefficients (SI): fig-s12 and stability-map state them as their
+#: assumptions, and the Text S5 sweep sets eq. 62 beside the 10-DOF model with them
+PRINTED = {"A0": 1e-9, "A1": 2e-4, "A2": 5e-8, "buoyancy_force": 0.2e-3, "buoyancy_arm": 2e-3, "bias_torque": 1e-7}
+
 
 def stack(models: Sequence[PitchModel]) -> PitchModel:
     """One vectorised :class:`PitchModel` from scalar ones (or anything with its fields, e.g. a
