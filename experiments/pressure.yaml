@@ -66,7 +66,7 @@ claims:
     computed: reference_negative_before_exit
     target: true
     verdict: not-checkable
-    note: "The absolute pulse widths of the synthetic traces were chosen to match this observation."
+    note_shipped: "The absolute pulse widths of the shipped synthetic traces were chosen to match this observation."
   - id: s4-openings-positive-until-exit
     claim: With micro-openings the chamber has left the water before the pressure turns negative (Fig. S7D).
     where: Text S4, para 11; Fig. S7D
@@ -74,4 +74,4 @@ claims:
     computed: negative_before_exit
     target: true
     verdict: not-checkable
-    note: "The absolute pulse widths of the synthetic traces were chosen to match this observation."
+    note_shipped: "The absolute pulse widths of the shipped synthetic traces were chosen to match this observation."

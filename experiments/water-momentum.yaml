@@ -96,7 +96,8 @@ claims:
     unit: N
     computed: mean_explosion_force_first_ms
     tolerance: {rounding: false}
-    note: "'Several' read as 2–10 N, for the mean of P·A_t over the first ms; the calibrated trace fixes the impulse up to exit, most of which arrives in the first ms."
+    note: "'Several' read as 2–10 N, for the mean of P·A_t over the first ms."
+    note_shipped: "The shipped trace is calibrated to the impulse up to exit, most of which arrives in the first ms."
   - id: s4-fexpl-several-n-sealed
     claim: Without micro-openings the explosion force is several newtons during the first millisecond.
     where: Text S4, after eq. 7
@@ -111,7 +112,7 @@ claims:
     unit: m/s
     computed: eq8_exit_speed
     tolerance: {rel: 0.1}
-    note: "Eq. 8 with the p_w of eq. 2: the neglected drag impulse is of the size of the robot's own momentum."
+    note: "Eq. 8 with the p_w of eq. 2: the drag impulse it neglects is {drag_impulse|mN*s:+.2f} mN·s (against the motion), beside the robot's own momentum of {robot_momentum|mN*s:.2f} mN·s."
   - id: s4-eq8-sealed
     claim: "Eq. 8 gives the sealed robot's 1 m/s."
     where: Text S4, eq. 8

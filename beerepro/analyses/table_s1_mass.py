@@ -31,6 +31,18 @@ def _check_rows(ctx, df) -> None:
                             where=f"{where}:{first + i}", key="mass_mg_low")
 
 
+def _against(what: str, robot: float, lo: float, hi: float) -> str:
+    """How ``what``, a robot of mass ``robot``, stands against the components' sum lo..hi (kg), in words that
+    hold for either sign."""
+    if robot > hi:
+        return (f"{what} is {fmt_q(robot, 'mg')}, {fmt_q(robot - hi, 'mg', '.1f')} more than the largest sum "
+                "(wiring, tethers?)")
+    if robot < lo:
+        return (f"{what} is {fmt_q(robot, 'mg')}, {fmt_q(lo - robot, 'mg', '.1f')} less than the smallest sum: the "
+                "table holds more than the robot")
+    return f"{what} is {fmt_q(robot, 'mg')}, within the sum's range"
+
+
 @analysis("table-s1", params=mass.MassParams,
           inputs={"data": Input(("component", "quantity", "mass_mg_low", "mass_mg_high"), text=("component",), key=("component",),
                                 integer=("quantity",), ranges={"quantity": (0, MAX_QUANTITY, "(pieces)"),
@@ -60,7 +72,8 @@ def mass_budget(ctx) -> Result:
     for label, short in (("hover", sol.shortfall_hover), ("model", sol.shortfall_model)):
         res.add_value(f"shortfall_{label}", short, "kg", basis=b,
                       description=f"{label} mass minus the largest component sum")
-    res.notes.append(f"Components sum to {fmt_q(lo, 'mg', '.1f', bare=True)}–{fmt_q(hi, 'mg', '.1f')}; the hovering "
-                     f"robot is {fmt_q(p.hover_robot_mass, 'mg')} ({fmt_q(sol.shortfall_hover, 'mg', '+.1f')} "
-                     f"beyond the largest sum); Table S2 uses {fmt_q(p.model_robot_mass, 'mg')}.")
+    res.notes.append(f"Components sum to {fmt_q(lo, 'mg', '.1f', bare=True)}–{fmt_q(hi, 'mg', '.1f')}; "
+                     + "; ".join(_against(what, mass_, lo, hi) for what, mass_ in
+                                 (("the hovering robot", p.hover_robot_mass), ("Table S2's model", p.model_robot_mass)))
+                     + ".")
     return res

@@ -95,6 +95,7 @@ def water_momentum(ctx) -> Result:
         vals = {
             "water_momentum": (b.water_momentum, "N*s"), "net_impulse": (b.net_impulse, "N*s"),
             "robot_momentum": (b.robot_momentum, "N*s"), "explosion_impulse": (b.terms["explosion"], "N*s"),
+            "drag_impulse": (b.terms["drag"], "N*s"),
             "eq8_water_momentum": (b.eq8_water_momentum, "N*s"), "eq8_exit_speed": (c.eq8_exit_speed, "m/s"),
             "momentum_fraction": (b.robot_momentum / b.net_impulse, "1"),
             "water_momentum_profile_min": (lo, "N*s"), "water_momentum_profile_max": (hi, "N*s"),
@@ -119,8 +120,7 @@ def water_momentum(ctx) -> Result:
             res.add_value(f"reference_{k}", float("nan"), res.values[k].unit, basis=calibrated_basis(ctx, "pressure"),
                           description="no reference trace")
         res.notes.append("No reference pressure trace: the reference case is not computed (its values are NaN).")
-        for name in ("reference_water_momentum", "reference_stated_momentum_fraction",
-                     "reference_mean_explosion_force_first_ms", "reference_eq8_exit_speed"):
+        for name in ("reference_water_momentum", "reference_mean_explosion_force_first_ms", "reference_eq8_exit_speed"):
             res.explain(name, "Not computed: no reference pressure trace was given.")
     res.add_table("impulse_budget", pd.DataFrame(budget_rows), units={"impulse_mn_s": "mN*s"})
     res.add_table("profile_sensitivity", pd.DataFrame(prof_rows),

@@ -87,8 +87,11 @@ def takeoff_speed(ctx) -> Result:
          "note": one if r.one_trial_group else ""} for r in sol.reductions],
         columns=["from_group", "to_group", "axis", "reduction_pct", "ci_low_pct", "ci_high_pct", "confidence", "note"])
     for r in sol.reductions:
-        res.add_value(f"{'vx' if r.axis == 'horizontal' else 'vz'}_reduction_{reduction_stem(r)}",
-                      r.reduction_pct / 100, "1", basis=basis)
+        name = f"{'vx' if r.axis == 'horizontal' else 'vz'}_reduction_{reduction_stem(r)}"
+        res.add_value(name, r.reduction_pct / 100, "1", basis=basis)
+        for end, pct in (("low", r.ci_low_pct), ("high", r.ci_high_pct)):
+            res.add_value(f"{name}_ci_{end}", pct / 100, "1", basis=basis,
+                          description=f"{end} end of its {100 * r.confidence:g} % bootstrap interval")
     res.add_table("group_reductions", reductions)
     _paper_statements(res, sol, basis)
     res.add_table("example_tracks", pd.DataFrame(
