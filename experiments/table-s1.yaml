@@ -20,7 +20,7 @@ claims:
     unit: mg
     computed: total_mass_mid
     tolerance: {abs: 3.5}
-    note: "The components sum to {total_mass_low|mg:.1f}–{total_mass_high|mg:.1f} mg. The tolerance, 3.5 mg, is half the 8–15 mg adhesive range that Table S1 states."
+    note: "The components sum to {total_mass_low|mg:.1f}–{total_mass_high|mg:.1f} mg. The tolerance is half the 8–15 mg adhesive range that Table S1 states."
   - id: ts1-sum-170mg
     claim: The components of Table S1 make up the 170 mg mass of Table S2.
     where: Table S1; Table S2
