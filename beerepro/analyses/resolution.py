@@ -14,18 +14,17 @@ import numpy as np
 
 from beerepro.engine.claims import direction
 from beerepro.engine.store.quantities import fmt_q
+from ..physics.dynamics.simulate import UPRIGHT_LIMIT
 
 #: the fine run's relative tolerance is the spec's rtol divided by this ...
 RTOL_FACTOR = 10.0
 #: ... and it samples its output this many times more densely (the summary's maxima are sampled)
 SAMPLES_FACTOR = 2
-#: Text S7.2's first condition: max |pitch| and max |roll| below this (deg)
-UPRIGHT_LIMIT_DEG = 90.0
 
-#: the numeric summary columns whose resolution is estimated -> the unit each is written in (pint's spelling)
-SUMMARY_SI = {"max_abs_pitch_deg": "deg", "max_abs_roll_deg": "deg", "pitch_amplitude_deg": "deg",
-              "pitch_bias_deg": "deg", "mean_ascent_speed_mps": "m/s", "stroke_amplitude_deg": "deg",
-              "hinge_pitch_amplitude_deg": "deg"}
+#: the numeric summary entries (of the physics' summary and sweep rows) whose resolution is estimated -> their
+#: SI unit (pint's spelling)
+SUMMARY_SI = {"max_abs_pitch": "rad", "max_abs_roll": "rad", "pitch_amplitude": "rad", "pitch_bias": "rad",
+              "mean_ascent_speed_mps": "m/s", "stroke_amplitude": "rad", "hinge_pitch_amplitude": "rad"}
 
 HOW = (f"rerun at rtol/{RTOL_FACTOR:g} with {SAMPLES_FACTOR}x the output samples: |coarse - fine| plus the fine "
        "run's relative tolerance times |fine|")
@@ -45,7 +44,7 @@ def error(coarse: float, fine: float, rtol_fine: float) -> float:
 
 
 def row_resolution(coarse: dict, fine: dict, rtol_fine: float) -> dict[str, float]:
-    """The error estimate of every numeric summary column both rows have (same units as the rows)."""
+    """The error estimate of every numeric summary entry both rows have (SI, as the rows)."""
     return {k: error(coarse[k], fine[k], rtol_fine) for k in SUMMARY_SI if k in coarse and k in fine}
 
 
@@ -77,18 +76,19 @@ class Conditions:
 
 
 def conditions(row: dict, res: dict[str, float], complete: bool) -> Conditions:
-    """Max |pitch|, |roll| < 90° and mean ascent speed > 0 of a summary ``row`` (degrees, m/s), each
-    margin compared with its resolution ``res`` (same units)."""
+    """Max |pitch|, |roll| < 90° and mean ascent speed > 0 of a summary ``row`` (SI: rad, m/s), each
+    margin compared with its resolution ``res`` (SI)."""
     kinds = {}
-    for k in ("max_abs_pitch_deg", "max_abs_roll_deg"):
+    for k in ("max_abs_pitch", "max_abs_roll"):
         kinds[k] = {"below": "holds", "above": "fails", "flat": "flat"}[
-            margin(row[k], UPRIGHT_LIMIT_DEG, res.get(k, math.nan))]
+            margin(row[k], UPRIGHT_LIMIT, res.get(k, math.nan))]
     up = "fails" if "fails" in kinds.values() else ("flat" if "flat" in kinds.values() else "holds")
     v, rv = row["mean_ascent_speed_mps"], res.get("mean_ascent_speed_mps", math.nan)
     rising = {"above": "holds", "below": "fails", "flat": "flat"}[margin(v, 0.0, rv)]
-    text = (f"max |pitch| {row['max_abs_pitch_deg']:.4g}° ± {res.get('max_abs_pitch_deg', math.nan):.2g}° and max "
-            f"|roll| {row['max_abs_roll_deg']:.3g}° ± {res.get('max_abs_roll_deg', math.nan):.2g}° against "
-            f"{UPRIGHT_LIMIT_DEG:g}° (upright: {up}); mean ascent speed {fmt_q(v, 'cm/s', '+.4g', bare=True)} ± "
+    text = (f"max |pitch| {fmt_q(row['max_abs_pitch'], 'deg', '.4g')} ± "
+            f"{fmt_q(res.get('max_abs_pitch', math.nan), 'deg', '.2g')} and max |roll| "
+            f"{fmt_q(row['max_abs_roll'], 'deg', '.3g')} ± {fmt_q(res.get('max_abs_roll', math.nan), 'deg', '.2g')} "
+            f"against {fmt_q(UPRIGHT_LIMIT, 'deg', 'g')} (upright: {up}); mean ascent speed {fmt_q(v, 'cm/s', '+.4g', bare=True)} ± "
             f"{fmt_q(rv, 'cm/s', '.2g')} "
             f"(rising: {rising})")
     if not complete:

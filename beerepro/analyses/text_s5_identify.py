@@ -299,23 +299,25 @@ def swim_identify(ctx) -> Result:
     res.add_table("front", front)
     res.add_table("sensitivity", sens)
     res.add_table("accuracy", accuracy(samples))
-    res.add_table("mechanism", mechanism(ctx, p, sets, unk))
+    res.add_table("mechanism", mechanism(ctx, p, sets, unk), units=MECHANISM_UNITS, row_units={"value": "unit"})
     _report(res, p, samples, sets, again, spread, front)
     return _calibrated(res)
 
 
 def mechanism(ctx, p, sets, unk) -> pd.DataFrame:
-    """The workflow's :func:`~..physics.identify.workflow.mechanism` as tables/mechanism.csv shows it: columns
-    model, parameter, level (fraction of the range), value (in the unknown's unit), unit, pitch_amplitude_deg,
-    ascent_speed_cm_s, status."""
+    """The workflow's :func:`~..physics.identify.workflow.mechanism` rows (SI) named as tables/mechanism.csv
+    writes them (:data:`MECHANISM_UNITS`): columns model, parameter, level (fraction of the range), value (written
+    in the unknown's unit, the column unit), unit, pitch_amplitude_deg, ascent_speed_cm_s, status."""
     rows = wf.mechanism(ctx.map, p, sets, unk)
-    return pd.DataFrame([{"model": r["model"], "parameter": r["parameter"], "level": r["level"],
-                          "value": r["value"] * from_si(1.0, r["unit"]), "unit": r["unit"],
-                          "pitch_amplitude_deg": r["pitch_amplitude_deg"],
-                          "ascent_speed_cm_s": r["ascent_speed"] * from_si(1.0, "cm/s"), "status": r["status"]}
-                         for r in rows],
+    return pd.DataFrame([{"model": r["model"], "parameter": r["parameter"], "level": r["level"], "value": r["value"],
+                          "unit": r["unit"], "pitch_amplitude_deg": r["pitch_amplitude"],
+                          "ascent_speed_cm_s": r["ascent_speed"], "status": r["status"]} for r in rows],
                         columns=["model", "parameter", "level", "value", "unit", "pitch_amplitude_deg",
                                  "ascent_speed_cm_s", "status"])
+
+
+#: the written units of tables/mechanism.csv (its value column in each row's unit)
+MECHANISM_UNITS = {"pitch_amplitude_deg": "deg", "ascent_speed_cm_s": "cm/s"}
 
 
 

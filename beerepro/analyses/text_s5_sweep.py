@@ -7,14 +7,14 @@ import numpy as np
 import pandas as pd
 
 from beerepro.engine.spec.registry import analysis
-from beerepro.engine.store.quantities import fmt_q, si_of
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..params import flag, quantity
 from ..physics.identify.observations import fitted_to_ascent
 from ..physics.dynamics import scenarios
 from ..plots import text_s5_sweep as _figures  # noqa: F401  (registers the figures)
 from . import resolution as rz
-from .text_s5_swim import PLANFORM_INPUT, SwimParams, column_units, in_si, planform, robot
+from .text_s5_swim import ANGLE_UNIT, PLANFORM_INPUT, SwimParams, planform, robot, written
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -36,17 +36,19 @@ def _nearest(table: pd.DataFrame, f: float) -> pd.Series:
 
 
 def _sweep_table(ctx, jobs) -> pd.DataFrame:
-    """One row per job (:func:`scenarios.run_point`), by frequency: angles in degrees, as the resolution
-    checks (:mod:`.resolution`) read them; :func:`_written` is what a table holds."""
+    """One row per job (:func:`scenarios.run_point`), by frequency, in SI as the physics returns it (angles in
+    rad); :func:`_written` is the table as a Result holds it."""
     scenarios.warm_kernels()  # compile once here, not once per worker process
     return pd.DataFrame(ctx.map(scenarios.run_point, jobs)).sort_values("frequency_hz").reset_index(drop=True)
 
 
 def _written(table: pd.DataFrame, extra: pd.DataFrame | None = None) -> tuple[pd.DataFrame, dict[str, str]]:
-    """A sweep table as a Result holds it, in SI, with ``extra`` (SI) beside it, and its columns' units."""
-    t = in_si(table.drop(columns=["wall_s"], errors="ignore"))
-    t = t if extra is None else pd.concat([t, extra], axis=1)
-    return t, column_units(t.columns)
+    """A sweep table as a Result holds it (SI, each column named as written), with ``extra`` (SI, its angle
+    columns named ``*_deg``) beside it, and the columns' units."""
+    t, units = written(table.drop(columns=["wall_s"], errors="ignore"), scenarios.SWEEP_ANGLES)
+    if extra is None:
+        return t, units
+    return pd.concat([t, extra], axis=1), units | {c: ANGLE_UNIT for c in extra.columns if str(c).endswith("_deg")}
 
 
 def _stable_list(t: pd.DataFrame) -> str:
@@ -101,15 +103,14 @@ def _trends(t: pd.DataFrame, p: SweepParams, fine: dict[float, dict]):
     cond = {k: rz.conditions(r.to_dict(), fine.get(float(r["frequency_hz"]), zero), r["status"] == "ok")
             for k, r in (("low", lo), ("high", hi), ("resonant", fr))}
     rf = fine.get(float(fr["frequency_hz"]), {})
-    res_amp = rf.get("pitch_amplitude_deg")
+    res_amp = rf.get("pitch_amplitude")
     done = t[t["status"] == "ok"]
     freqs = ", ".join(f"{f:g}" for f in sorted(fine)) or "none"
     values = {
         "low_frequency_unstable": (float(cond["low"].stable == "fails"), "1", None),
         "high_frequency_stable": (float(cond["high"].stable == "holds"), "1", None),
         "resonant_stable": (float(cond["resonant"].stable == "holds"), "1", None),
-        "resonant_pitch_amplitude": (si_of(fr["pitch_amplitude_deg"], "deg"), "rad",
-                                     None if res_amp is None else si_of(res_amp, "deg")),
+        "resonant_pitch_amplitude": (fr["pitch_amplitude"], "rad", res_amp),
         "resonant_ascent_speed": (fr["mean_ascent_speed_mps"], "m/s", rf.get("mean_ascent_speed_mps")),
     }
     notes = {}
@@ -117,9 +118,9 @@ def _trends(t: pd.DataFrame, p: SweepParams, fine: dict[float, dict]):
                          ("resonant_stable", "resonant", fr)):
         c = cond[key]
         notes[name] = f"At {f['frequency_hz']:g} Hz: " + rz.flat_sentence(c) + c.text + "."
-    for name, col, absolute, what in (("amplitude_falls_with_frequency", "pitch_amplitude_deg", False,
+    for name, col, absolute, what in (("amplitude_falls_with_frequency", "pitch_amplitude", False,
                                        "the pitch amplitude"),
-                                      ("bias_falls_with_frequency", "pitch_bias_deg", True, "the |pitch bias|")):
+                                      ("bias_falls_with_frequency", "pitch_bias", True, "the |pitch bias|")):
         y = np.abs(done[col].to_numpy(float)) if absolute else done[col].to_numpy(float)
         kinds = rz.monotone(y, _column_resolution(done, col, fine, absolute))
         holds = len(kinds) >= 1 and np.all(np.isfinite(y)) and all(k == "falls" for k in kinds)
@@ -138,7 +139,7 @@ def swim_sweep(ctx) -> Result:
     points = [(robot(q, pf), q) for q in ctx.points()]
     table = _sweep_table(ctx, points)
     P = robot(p, pf)
-    eq62 = scenarios.eq62_beside(si_of(table["stroke_amplitude_deg"].to_numpy(float), "deg"),
+    eq62 = scenarios.eq62_beside(table["stroke_amplitude"].to_numpy(float),
                                  table["frequency_hz"].to_numpy(float), P) if p.compare_eq62 else None
     beside = None
     if eq62 is not None:
@@ -171,8 +172,8 @@ def swim_sweep(ctx) -> Result:
     res.notes.append(
         f"{len(table)} frequencies from {table['frequency_hz'].min():g} to {table['frequency_hz'].max():g} Hz, "
         f"{p.duration:g} s each from rest; stable at {_stable_list(table)} Hz. "
-        f"At {fr['frequency_hz']:g} Hz: pitch amplitude {fr['pitch_amplitude_deg']:.2f}°, ascent speed "
-        f"{fmt_q(fr['mean_ascent_speed_mps'], 'cm/s', '.2f')}, stroke ±{fr['stroke_amplitude_deg']:.1f}°.")
+        f"At {fr['frequency_hz']:g} Hz: pitch amplitude {fmt_q(fr['pitch_amplitude'], 'deg', '.2f')}, ascent speed "
+        f"{fmt_q(fr['mean_ascent_speed_mps'], 'cm/s', '.2f')}, stroke ±{fmt_q(fr['stroke_amplitude'], 'deg', '.1f')}.")
     if p.compare_eq62 and eq62 is None:
         res.notes.append("The eq. 62 comparison was skipped: beerepro.physics.stability is not available.")
     elif eq62 is not None:
@@ -225,6 +226,7 @@ def _calibrated_sweep(ctx, res: Result, points, P, p: SweepParams) -> None:
     fr = _nearest(t, p.resonant_frequency)
     res.notes.append(
         f"Calibrated drive: A = {fmt_q(A, 'uN*m', '.1f')} gives {fmt_q(fr['mean_ascent_speed_mps'], 'cm/s', '.2f')} at "
-        f"{fr['frequency_hz']:g} Hz (stroke ±{fr['stroke_amplitude_deg']:.1f}°, hinge ±"
-        f"{fr['hinge_pitch_amplitude_deg']:.1f}°, pitch amplitude {fr['pitch_amplitude_deg']:.2f}°); with it the "
+        f"{fr['frequency_hz']:g} Hz (stroke ±{fmt_q(fr['stroke_amplitude'], 'deg', '.1f')}, hinge ±"
+        f"{fmt_q(fr['hinge_pitch_amplitude'], 'deg', '.1f')}, pitch amplitude {fmt_q(fr['pitch_amplitude'], 'deg', '.2f')});"
+        " with it the "
         f"sweep is stable at {_stable_list(t)} Hz.")

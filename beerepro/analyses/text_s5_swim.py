@@ -12,36 +12,30 @@ import pandas as pd
 
 from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import Input, analysis
-from beerepro.engine.store.quantities import fmt_q, si_of
+from beerepro.engine.store.quantities import fmt_q
 from beerepro.engine.store.result import Result
 from ..params import declarations
 from ..physics.dynamics import kernels, scenarios
 from ..physics.dynamics.params import Planform, RobotParams, RobotSpec
 from ..physics.dynamics.scenarios import RunSettings
-from ..physics.dynamics.simulate import cycle_mean_wing_force, summarize, trajectory_columns
+from ..physics.dynamics.simulate import (SUMMARY_ANGLES, TRAJECTORY_ANGLES, cycle_mean_wing_force, summarize,
+                                         trajectory_columns)
 from ..plots import text_s5_swim as _figures  # noqa: F401  (registers the figures)
 from . import resolution as rz
 
-SUMMARY_COLUMNS = ("max_abs_pitch_deg", "max_abs_roll_deg", "pitch_amplitude_deg", "pitch_bias_deg",
-                   "mean_ascent_speed_mps", "stable")
+SUMMARY_KEYS = SUMMARY_ANGLES + ("mean_ascent_speed_mps", "stable")
 PLANFORM_COLUMNS = ("span_fraction", "chord_fraction")
-#: the units of the Text S5 tables' angle and speed columns, named by the column's suffix
-SUFFIX_UNITS = {"_deg": "deg", "_mps": "m/s"}
+#: the units the Text S5 tables write their angles (rad in the physics) and speeds in
+ANGLE_UNIT, SPEED_UNIT = "deg", "m/s"
 WING_LOAD_UNITS = {f"force_{a}_mn": "mN" for a in "xyz"} | {f"torque_{a}_unm": "uN*m" for a in "xyz"}
 
 
-def column_units(columns) -> dict[str, str]:
-    """The written unit of every angle (``*_deg``) and speed (``*_mps``) column among ``columns``."""
-    return {c: u for c in columns for suffix, u in SUFFIX_UNITS.items() if str(c).endswith(suffix)}
-
-
-def in_si(rows):
-    """A summary row (dict) or table of the dynamics as :func:`summarize` and the sweep's run points give
-    it, angles in degrees, with every ``*_deg`` entry in SI (rad): what the tables hold and the values take."""
-    if isinstance(rows, pd.DataFrame):
-        return rows.assign(**{c: si_of(rows[c].to_numpy(float), "deg") for c in rows.columns
-                              if str(c).endswith("_deg")})
-    return {k: si_of(v, "deg") if str(k).endswith("_deg") else v for k, v in rows.items()}
+def written(df: pd.DataFrame, angles) -> tuple[pd.DataFrame, dict[str, str]]:
+    """``df`` (SI, as the physics returns it) with each of ``angles`` named as the tables write it
+    (``pitch_amplitude`` -> ``pitch_amplitude_deg``), and the unit of every angle and ``*_mps`` column."""
+    t = df.rename(columns={a: f"{a}_deg" for a in angles})
+    units = {f"{a}_deg": ANGLE_UNIT for a in angles if a in df.columns}
+    return t, units | {c: SPEED_UNIT for c in t.columns if str(c).endswith("_mps")}
 PLANFORM_INPUT = {"planform": Input(PLANFORM_COLUMNS, doc="wing outline: chord / mean chord against span fraction",
                                     ranges={"span_fraction": (0.0, 1.0, "of the span"),
                                             "chord_fraction": (0.0, 10.0, "of the mean chord")},
@@ -104,10 +98,8 @@ def swim(ctx) -> Result:
     r = scenarios.swim(P, p, ctx.rng())
     sim, summ = r.sim, r.summary
     res = Result()
-    trajectory = in_si(pd.DataFrame(trajectory_columns(sim)))
-    res.add_table("trajectory", trajectory, units=column_units(trajectory.columns))
-    si = in_si({k: summ[k] for k in SUMMARY_COLUMNS})
-    res.add_table("summary", pd.DataFrame([si]), units=column_units(SUMMARY_COLUMNS))
+    res.add_table("trajectory", *written(pd.DataFrame(trajectory_columns(sim)), TRAJECTORY_ANGLES))
+    res.add_table("summary", *written(pd.DataFrame([{k: summ[k] for k in SUMMARY_KEYS}]), SUMMARY_ANGLES))
     res.add_table("status", pd.DataFrame([{
         "status": sim.status, "message": sim.message, "simulated_s": sim.t_end, "requested_s": p.duration,
         "solver": sim.method, "rhs_evaluations": sim.nfev}]))
@@ -121,10 +113,8 @@ def swim(ctx) -> Result:
     fine = fine_run(ctx, P, p)
     rtol_f = p.rtol / rz.RTOL_FACTOR
     reso = rz.row_resolution(summ, fine[0], rtol_f) if fine else dict.fromkeys(rz.SUMMARY_SI, 0.0)
-    reso_si = in_si(reso)
-    for name in ("max_abs_pitch", "max_abs_roll", "pitch_amplitude", "pitch_bias"):
-        res.add_value(name, si[f"{name}_deg"], "rad", basis=basis,
-                      resolution=reso_si[f"{name}_deg"] if fine else None,
+    for name in SUMMARY_ANGLES:
+        res.add_value(name, summ[name], "rad", basis=basis, resolution=reso[name] if fine else None,
                       description=f"resolution: {rz.HOW}" if name == "max_abs_pitch" else "")
     res.add_value("mean_ascent_speed", summ["mean_ascent_speed_mps"], "m/s", basis=basis,
                   resolution=reso.get("mean_ascent_speed_mps"))
@@ -152,10 +142,10 @@ def swim(ctx) -> Result:
     res.notes.append(
         f"{p.frequency:g} Hz in a fluid of {p.fluid_density:g} kg/m³ for {sim.t_end:.3g} s "
         f"(status {sim.status}; {sim.nfev} right-hand-side evaluations): "
-        f"pitch amplitude {fmt_q(si['pitch_amplitude_deg'], 'deg', '.2f')}, "
-        f"bias {fmt_q(si['pitch_bias_deg'], 'deg', '.2f')}, max |pitch| {fmt_q(si['max_abs_pitch_deg'], 'deg', '.2f')}, "
-        f"max |roll| {fmt_q(si['max_abs_roll_deg'], 'deg', '.2g')}, "
-        f"mean ascent speed {fmt_q(si['mean_ascent_speed_mps'], 'cm/s', '.2f')} over the last {p.steady_periods} "
+        f"pitch amplitude {fmt_q(summ['pitch_amplitude'], 'deg', '.2f')}, "
+        f"bias {fmt_q(summ['pitch_bias'], 'deg', '.2f')}, max |pitch| {fmt_q(summ['max_abs_pitch'], 'deg', '.2f')}, "
+        f"max |roll| {fmt_q(summ['max_abs_roll'], 'deg', '.2g')}, "
+        f"mean ascent speed {fmt_q(summ['mean_ascent_speed_mps'], 'cm/s', '.2f')} over the last {p.steady_periods} "
         f"periods; stable (Text S7.2) = {summ['stable']}.")
     if r.mean_wing_vertical_force is not None:
         res.notes.append(

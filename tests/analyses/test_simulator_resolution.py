@@ -16,8 +16,10 @@ from beerepro.physics.stability import freefall as ff
 
 
 def _row(pitch=10.0, roll=0.0, speed=0.02, amp=5.0, bias=0.1, f=9.0, status="ok"):
-    return {"frequency_hz": f, "max_abs_pitch_deg": pitch, "max_abs_roll_deg": roll, "pitch_amplitude_deg": amp,
-            "pitch_bias_deg": bias, "mean_ascent_speed_mps": speed, "status": status}
+    """A summary row as the physics gives it (SI), its angles given here in degrees."""
+    r = math.radians
+    return {"frequency_hz": f, "max_abs_pitch": r(pitch), "max_abs_roll": r(roll), "pitch_amplitude": r(amp),
+            "pitch_bias": r(bias), "mean_ascent_speed_mps": speed, "status": status}
 
 
 def test_error_and_margin_by_hand():
@@ -29,7 +31,7 @@ def test_error_and_margin_by_hand():
 
 
 def test_conditions_flat_when_the_ascent_is_within_resolution():
-    res = {"max_abs_pitch_deg": 0.01, "max_abs_roll_deg": 1e-15, "mean_ascent_speed_mps": 1e-4}
+    res = {"max_abs_pitch": math.radians(0.01), "max_abs_roll": 1e-17, "mean_ascent_speed_mps": 1e-4}
     c = rz.conditions(_row(speed=5e-5), res, True)
     assert (c.upright, c.rising, c.stable) == ("holds", "flat", "flat")
     assert rz.flat_sentence(c).startswith("Flat")
@@ -53,8 +55,8 @@ def test_sweep_trends_flat_steps_do_not_fall():
     object.__setattr__(p, "resonant_frequency", 6.0)
     amps = [10.0, 9.0, 8.999, 7.0, 6.0]  # one step of 1e-3°, below the 0.01° resolution
     t = _sweep(amps, [0.01, 0.01, -0.1, 1e-6, 0.04])  # at 3, 4, 5, 6, 7 Hz
-    res = {"max_abs_pitch_deg": 0.01, "max_abs_roll_deg": 1e-15, "pitch_amplitude_deg": 0.01,
-           "pitch_bias_deg": 0.001, "mean_ascent_speed_mps": 1e-5}
+    res = {"max_abs_pitch": math.radians(0.01), "max_abs_roll": 1e-17, "pitch_amplitude": math.radians(0.01),
+           "pitch_bias": math.radians(0.001), "mean_ascent_speed_mps": 1e-5}
     fine = {f: res for f in (5.0, 6.0, 7.0)}
     values, notes = _trends(t, p, fine)
     assert values["amplitude_falls_with_frequency"][0] == 0.0

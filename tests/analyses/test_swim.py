@@ -3,12 +3,14 @@ import numpy as np
 import pytest
 
 import beerepro
-from beerepro.analyses.text_s5_swim import SUMMARY_COLUMNS
 from beerepro.physics.dynamics.scenarios import run_point
 from beerepro.errors import SpecError
 
 FAST = {"duration": "0.1 s", "frequency": "20 Hz", "strips": 4, "steady_periods": 2, "samples_per_period": 20,
         "backend": "numpy"}
+#: the written columns (the physics returns the angles in rad, named without _deg; the tables write degrees)
+SUMMARY_COLUMNS = ["max_abs_pitch_deg", "max_abs_roll_deg", "pitch_amplitude_deg", "pitch_bias_deg",
+                   "mean_ascent_speed_mps", "stable"]
 TRAJ = ["t_s", "x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg", "stroke_right_deg", "pitch_right_deg",
         "stroke_left_deg", "pitch_left_deg"]
 
@@ -18,7 +20,7 @@ def test_swim_tables_values_and_claims():
     out = beerepro.run("swim", params=FAST, write=False)
     tr, sm = out.tables["trajectory"], out.tables["summary"]
     assert list(tr.columns) == TRAJ
-    assert list(sm.columns) == list(SUMMARY_COLUMNS)
+    assert list(sm.columns) == SUMMARY_COLUMNS
     assert tr["t_s"].iloc[-1] == pytest.approx(0.1)
     assert np.all(np.isfinite(tr.to_numpy(float)))
     # symmetric robot, symmetric drive: no roll, no yaw, no sideways drift; mirrored wings
@@ -81,7 +83,7 @@ def test_sweep_point_is_executor_independent():
     job = (p.robot_params(), p)
     a = run_point(job)
     assert a["status"] == "ok" and a["simulated_s"] == pytest.approx(0.05)
-    assert a["frequency_hz"] == 20.0 and a["stroke_amplitude_deg"] > 1
+    assert a["frequency_hz"] == 20.0 and a["stroke_amplitude"] > np.radians(1)  # SI: rad
     import pickle
 
     assert pickle.loads(pickle.dumps(job)) == job  # what an executor ships

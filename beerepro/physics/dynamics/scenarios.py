@@ -25,8 +25,8 @@ from .. import stability as st
 from . import kernels, printed
 from .kinematics import IAL, IAR, IBL, IBR
 from .params import RobotParams
-from .simulate import (BACKENDS, METHODS, SimResult, cycle_mean_wing_force, initial_state, simulate, summarize,
-                       wing_loads_along)
+from .simulate import (BACKENDS, METHODS, SUMMARY_ANGLES, UPRIGHT_LIMIT, SimResult, cycle_mean_wing_force, initial_state, simulate,
+                       summarize, wing_loads_along)
 
 
 @dataclass(frozen=True)
@@ -61,7 +61,7 @@ def run(P: RobotParams, s: RunSettings, *, clamp_body: bool = False) -> SimResul
 @dataclass
 class SwimResult:
     sim: SimResult
-    summary: dict                          # summarize(): the Text S7.2 summary (degrees, m/s)
+    summary: dict                          # summarize(): the Text S7.2 summary (rad, m/s)
     upright: bool                          # first Text S7.2 condition over a complete run
     wing_force: np.ndarray                 # (n, 3) world-frame fluid force of both wings, N
     wing_torque: np.ndarray                # (n, 3) its torque about the body COM (eq. 42), N m
@@ -74,7 +74,7 @@ def swim(P: RobotParams, s: RunSettings, rng: np.random.Generator) -> SwimResult
     """A swimming (or flying) run from rest; ``rng`` draws the state at which the printed equations are checked."""
     sim = run(P, s)
     summ = summarize(sim, s.steady_periods)
-    upright = sim.status == "ok" and summ["max_abs_pitch_deg"] < 90 and summ["max_abs_roll_deg"] < 90
+    upright = sim.status == "ok" and summ["max_abs_pitch"] < UPRIGHT_LIMIT and summ["max_abs_roll"] < UPRIGHT_LIMIT
     wl = wing_loads_along(sim)
     fz = None
     if sim.t_end >= s.steady_periods / P.frequency:
@@ -89,14 +89,18 @@ def swim(P: RobotParams, s: RunSettings, rng: np.random.Generator) -> SwimResult
 # ----------------------------------------------------------------------------- sweeps
 
 
+#: the angles of a sweep row (rad): the summary's and the wing amplitudes
+SWEEP_ANGLES = SUMMARY_ANGLES + ("stroke_amplitude", "hinge_pitch_amplitude")
+
+
 def sweep_point(P: RobotParams, s: RunSettings) -> dict:
-    """One sweep row: the Text S7.2 summary plus stroke and hinge amplitudes over the steady window."""
+    """One sweep row (SI): the Text S7.2 summary plus stroke and hinge amplitudes (rad) over the steady window."""
     sim = run(P, s)
     row = {"frequency_hz": P.frequency}
     row.update(summarize(sim, s.steady_periods))
     m = sim.t >= sim.t_end - s.steady_periods / P.frequency - 1e-12
-    row["stroke_amplitude_deg"] = float(np.degrees(0.5 * np.ptp(sim.q[m, IAR]))) if m.any() else float("nan")
-    row["hinge_pitch_amplitude_deg"] = float(np.degrees(0.5 * np.ptp(sim.q[m, IBR]))) if m.any() else float("nan")
+    row["stroke_amplitude"] = float(0.5 * np.ptp(sim.q[m, IAR])) if m.any() else float("nan")
+    row["hinge_pitch_amplitude"] = float(0.5 * np.ptp(sim.q[m, IBR])) if m.any() else float("nan")
     row["status"] = sim.status
     row["simulated_s"] = sim.t_end
     row["wall_s"] = sim.wall_s

@@ -206,16 +206,25 @@ def steady_window(sim: SimResult, periods: int):
     return sim.t >= start - 1e-12, start
 
 
+#: the angles of a summary and of a trajectory (rad, like every number the physics returns)
+SUMMARY_ANGLES = ("max_abs_pitch", "max_abs_roll", "pitch_amplitude", "pitch_bias")
+TRAJECTORY_ANGLES = ("roll", "pitch", "yaw", "stroke_right", "pitch_right", "stroke_left", "pitch_left")
+#: Text S7.2's first condition: max |pitch| and max |roll| below this (rad)
+UPRIGHT_LIMIT = np.pi / 2
+#: a run stopped by the tip-over event at a |pitch| of at least this (rad) reports max |pitch| = UPRIGHT_LIMIT
+_TIPPED_PITCH = np.radians(84.9)
+
+
 def summarize(sim: SimResult, steady_periods: int = 3) -> dict:
-    """The Text S7.2 summary of a run.
+    """The Text S7.2 summary of a run (SI: angles in rad, speed in m/s).
 
     max_abs_pitch/roll over the whole run; pitch amplitude (half peak-to-peak) and bias (mean) of
     body pitch over the last ``steady_periods`` periods; mean ascent speed = rise of the body COM over
     those periods / their duration.  stable: both Text S7.2 conditions (max |pitch|, |roll| < 90 deg
     and mean ascent speed > 0) and a complete run.
     """
-    pitch = np.degrees(sim.q[:, ITHETA])
-    roll = np.degrees(sim.q[:, IPHI])
+    pitch = sim.q[:, ITHETA]
+    roll = sim.q[:, IPHI]
     T = 1.0 / sim.params.frequency
     enough = sim.t_end >= steady_periods * T - 1e-12 and sim.t.size > 2
     if enough:
@@ -229,26 +238,24 @@ def summarize(sim: SimResult, steady_periods: int = 3) -> dict:
     max_p = float(np.abs(pitch).max()) if pitch.size else float("nan")
     max_r = float(np.abs(roll).max()) if roll.size else float("nan")
     tipped = sim.status == "tipped-over"
-    stable = bool(sim.status == "ok" and max_p < 90 and max_r < 90 and np.isfinite(ascent) and ascent > 0)
+    stable = bool(sim.status == "ok" and max_p < UPRIGHT_LIMIT and max_r < UPRIGHT_LIMIT and np.isfinite(ascent)
+                  and ascent > 0)
     return {
-        "max_abs_pitch_deg": 90.0 if tipped and max_p >= 84.9 else max_p,
-        "max_abs_roll_deg": max_r,
-        "pitch_amplitude_deg": float(amp),
-        "pitch_bias_deg": float(bias),
+        "max_abs_pitch": UPRIGHT_LIMIT if tipped and max_p >= _TIPPED_PITCH else max_p,
+        "max_abs_roll": max_r,
+        "pitch_amplitude": float(amp),
+        "pitch_bias": float(bias),
         "mean_ascent_speed_mps": float(ascent),
         "stable": stable,
     }
 
 
 def trajectory_columns(sim: SimResult) -> dict:
-    """The trajectory table of the swim experiment (degrees for angles)."""
-    d = np.degrees
-    return {
-        "t_s": sim.t, "x_m": sim.q[:, 0], "y_m": sim.q[:, 1], "z_m": sim.q[:, 2],
-        "roll_deg": d(sim.q[:, IPHI]), "pitch_deg": d(sim.q[:, ITHETA]), "yaw_deg": d(sim.q[:, IPSI]),
-        "stroke_right_deg": d(sim.q[:, IAR]), "pitch_right_deg": d(sim.q[:, IBR]),
-        "stroke_left_deg": d(sim.q[:, IAL]), "pitch_left_deg": d(sim.q[:, IBL]),
-    }
+    """The trajectory table of the swim experiment (SI: time in s, position in m, angles in rad)."""
+    q = sim.q
+    angles = dict(zip(TRAJECTORY_ANGLES, (q[:, IPHI], q[:, ITHETA], q[:, IPSI], q[:, IAR], q[:, IBR], q[:, IAL],
+                                          q[:, IBL])))
+    return {"t_s": sim.t, "x_m": q[:, 0], "y_m": q[:, 1], "z_m": q[:, 2], **angles}
 
 
 def wing_loads_along(sim: SimResult) -> dict:

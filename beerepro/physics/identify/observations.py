@@ -105,10 +105,10 @@ FAILED = 10.0  # objective of a point whose 9 Hz run failed or could not be buil
 def _swim(P, s, f: float, keep: bool) -> tuple[dict, object]:
     sim = scenarios.run(replace(P, frequency=f), s)
     summ = summarize(sim, s.steady_periods)
-    tilt = np.radians(max(summ["max_abs_pitch_deg"], summ["max_abs_roll_deg"]))
+    tilt = max(summ["max_abs_pitch"], summ["max_abs_roll"])
     ok = sim.status == "ok"
     out = {"ascent_speed": summ["mean_ascent_speed_mps"] if ok else np.nan,
-           "pitch_amplitude": np.radians(summ["pitch_amplitude_deg"]) if ok else np.nan,
+           "pitch_amplitude": summ["pitch_amplitude"] if ok else np.nan,
            "max_tilt": tilt if ok or sim.status == "tipped-over" else np.nan}
     return out, (sim if keep else None)
 

@@ -147,7 +147,7 @@ def pilot(run_map: RunMap, p, names, unk: Box, w: float, design: np.ndarray,
         q = replace(spec, **physical_values(u, names, unk, p.wing_mass), frequency=p.swim_frequency)
         jobs.append((q.robot_params(), q))
     rows = run_map(scenarios.run_point, jobs, stage="identify pilot")
-    y = np.array([r["pitch_amplitude_deg"] if r["status"] == "ok" else np.nan for r in rows], float)
+    y = np.array([r["pitch_amplitude"] if r["status"] == "ok" else np.nan for r in rows], float)
     y = np.where(np.isfinite(y), y, np.nanmax(y) if np.isfinite(y).any() else 0.0)
     return Pilot(design, rows, np.nan_to_num(np.asarray(first_order(design, y), float)))
 
@@ -312,7 +312,7 @@ def mechanism(run_map: RunMap, p, sets, unk: Box) -> list[dict]:
                 keys.append((model, name, float(level), lo + level * (hi - lo), unit))
     rows = run_map(scenarios.run_point, jobs, stage="identify mechanism") if jobs else []
     return [{"model": m, "parameter": n, "level": lv, "value": v, "unit": u,
-             "pitch_amplitude_deg": r["pitch_amplitude_deg"], "ascent_speed": r["mean_ascent_speed_mps"],
+             "pitch_amplitude": r["pitch_amplitude"], "ascent_speed": r["mean_ascent_speed_mps"],
              "status": r["status"]} for (m, n, lv, v, u), r in zip(keys, rows)]
 
 

@@ -22,7 +22,7 @@ def test_sweep_point_row_follows_the_trajectory():
     sim = scenarios.run(P, S)
     m = sim.t >= sim.t_end - 2 / 20 - 1e-12
     assert row["frequency_hz"] == 20.0 and row["status"] == "ok"
-    assert row["stroke_amplitude_deg"] == pytest.approx(np.degrees(0.5 * np.ptp(sim.q[m, 6])))
+    assert row["stroke_amplitude"] == pytest.approx(0.5 * np.ptp(sim.q[m, 6]))  # SI: rad
     assert row["rhs_evaluations"] == sim.nfev
 
 

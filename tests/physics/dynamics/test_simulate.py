@@ -114,7 +114,7 @@ def test_tip_over_stops_run_and_is_unstable():
     s = simulate(P, 0.5, q0=q0, qd0=qd0, method="RK45", fluid=False)
     assert s.status == "tipped-over"
     summ = summarize(s, steady_periods=1)
-    assert summ["stable"] is False and summ["max_abs_pitch_deg"] >= 85 - 1e-6
+    assert summ["stable"] is False and summ["max_abs_pitch"] >= np.radians(85) - 1e-8
 
 
 def test_summary_definitions_on_a_synthetic_run():
@@ -127,8 +127,8 @@ def test_summary_definitions_on_a_synthetic_run():
     q[:, 2] = 0.02 * t
     s = SimResult(t, q, np.zeros_like(q), "ok", "", P)
     out = summarize(s, steady_periods=3)
-    assert out["pitch_amplitude_deg"] == pytest.approx(3.0, rel=1e-3)
-    assert out["pitch_bias_deg"] == pytest.approx(2.0, abs=0.02)
+    assert out["pitch_amplitude"] == pytest.approx(np.radians(3.0), rel=1e-3)  # SI: rad
+    assert out["pitch_bias"] == pytest.approx(np.radians(2.0), abs=np.radians(0.02))
     assert out["mean_ascent_speed_mps"] == pytest.approx(0.02, rel=1e-9)
     assert out["stable"] is True
 
