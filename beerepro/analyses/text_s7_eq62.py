@@ -106,15 +106,31 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
         ("bias_from_rest_monotonic_decreasing", "bias_from_rest",
          f"|mean θ| over {T:g} s from rest", rest, good["from_rest_error_rad"].to_numpy(), np.abs(rest_c), ()),
     )
+    # a run from rest stands for the model only once its start has decayed: a window shorter than the slow
+    # mode's settling reads a transient, an artefact of the window, which can neither reproduce nor refute
+    tau = good["slow_mode_time_s"].to_numpy(float)
+    unsettled = int(np.sum(~(T >= rd.SETTLING_E_FOLDS * tau)))
+    res.add_value("from_rest_window_settled", float(len(tau) > 0 and unsettled == 0), "1", derived_from=(),
+                  description=f"the {T:g} s window from rest outlasts {rd.SETTLING_E_FOLDS:g} e-folding times of the "
+                              "slowest mode at every frequency of the sweep")
     for value, stem, label, coarse, r, corners, derived in cases:
         tr = dn.trend(coarse, r, corners, p.visible_change)  # the decision: engine/claims/direction.py
         total, level, seen, noise = tr.total, tr.level, tr.seen, tr.within_resolution
         res.add_value(f"{stem}_relative_change", total / level if level else math.nan, "1",
                       description=f"{label}: change over the sweep as a share of its mean")
-        res.add_value(value, float(tr.monotonic(dn.FALLS, complete=enough)), "1",
-                      derived_from=derived + (f"{stem}_relative_change", "visible_change"),
+        holds = float(tr.monotonic(dn.FALLS, complete=enough))
+        if stem == "bias_from_rest" and unsettled:
+            holds = math.nan
+            res.explain(value, f"The {T:g} s window from rest is shorter than {rd.SETTLING_E_FOLDS:g} "
+                               f"e-folding times of the slowest mode at {unsettled} of {len(tau)} frequencies (up to "
+                               f"{np.nanmax(tau):.2g} s each), so the curve is a transient of the window, not the "
+                               "model's bias; what follows describes that transient.")
+        res.add_value(value, holds, "1",
+                      derived_from=derived + (f"{stem}_relative_change", "visible_change")
+                      + (("from_rest_window_settled",) if stem == "bias_from_rest" else ()),
                       description=f"{label} falling beyond the numerical error, at every corner of the plausible "
-                                  "box, over every interval of the sweep, by a visible share of its level")
+                                  "box, over every interval of the sweep, by a visible share of its level"
+                                  + (", over a window that has settled" if stem == "bias_from_rest" else ""))
         kinds = tr.kinds
         n = {k: tr.count(k) for k in dn.KINDS}
         res.explain(value, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the {label} changes by "

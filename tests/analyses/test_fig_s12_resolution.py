@@ -43,8 +43,12 @@ def test_direction_and_monotonic_claims_do_not_hang_on_noise_or_the_sweep_start(
         # a degree at every frequency; a run from rest is still far from it, and shows the paper's trend
         assert v["bias_balance_error_max"].value < math.radians(0.5)
         assert v["slow_mode_time_high_f"].value > v["slow_mode_time_low_f"].value
-        assert c.loc["s7-bias-monotonic-from-rest", "verdict"] == "reproduced"
+        # ... but a window shorter than the slow mode's settling reads a transient: an artefact of the
+        # window reproduces nothing, so the reading is undecided, however clearly it falls
         assert v["bias_from_rest_relative_change"].value < -0.5
+        assert v["from_rest_window_settled"].value == 0.0
+        rest = c.loc["s7-bias-monotonic-from-rest"]
+        assert rest["verdict"] == "not-checkable" and "transient of the window" in rest["note"]
     # the visibility rule, not noise, is what flattens the bias: with a threshold below its change, the
     # later sweep (every step falling at every corner) would count it as falling
     tiny = beerepro.run("fig-s12", {"sweep.frequency": {"start": "3.5 Hz", "stop": "15 Hz", "num": 24},

@@ -100,10 +100,14 @@ class FactorOfThreeResult:
         return settling_periods(self.pair.multipliers[1])
 
 
+#: e-folding times of the slowest mode after which a run from rest counts as settled (its start decayed by e^-10)
+SETTLING_E_FOLDS = 10.0
+
+
 def settling_periods(multipliers) -> float:
     """Periods for the slowest Floquet mode to decay by e^-10 (inf when it does not decay)."""
     m = float(np.abs(multipliers).max())
-    return 10.0 / -math.log(m) if 0 < m < 1 else math.inf
+    return SETTLING_E_FOLDS / -math.log(m) if 0 < m < 1 else math.inf
 
 
 def torque_limited_points(points, reference_frequency: float) -> list:
