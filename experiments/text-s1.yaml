@@ -17,15 +17,12 @@ params:
   battery_energy_density: {value: 1.8 J/mg, source: Text S1}
   hover_power: {value: 300 mW, source: Text S1}
   paper_measured_energy: {value: 16 J, source: "Text S1 (stated result; used only to show what it implies)"}
+  # the paper states standard temperature and pressure: a stated condition, not an unknown. Of its
+  # definitions, 0 °C and 1 atm (IUPAC before 1982) is the one the paper's own 1.3e-5 mol pins; a
+  # user may give another (e.g. --set gas_temperature="20 degC", NIST's)
+  gas_temperature: {value: 273.15 K, source: "Text S1 ('standard temperature and pressure'), 0 °C"}
+  gas_pressure: {value: 101325 Pa, source: "Text S1 ('standard temperature and pressure'), 1 atm"}
 assumptions:
-  gas_temperature:
-    value: 273.15 K
-    range: [273.15 K, 298.15 K]
-    source: "'standard temperature and pressure' read as 0 °C, 1 atm (IUPAC before 1982; NIST uses 20 °C). 1.3e-5 mol needs 0 °C: at 25 °C the chain gives 1.23e-5 mol."
-  gas_pressure:
-    value: 101325 Pa
-    range: [100000 Pa, 101325 Pa]
-    source: "1 atm; IUPAC's current STP is 1 bar (100 kPa), 1.3 % fewer moles"
   current_model:
     value: faraday
     alternatives: [faraday, ohmic, ohmic-onset]

@@ -28,11 +28,12 @@ def test_text_s1_chain_and_verdicts(shipped_run):
     assert v["paper_energy_implied_current"] == pytest.approx(16 / 900)
     assert v["paper_energy_faradaic_efficiency"] == pytest.approx(2.5829 / (16 / 7.5), rel=1e-3)
     c = _claims(out)
-    assert c.loc["s1-moles", "verdict"] == "reproduced"
-    assert c.loc["s1-ideal-3.8j", "verdict"] == "reproduced"
-    # 16 J rests on the assumed gas state and current model: a discrepancy, not the paper's own slip
+    # the gas state is the paper's stated STP: the moles and the ideal energy rest on stated numbers only
+    assert c.loc["s1-moles", "verdict"] == "reproduced" and c.loc["s1-moles", "basis"] == "paper"
+    assert c.loc["s1-ideal-3.8j", "verdict"] == "reproduced" and c.loc["s1-ideal-3.8j", "basis"] == "paper"
+    # 16 J rests on the unstated current model: a discrepancy, not the paper's own slip
     assert c.loc["s1-energy-16j", "verdict"] == "discrepancy"
-    assert set(c.loc["s1-energy-16j", "depends_on"].split(";")) == {"current_model", "gas_pressure", "gas_temperature"}
+    assert c.loc["s1-energy-16j", "depends_on"] == "current_model"
     # the chain after the energy is judged on the paper's own 16 J (53 s, 8.9 mg), as the paper computes it;
     # the recomputed energy's readings stand beside as ...-corrected
     assert c.loc["s1-flight-40-60s", "verdict"] == "reproduced" and c.loc["s1-flight-40-60s", "basis"] == "paper"

@@ -22,6 +22,39 @@ from beerepro.engine.run.sweep import ProcessExecutor, SerialExecutor
 from ..conftest import EXPERIMENTS
 
 
+#: the gas state of Text S1 read as the span of STP's definitions (0-25 °C, 1 bar-1 atm), as a user may: the
+#: shipped spec states STP, so only this copy has a numeric assumption that moves the ideal energy
+RANGED_GAS = """assumptions:
+  gas_temperature: {value: 273.15 K, range: [273.15 K, 298.15 K], source: "STP read as 0-25 °C"}
+  gas_pressure: {value: 101325 Pa, range: [100000 Pa, 101325 Pa], source: "STP read as 1 bar - 1 atm"}
+"""
+
+
+def _ranged_text_s1(folder) -> None:
+    spec = folder / "text-s1.yaml"
+    text = spec.read_text()
+    for name in ("gas_temperature", "gas_pressure"):
+        text = "\n".join(ln for ln in text.split("\n") if not ln.startswith(f"  {name}:"))
+    assert "assumptions:\n" in text
+    spec.write_text(text.replace("assumptions:\n", RANGED_GAS, 1))
+
+
+@pytest.fixture(autouse=True)
+def experiments(tmp_path, monkeypatch):
+    """A copy of experiments/ in which text-s1 samples its gas state; commits land in the copy."""
+    d = tmp_path / "experiments"
+    shutil.copytree(EXPERIMENTS, d)
+    _ranged_text_s1(d)
+    monkeypatch.setenv(EXPERIMENTS_DIR_ENV, str(d))
+    return d
+
+
+def test_the_shipped_spec_states_the_gas_state_and_the_copy_samples_it(experiments):
+    assert "gas_temperature" in api.show(EXPERIMENTS / "text-s1.yaml").spec.params
+    assert not api.show(EXPERIMENTS / "text-s1.yaml").spec.assumptions.get("gas_temperature")
+    assert api.show("text-s1").spec.assumptions["gas_temperature"].range
+
+
 def test_a_sample_is_the_run_with_those_values():
     """A sample's verdicts are those of `run` with the sampled values given as overrides."""
     p = frag.plan("text-s1", samples=3, seed=5)
@@ -45,9 +78,12 @@ def test_sample_verdicts_do_not_depend_on_their_batch_mates(shipped_run):
     alone = frag.evaluate_sample(js[2])
     serial = SerialExecutor().map(frag.evaluate_sample, js[1:])
     pool = ProcessExecutor(2).map(frag.evaluate_sample, [js[3], js[2], js[1]])
-    assert serial[1] == alone
-    assert pool[1] == alone
-    assert serial[2] == pool[0] and serial[0] == pool[2]
+    def same(rows):  # NaN (an undecided value) equals NaN here: bit for bit, not IEEE comparison
+        return [(c, v, "nan" if x != x else x) for c, v, x in rows]
+
+    assert same(serial[1]) == same(alone)
+    assert same(pool[1]) == same(alone)
+    assert same(serial[2]) == same(pool[0]) and same(serial[0]) == same(pool[2])
     assert len({str(x) for x in serial}) == 3  # three different samples: the comparison can fail
 
 
@@ -120,14 +156,6 @@ def test_sobol_method(results):
     assert m["evaluations"] == 8 * (3 + 2) and m["estimator"].startswith("Saltelli")
     sens = pd.read_csv(results / "text-s1" / "fragility" / "tables" / "sensitivity.csv")
     assert np.isfinite(sens[["s1", "st"]].to_numpy()).all()
-
-
-@pytest.fixture
-def experiments(tmp_path, monkeypatch):
-    d = tmp_path / "experiments"
-    shutil.copytree(EXPERIMENTS, d)
-    monkeypatch.setenv(EXPERIMENTS_DIR_ENV, str(d))
-    return d
 
 
 @pytest.mark.slow
