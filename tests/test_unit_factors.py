@@ -2,7 +2,8 @@
 declared once (Result.add_table(units=...)), a note's quantity goes through fmt_q, a figure reads the stored
 unit.  Found by the syntax tree: ``x * 1e3``, ``x / 1e6``, ``1e-3 * x``, ``np.degrees``/``np.radians``/
 ``np.rad2deg``/``np.deg2rad`` and ``math.degrees``/``math.radians`` (called, aliased or imported by name)
-and ``* 180 / np.pi``, in code and inside f-strings."""
+and ``* 180 / np.pi``, and a conversion of one unit used as a factor (``from_si(1.0, unit)``, ``to_si(1, unit)``,
+``in_unit(1.0, unit)``, ``si_of(1, unit)``), in code and inside f-strings."""
 import ast
 from pathlib import Path
 
@@ -13,6 +14,8 @@ import beerepro
 PACKAGE = Path(beerepro.__file__).parent
 FACTORS = {1e3, 1e6, 1e9, 1e12, 1e-3, 1e-6, 1e-9, 1e-12}
 ANGLE_FUNCTIONS = {"degrees", "radians", "rad2deg", "deg2rad"}
+#: the conversions that, given the number 1, return a unit factor
+CONVERSIONS = {"from_si", "to_si", "in_unit", "si_of", "convert"}
 
 #: the modules whose units are declared once: none of them may hold a hand-written factor
 CONVERTED = (
@@ -34,6 +37,7 @@ CONVERTED = (
     "analyses/text_s7_freefall.py", "plots/text_s7_freefall.py",
     "analyses/text_s7_stability_map.py", "analyses/text_s7_sweep.py",
     "analyses/resolution.py",
+    "plots/text_s5_identify.py",
 )
 
 
@@ -48,6 +52,22 @@ def _is_pi(node) -> bool:
 
 def _is_180(node) -> bool:
     return isinstance(node, ast.Constant) and node.value in (180, 180.0)
+
+
+def _called(node) -> str | None:
+    f = node.func
+    return f.id if isinstance(f, ast.Name) else f.attr if isinstance(f, ast.Attribute) else None
+
+
+def _is_unit_factor(node) -> bool:
+    """A call that returns a unit factor: ``from_si(1.0, "deg")``, a conversion of the number one, however
+    it is used (multiplied in, or kept in a variable first)."""
+    if not isinstance(node, ast.Call):
+        return False
+    name = _called(node)
+    one = node.args[0] if node.args else None
+    return (name in CONVERSIONS and isinstance(one, ast.Constant) and isinstance(one.value, (int, float))
+            and not isinstance(one.value, bool) and float(one.value) == 1.0)
 
 
 def hand_factors(source: str) -> list[tuple[int, bool, str]]:
@@ -66,6 +86,8 @@ def hand_factors(source: str) -> list[tuple[int, bool, str]]:
                 hit = hit or (isinstance(child.op, ast.Div) and ((left_180 and _is_pi(child.right))
                                                               or (_is_pi(child.left) and _is_180(child.right))))
             elif isinstance(child, ast.Attribute) and child.attr in ANGLE_FUNCTIONS:
+                hit = True
+            elif _is_unit_factor(child):
                 hit = True
             elif isinstance(child, ast.ImportFrom) and child.module in ("math", "numpy"):
                 hit = any(a.name in ANGLE_FUNCTIONS for a in child.names)  # from math import degrees
@@ -98,6 +120,12 @@ def counts(rel: str) -> tuple[int, int]:
     ("s = f'{x * 1e3:.1f} mN'", [(1, True, "x * 1000.0")]),
     # an integer 1000 is a factor too; 2, a halving and a literal bound are not
     ("y = x * 1000 + 2 * x + x / 2 + 1e3", [(1, False, "x * 1000")]),
+    # a conversion of the number one is a factor in disguise, multiplied in or kept first; a value's is not
+    ("y = x * from_si(1.0, 'deg')", [(1, False, "from_si(1.0, 'deg')")]),
+    ("f = from_si(1, u)\ny = x / f", [(1, False, "from_si(1, u)")]),
+    ("s = f'{v * units.to_si(1.0, \"mm\"):.3g}'", [(1, True, "units.to_si(1.0, 'mm')")]),
+    ("y = in_unit(1, 'cm/s') * v + si_of(1.0, 'mm')", [(1, False, "in_unit(1, 'cm/s')"), (1, False, "si_of(1.0, 'mm')")]),
+    ("y = from_si(x, 'deg') + in_unit(v, 'mm') + from_si(True, 'deg')", []),
 ])
 def test_the_counter_finds_hand_factors(source, expected):
     assert hand_factors(source) == expected

@@ -23,6 +23,7 @@ from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import Input, analysis
 from beerepro.engine.store.result import Result
 from beerepro.engine.spec.units import from_si, to_si
+from beerepro.engine.store.quantities import fmt_q, in_unit, si_of
 from ..params import choice, flag
 from ..physics.dynamics.kinematics import ITHETA
 from ..physics.identify import constrained as cs, observations as obs_mod, workflow as wf
@@ -96,16 +97,15 @@ def _shown(row: dict, names, unk) -> dict:
 
 
 def _search_tables(ms: wf.ModelSearch, unk) -> dict[str, pd.DataFrame]:
-    """The tables of one model's search (the workflow's rows in the units the tables show)."""
+    """The tables of one model's search (samples and reference in the units they show; the front in SI,
+    :data:`FRONT_UNITS`)."""
     df = pd.DataFrame([_shown(r, ms.free, unk) for r in ms.samples])
     ref = pd.DataFrame([_shown(r, ms.free, unk) for r in ms.reference])
     if len(ref):
         ref["of_sample"] = [r["of_sample"] for r in ms.reference]
     front = pd.DataFrame([{"model": r["model"], "set_of_sample": r["set_of_sample"],
-                           "target_ascent_speed_cm_s": r["target_ascent_speed"] * from_si(1.0, "cm/s"),
-                           "ascent_speed_cm_s": r["ascent_speed"] * from_si(1.0, "cm/s"),
-                           "actuator_amplitude" + slug("uN*m"): r["drive"] * from_si(1.0, "uN*m"),
-                           "pitch_amplitude_deg": r["pitch_amplitude"] * from_si(1.0, "deg"),
+                           "target_ascent_speed_cm_s": r["target_ascent_speed"], "ascent_speed_cm_s": r["ascent_speed"],
+                           "actuator_amplitude" + slug("uN*m"): r["drive"], "pitch_amplitude_deg": r["pitch_amplitude"],
                            "drive_converged": r["drive_converged"]} for r in ms.front])
     pilot = pd.DataFrame({"model": ms.model, "parameter": ms.free, "S1_pitch_9hz": ms.pilot.first_order,
                           "corner_start": [j in ms.corner for j in range(len(ms.free))]})
@@ -130,6 +130,19 @@ def _search(ctx, p, names, unk) -> list[tuple[wf.ModelSearch, dict[str, pd.DataF
         ms = wf.search_model(ctx.map, p, model, w, names, unk, ctx.seed, design=design, first_order=first_order)
         out.append((ms, _search_tables(ms, unk)))
     return out
+
+
+#: the written units of tables/front.csv (and of the committed swim_identified_front.csv)
+FRONT_UNITS = {"target_ascent_speed_cm_s": "cm/s", "ascent_speed_cm_s": "cm/s", "actuator_amplitude" + slug("uN*m"): "uN*m",
+               "pitch_amplitude_deg": "deg"}
+FRONT_COLUMNS = ["model", "set_of_sample", *FRONT_UNITS, "drive_converged"]
+#: the written units of tables/trajectories.csv
+TRAJECTORY_UNITS = {"z_mm": "mm", "pitch_deg": "deg"}
+
+
+def in_si(table: pd.DataFrame, units: dict[str, str]) -> pd.DataFrame:
+    """A table as written (a committed input) in SI: each of ``units``' columns it has divided by its factor."""
+    return table.assign(**{c: si_of(table[c].to_numpy(float), u) for c, u in units.items() if c in table.columns})
 
 
 #: what each observation's row of tables/observations.csv shows of a set: (quantity of measure_solved, unit)
@@ -281,7 +294,7 @@ def swim_identify(ctx) -> Result:
             raise ctx.data_error("samples", f"the committed identification has no column for {', '.join(missing)}, "
                                  "an unknown of this spec: rerun `beerepro identify swim`", key=missing[0])
         stops = ctx.data.get("starts")
-        front = ctx.data.get("front", pd.DataFrame())
+        front = in_si(ctx.data.get("front", pd.DataFrame(columns=FRONT_COLUMNS)), FRONT_UNITS)
         sens = ctx.data.get("pilot", pd.DataFrame())
     sets = [(model, w, identified_values(best, model)) for model, w in MODELS if (best["model"] == model).any()]
     fixed_point = obs_mod.SolvedPoint(p.target_ascent_speed, p.speed_tolerance, 0.0, np.inf, lazy_bound=np.inf,
@@ -296,7 +309,7 @@ def swim_identify(ctx) -> Result:
     res.add_table("starts", starts_table(samples, stops))
     res.add_table("feasible", distinct_feasible(samples, names, unk))
     res.add_table("extent", extent(samples, names, unk, p.pinned_fraction))
-    res.add_table("front", front)
+    res.add_table("front", front, units={c: u for c, u in FRONT_UNITS.items() if c in front.columns})
     res.add_table("sensitivity", sens)
     res.add_table("accuracy", accuracy(samples))
     res.add_table("mechanism", mechanism(ctx, p, sets, unk), units=MECHANISM_UNITS, row_units={"value": "unit"})
@@ -335,7 +348,7 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         f, v = obs_mod.search_judgement(p, m, p.duration)
         v["fig-s2b-pitch-under-5deg"] = max(0.0, f - 1.0)
         for o, (q, unit) in SHOWN.items():
-            rows.append({"model": model, "observation": o, "value": m.get(q, np.nan) * from_si(1.0, unit),
+            rows.append({"model": model, "observation": o, "value": m.get(q, np.nan),
                          "unit": unit, "violation": v[o], "satisfied": bool(v[o] == 0)})
             res.add_value(f"best_meets_{o.replace('-', '_')}_{key}", float(v[o] == 0), basis="calibrated")
         res.add_value(f"lift_median_{key}", ls["median"], description="lift/weight in air, median over tiny drive changes")
@@ -345,8 +358,7 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
             sim = m.get("sims", {}).get(tag)
             if sim is not None:
                 traj.append(pd.DataFrame({"model": model, "frequency_hz": fq, "t_s": sim.t,
-                                          "z_mm": sim.q[:, 2] * from_si(1.0, "mm"),
-                                          "pitch_deg": sim.q[:, ITHETA] * from_si(1.0, "deg")}))
+                                          "z_mm": sim.q[:, 2], "pitch_deg": sim.q[:, ITHETA]}))
         d = samples[samples["model"] == model]
         search_rows = d[d["stage"] == "search"]
         ref = d[d["stage"] == "reference"]
@@ -377,8 +389,8 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         ff = front[front["model"] == model] if len(front) else front
         if len(ff):
             fr = ff.groupby("target_ascent_speed_cm_s")["pitch_amplitude_deg"].min()
-            at = fr.iloc[int(np.argmin(np.abs(fr.index.to_numpy(float) - p.target_ascent_speed * from_si(1.0, "cm/s"))))]
-            res.add_value(f"front_pitch_at_target_{key}", float(at), "deg",
+            at = fr.iloc[int(np.argmin(np.abs(fr.index.to_numpy(float) - p.target_ascent_speed)))]
+            res.add_value(f"front_pitch_at_target_{key}", float(in_unit(at, "deg")), "deg",
                           description="smallest 9 Hz pitch amplitude of the front's sets at the drive solved for the "
                           "target ascent speed")
         if n_feas:
@@ -391,17 +403,17 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
             verdict = (f"no set found, and {nstarts - conv} of {nstarts} starts stopped on their budget, so this "
                        f"shows nothing about whether one exists")
         evidence = (f"{nstarts} starts of CMA-ES ({len(search_rows)} points, the drive solved for "
-                    f"{p.drive_target_speed * from_si(1.0, 'cm/s'):.3g} cm/s at each): {verdict}. Identified set: 9 Hz pitch amplitude "
-                    f"{m.get('pitch_amplitude_swim', np.nan) * from_si(1.0, 'deg'):.3g} deg at "
-                    f"{m.get('ascent_speed_swim', np.nan) * from_si(1.0, 'cm/s'):.3g} cm/s with a drive "
+                    f"{fmt_q(p.drive_target_speed, 'cm/s', '.3g')} at each): {verdict}. Identified set: 9 Hz pitch "
+                    f"amplitude {fmt_q(m.get('pitch_amplitude_swim', np.nan), 'deg', '.3g', bare=True)} deg at "
+                    f"{fmt_q(m.get('ascent_speed_swim', np.nan), 'cm/s', '.3g')} with a drive "
                     f"{drive / p.rated_torque:.2g} times the quoted actuator torque; lift/weight in air "
                     f"{ls['median']:.3g} (5-95 % {ls['p05']:.3g}-{ls['p95']:.3g} over {ls['runs']} drives within "
                     f"{p.lift_perturbation:.0e} of it).")
         res.explain(f"feasible_{key}", evidence)
         res.notes.append(f"Model {model}: {evidence}")
-    res.add_table("observations", pd.DataFrame(rows))
+    res.add_table("observations", pd.DataFrame(rows), row_units={"value": "unit"})
     res.add_table("trajectories", pd.concat(traj, ignore_index=True) if traj else pd.DataFrame(
-        columns=["model", "frequency_hz", "t_s", "z_mm", "pitch_deg"]))
+        columns=["model", "frequency_hz", "t_s", "z_mm", "pitch_deg"]), units=TRAJECTORY_UNITS)
 
 
 # ----------------------------------------------------------------------------- the sweep under the identified set

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 
 from beerepro.engine.spec.registry import figure
-from beerepro.engine.spec.units import from_si
 from beerepro.engine.store import figures as figs
+from beerepro.engine.store.quantities import in_unit
 
 from .text_s5_sweep import swim_sweep
 
@@ -29,9 +29,11 @@ def identify_front(s):
     observation (the shaded box: 1-3 cm/s, under 5°)."""
     t, front = s.tables["samples"], s.tables["front"]
     fg, axes = figs.new(1, 2, width=figs.DOUBLE, height=2.8, sharey=True)
-    lo = _param(s, "target_ascent_speed") - _param(s, "ascent_tolerance")
-    hi = _param(s, "target_ascent_speed") + _param(s, "ascent_tolerance")
-    lo, hi, lim = lo * from_si(1.0, "cm/s"), hi * from_si(1.0, "cm/s"), _param(s, "pitch_limit") * from_si(1.0, "deg")
+    # the samples' 9 Hz columns are written in the front's units (the front declares them)
+    speed, angle = s.unit("front", "target_ascent_speed_cm_s"), s.unit("front", "pitch_amplitude_deg")
+    lo = in_unit(_param(s, "target_ascent_speed") - _param(s, "ascent_tolerance"), speed)
+    hi = in_unit(_param(s, "target_ascent_speed") + _param(s, "ascent_tolerance"), speed)
+    lim = in_unit(_param(s, "pitch_limit"), angle)
     for ax, model in zip(axes, MODELS):
         d = t[(t["model"] == model) & (t["stage"] == "search")]
         ax.fill_between([lo, hi], 0, lim, color="C2", alpha=0.15, lw=0)
@@ -43,12 +45,11 @@ def identify_front(s):
         if len(f):
             fr = f.groupby("target_ascent_speed_cm_s")["pitch_amplitude_deg"].min()
             ax.plot(fr.index, fr.to_numpy(), "-o", color="C3", ms=3, lw=1)
-        ax.plot([_param(s, "target_ascent_speed") * from_si(1.0, "cm/s")], [lim], "*", color="C2", ms=9, mec="k",
-                mew=0.5)
-        ax.set_xlabel("ascent speed at 9 Hz (cm/s)")
+        ax.plot([in_unit(_param(s, "target_ascent_speed"), speed)], [lim], "*", color="C2", ms=9, mec="k", mew=0.5)
+        ax.set_xlabel(f"ascent speed at 9 Hz ({s.symbol('front', 'target_ascent_speed_cm_s')})")
         ax.set_title(f"{model} model", fontsize=7, loc="left")
         ax.set_xlim(-1.5, 4.5)
-    axes[0].set_ylabel("pitch amplitude at 9 Hz (°)")
+    axes[0].set_ylabel(f"pitch amplitude at 9 Hz ({s.symbol('front', 'pitch_amplitude_deg')})")
     axes[0].set_ylim(0, max(4 * lim, 1.0))
     fg.suptitle("grey: every search point; black: each start's best; red: the front (best sets re-solved across "
                 "the band); green box and star: Fig. S2 (1-3 cm/s, under 5°)", fontsize=6)
@@ -98,7 +99,8 @@ def identify_mechanism(s):
     pitch amplitude (top) and ascent speed (bottom) against the fraction of the range."""
     t = s.tables["mechanism"]
     fg, axes = figs.new(2, 2, width=figs.DOUBLE, height=3.6, sharex=True)
-    lim = _param(s, "pitch_limit") * from_si(1.0, "deg")
+    angle, speed = s.unit("mechanism", "pitch_amplitude_deg"), s.unit("mechanism", "ascent_speed_cm_s")
+    lim = in_unit(_param(s, "pitch_limit"), angle)
     for m, model in enumerate(MODELS):
         d = t[t["model"] == model] if len(t) else t
         for k, (name, g) in enumerate(d.groupby("parameter", sort=False) if len(d) else []):
@@ -107,12 +109,12 @@ def identify_mechanism(s):
                             label=name.replace("_", " "))
             axes[1, m].plot(g["level"], g["ascent_speed_cm_s"], "-o", ms=2.5, lw=0.9, color=f"C{k}")
         axes[0, m].axhline(lim, color="k", lw=0.6, ls=":")
-        lo = (_param(s, "target_ascent_speed") - _param(s, "ascent_tolerance")) * from_si(1.0, "cm/s")
-        hi = (_param(s, "target_ascent_speed") + _param(s, "ascent_tolerance")) * from_si(1.0, "cm/s")
+        lo = in_unit(_param(s, "target_ascent_speed") - _param(s, "ascent_tolerance"), speed)
+        hi = in_unit(_param(s, "target_ascent_speed") + _param(s, "ascent_tolerance"), speed)
         axes[1, m].axhspan(lo, hi, color="C2", alpha=0.15, lw=0)
         axes[0, m].set_title(f"{model} model, identified set, one unknown moved", fontsize=7, loc="left")
-        axes[0, m].set_ylabel("pitch amplitude at 9 Hz (°)")
-        axes[1, m].set_ylabel("ascent speed at 9 Hz (cm/s)")
+        axes[0, m].set_ylabel(f"pitch amplitude at 9 Hz ({s.symbol('mechanism', 'pitch_amplitude_deg')})")
+        axes[1, m].set_ylabel(f"ascent speed at 9 Hz ({s.symbol('mechanism', 'ascent_speed_cm_s')})")
         axes[1, m].set_xlabel("fraction of the unknown's range")
         if m == 0 and len(d):
             axes[0, m].legend(fontsize=5)
@@ -133,8 +135,8 @@ def identify_trajectories(s):
             axes[0, m].plot(dd["t_s"], dd["z_mm"], style, color="k", lw=0.8, label=f"{f:g} Hz")
             axes[1, m].plot(dd["t_s"], dd["pitch_deg"], style, color="C3", lw=0.8, label=f"{f:g} Hz")
         axes[0, m].set_title(f"{model} model, identified set", fontsize=7)
-        axes[0, m].set_ylabel("height (mm)")
-        axes[1, m].set_ylabel("body pitch (°)")
+        axes[0, m].set_ylabel(f"height ({s.symbol('trajectories', 'z_mm')})")
+        axes[1, m].set_ylabel(f"body pitch ({s.symbol('trajectories', 'pitch_deg')})")
         axes[1, m].set_xlabel("time (s)")
         axes[0, m].legend(fontsize=6)
     for ax, letter in zip(axes.flat, "ABCD"):
