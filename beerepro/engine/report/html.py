@@ -21,7 +21,7 @@ STYLE = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em aut
 table{border-collapse:collapse;width:100%;margin:.5em 0 1.5em;font-size:.86em}
 th,td{border:1px solid #ccc;padding:3px 6px;vertical-align:top;text-align:left}th{background:#f0f0f0}
 .reproduced{background:#e3f4e3}.discrepancy{background:#fde9d9}.erratum{background:#fbd3d3}
-.not-checkable{background:#eee}figure{display:flex;gap:1em;align-items:flex-start;margin:1em 0}
+.not-checkable{background:#eee}.holds{background:#e3f4e3}.changes{background:#fbd3d3}.undecided{background:#eee}figure{display:flex;gap:1em;align-items:flex-start;margin:1em 0}
 figure img{max-width:55%;border:1px solid #ddd}figcaption{font-size:.85em}h2{border-bottom:2px solid #444}"""
 
 
@@ -106,13 +106,36 @@ def _figures(root: Path, spec, captions: dict[str, str]) -> str:
     return "\n".join(out)
 
 
-def render(root: Path, claims: pd.DataFrame, specs, intro: str) -> str:
+CONCLUSIONS_INTRO = (
+    "Each conclusion of the supplement that the checked claims bear on, decided on the paper's own numbers, on "
+    "the recomputed values and, where the recomputation corrects a number, on the corrected reading "
+    "(experiments/ledger/conclusions.yaml says which claims and which rule). **holds**: the recomputation "
+    "supports it; **changes**: the paper's reading supports it and the recomputed one does not; **undecided**: "
+    "a value it needs is missing or NaN. *fragile* names the claims it rests on whose verdicts flip inside the "
+    "assumptions' ranges.")
+
+
+def conclusions_rows(decided: pd.DataFrame) -> list[dict]:
+    return [{"conclusion": r["conclusion"], "where": r["where"], "rests on": r["rests_on"], "paper": r["paper"],
+             "recomputed": r["recomputed"], "corrected": r["corrected"] or "—", "status": r["status"],
+             "fragile": r["fragile"] or "—"} for r in decided.to_dict("records")]
+
+
+def _conclusions(decided) -> str:
+    if decided is None or not len(decided):
+        return ""
+    rows = conclusions_rows(decided)
+    return ("<h2 id=\"conclusions\">Conclusions: does a mismatch change what the paper concludes?</h2>"
+            f"<p>{_e(CONCLUSIONS_INTRO.replace('**', '').replace('*', ''))}</p>" + _table(rows, "status"))
+
+
+def render(root: Path, claims: pd.DataFrame, specs, intro: str, decided=None) -> str:
 
     captions = paper_captions()
     # figures only of the runs the claims come from (shipped default runs, up to date)
     shown = {s.id for s in specs if accepted_run(root, s.id, experiments_dir() / f"{s.id}.yaml") == "ok"}
     by_id = {s.id: s for s in specs}
-    body = [f"<h1>beerepro claims report</h1><p>{_e(intro)}</p>"]
+    body = [f"<h1>beerepro claims report</h1><p>{_e(intro)}</p>", _conclusions(decided)]
     groups: dict[str, list] = {}
     for s in specs:
         groups.setdefault(s.source.section, []).append(s)
@@ -144,9 +167,9 @@ def render(root: Path, claims: pd.DataFrame, specs, intro: str) -> str:
             f"<style>{STYLE}</style></head><body>" + "\n".join(body) + "</body></html>\n")
 
 
-def write(root: Path, claims: pd.DataFrame, specs, intro: str) -> Path:
+def write(root: Path, claims: pd.DataFrame, specs, decided, intro: str) -> Path:
     out = root / "report.html"
     tmp = out.with_suffix(".html.tmp")
-    tmp.write_text(render(root, claims, specs, intro), encoding="utf-8")
+    tmp.write_text(render(root, claims, specs, intro, decided), encoding="utf-8")
     tmp.replace(out)
     return out

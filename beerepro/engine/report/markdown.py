@@ -16,10 +16,11 @@ from beerepro.engine.claims.baseline import (
     value_tolerance,
     values_rows,
 )
+from beerepro.engine.claims import conclusions as concl
 from beerepro.engine.claims.claims import BASIS_ORDER, VERDICTS, basis_legend
 from beerepro.engine.report import html as html_report
 from beerepro.engine.report.collect import collect, collect_values
-from beerepro.engine.report.html import claims_rows, ledger_rows
+from beerepro.engine.report.html import CONCLUSIONS_INTRO, claims_rows, conclusions_rows, ledger_rows
 from beerepro.engine.run.runner import default_results_root
 from beerepro.engine.spec import spec as spec_mod
 from beerepro.engine.store.manifest import read_manifest
@@ -35,6 +36,7 @@ class ReportOutcome:
     differences: list[str] = field(default_factory=list)
     baseline_updated: bool = False
     skipped: list[str] = field(default_factory=list)  # result folders that are not shipped default runs
+    conclusions: pd.DataFrame | None = None  # the ledger's conclusions, decided (concl.COLUMNS)
 
     @property
     def counts(self) -> pd.DataFrame:
@@ -65,6 +67,10 @@ def build(results_root: Path | None = None, *, strict: bool = False, update_base
     baseline_path = spec_mod.experiments_dir() / BASELINE_NAME
     values_path = spec_mod.experiments_dir() / VALUES_BASELINE_NAME
     accepted = list(dict.fromkeys(claims["experiment"])) if len(claims) else []
+    ledger_path = spec_mod.experiments_dir() / concl.LEDGER
+    conclusions_path = spec_mod.experiments_dir() / concl.BASELINE_NAME
+    decided = (concl.decide(concl.load(ledger_path), claims, collect_values(root, accepted))
+               if ledger_path.is_file() else pd.DataFrame(columns=concl.COLUMNS))
     diffs: list[str] = []
     if update_baseline:
         if missing:
@@ -74,6 +80,8 @@ def build(results_root: Path | None = None, *, strict: bool = False, update_base
         rows["value_tolerance"] = [value_tolerance(r) for r in rows.to_dict("records")]
         write_csv(rows[BASELINE_COLUMNS], baseline_path)
         write_csv(values_rows(collect_values(root, accepted)), values_path)
+        if ledger_path.is_file():
+            write_csv(decided[concl.BASELINE_COLUMNS], conclusions_path)
     elif strict:
         for path in (baseline_path, values_path):
             if not path.is_file():
@@ -81,7 +89,12 @@ def build(results_root: Path | None = None, *, strict: bool = False, update_base
         diffs = compare(pd.read_csv(baseline_path, keep_default_na=False, dtype=str), claims)
         base_values = pd.read_csv(values_path, keep_default_na=False, dtype=str)
         diffs += compare_values(base_values, values_rows(collect_values(root, accepted)))
-    text = render(root, claims, missing, specs, skipped)
+        if ledger_path.is_file():
+            if not conclusions_path.is_file():
+                raise SpecError("no committed baseline of the conclusions", where=str(conclusions_path),
+                                hint="update-baseline")
+            diffs += concl.compare(pd.read_csv(conclusions_path, keep_default_na=False, dtype=str), decided)
+    text = render(root, claims, missing, specs, skipped, decided)
     out = root / "REPORT.md"
     check_writable(root)
 
@@ -90,14 +103,15 @@ def build(results_root: Path | None = None, *, strict: bool = False, update_base
         tmp = out.with_suffix(".md.tmp")
         tmp.write_text(text, encoding="utf-8")
         tmp.replace(out)
-        html_report.write(root, claims, specs, "Chen et al. 2017, Science Robotics 2, eaao5619, supplementary "
+        write_csv(decided, root / "conclusions.csv")
+        html_report.write(root, claims, specs, decided, "Chen et al. 2017, Science Robotics 2, eaao5619, supplementary "
                           "materials: each numeric claim recomputed and compared with the paper's value. Basis (recorded by "
                           "the engine): " + basis_legend().replace("`", "") + ". Robustness: share of the fragility "
                           "samples that agree with the verdict (— when not sampled).")
-    return ReportOutcome(out, claims, missing, diffs, update_baseline, skipped)
+    return ReportOutcome(out, claims, missing, diffs, update_baseline, skipped, decided)
 
 
-def render(root: Path, claims: pd.DataFrame, missing: list[str], specs, skipped=()) -> str:
+def render(root: Path, claims: pd.DataFrame, missing: list[str], specs, skipped=(), decided=None) -> str:
     now = datetime.now(timezone.utc).isoformat(timespec="seconds")
     L = ["# beerepro claims report", "",
          "Chen et al. 2017, *A biologically inspired, flapping-wing, hybrid aerial-aquatic microrobot*, "
@@ -109,6 +123,9 @@ def render(root: Path, claims: pd.DataFrame, missing: list[str], specs, skipped=
          "holds: the value was fitted to the very observation the claim states, or the paper's value was a "
          "generator's target, so agreement only reads it back; a round trip that fails is a **discrepancy**). "
          "Basis: what the computed value rests on — " + basis_legend() + ".", ""]
+    if decided is not None and len(decided):
+        L += ["## Conclusions: does a mismatch change what the paper concludes?", "", CONCLUSIONS_INTRO, "",
+              _md_table(pd.DataFrame(conclusions_rows(decided))), ""]
     L += ["## Counts", "", _md_table(counts_table(claims).reset_index().rename(columns={"index": "verdict"})), ""]
     if skipped:
         L += [f"Skipped {len(skipped)} result folder(s) that are not shipped default runs (an override, a user's "
@@ -119,10 +136,13 @@ def render(root: Path, claims: pd.DataFrame, missing: list[str], specs, skipped=
         bad = claims[claims["verdict"].isin(["discrepancy", "erratum"])]
         if len(bad):
             L += ["## Findings: where the recomputation and the paper part", ""]
+            bears = concl.feeds(decided) if decided is not None else {}
             for r in bad.itertuples():
                 u = "" if r.unit in ("1", "") else f" {r.unit}"
+                on = bears.get(f"{r.experiment}/{r.claim_id}")
                 L.append(f"- **{r.experiment} / {r.claim_id}** ({r.verdict}, basis {r.basis}): {r.claim} "
-                         f"Paper {r.paper_value}{u}, computed {r.computed_value}{u}. {r.note}".rstrip())
+                         f"Paper {r.paper_value}{u}, computed {r.computed_value}{u}. {r.note}".rstrip()
+                         + (f" Bears on: {', '.join(on)}." if on else ""))
             L.append("")
     if len(claims) and "fragility" in claims.columns:
         frag = claims[claims["fragility"].fillna("") != ""]
