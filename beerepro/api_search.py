@@ -15,13 +15,16 @@ IDENTIFY = {"swim": "swim-identify"}  # model -> the experiment that identifies 
 
 def identify(model: str, *, starts: int | None = None, seed: int | None = None, results: str | Path | None = None,
              executor: str = "serial", workers: int | None = None, scheduler: str | None = None,
-             data_dir: str | Path | None = None, params: dict[str, Any] | None = None):
+             data_dir: str | Path | None = None, params: dict[str, Any] | None = None, commit: bool = False):
     """Search ``model``'s unstated constants (experiment ``swim-identify`` with ``search`` on).
 
-    Writes ROOT/swim-identify/ and the identified sets to ``data_dir`` (default: experiments/data):
-    swim_identified.csv, swim_identified_samples.csv and the manifest swim_identified.json (seed,
-    samples, package versions).  ``params`` overrides other parameters of the spec (e.g. a shorter
-    ``duration`` for a quick test).  Returns the run's outcome and the files written.
+    Writes ROOT/swim-identify/ and the identified sets to ``data_dir``: swim_identified.csv,
+    swim_identified_samples.csv, ... and the manifest swim_identified.json (seed, starts, package
+    versions).  ``data_dir`` defaults to ROOT/identified/, beside the results; with ``commit`` it is
+    experiments/data/, where `run swim-identify` reads the committed identification (replaced only when
+    asked).  ``params`` overrides other parameters of the spec (e.g. a shorter ``duration`` for a quick
+    test).  Returns the run's outcome, the files written and what they replaced (``{file: its former
+    manifest's seed and starts}``, empty when nothing was there).
     """
     import json
     from importlib.metadata import PackageNotFoundError, version
@@ -36,14 +39,28 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
     runner = _engine()
     resolved = runner.prepare(IDENTIFY[model], ov)
     root = Path(results) if results is not None else runner.default_results_root()
-    # the search has its own home, ROOT/swim-identify/ (a later `run swim-identify` replaces it with the check)
-    out = runner.execute(resolved, results_root=root, force=True, executor=_executor(executor, workers, scheduler),
-                         outdir=root / IDENTIFY[model])
-    where = Path(data_dir) if data_dir is not None else resolved.path.parent / "data"
-    where.mkdir(parents=True, exist_ok=True)
+    where = Path(data_dir) if data_dir is not None else resolved.path.parent / "data" if commit else \
+        root / "identified"
     stem = f"{model}_identified"
     files = {"best": f"{stem}.csv", "samples": f"{stem}_samples.csv", "stops": f"{stem}_starts.csv",
              "front": f"{stem}_front.csv", "sensitivity": f"{stem}_pilot.csv"}
+    from beerepro.engine.store.writer import check_writable  # start-up time
+
+    for folder in (root, where):  # both checked before minutes of searching, not after
+        check_writable(folder)
+    replaced = {}
+    old = where / f"{stem}.json"
+    if old.is_file():
+        try:
+            m = json.loads(old.read_text(encoding="utf-8"))
+            replaced = {str(where / n): f"seed {m.get('seed')}, {m.get('starts')} starts" for n in
+                        list(files.values()) + [old.name] if (where / n).is_file()}
+        except (OSError, ValueError):
+            replaced = {str(old): "an unreadable manifest"}
+    # the search has its own home, ROOT/swim-identify/ (a later `run swim-identify` replaces it with the check)
+    out = runner.execute(resolved, results_root=root, force=True, executor=_executor(executor, workers, scheduler),
+                         outdir=root / IDENTIFY[model])
+    where.mkdir(parents=True, exist_ok=True)
     for table, name in files.items():
         write_csv(out.tables[table] if table != "stops" else out.tables["starts"][
             ["model", "start", "stop", "generations", "converged", "refines"]], where / name)
@@ -64,7 +81,7 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
             "files": sorted(files.values()), "versions": {k: ver(k) for k in ("beerepro", "numpy", "scipy", "SALib",
                                                                                "numba", "cma")}}
     (where / f"{stem}.json").write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    return out, [where / name for name in files.values()] + [where / f"{stem}.json"]
+    return out, [where / name for name in files.values()] + [where / f"{stem}.json"], replaced
 
 
 # experiments too slow to sample on every run (the Text S5 simulators, and freefall: its 64 samples took over

@@ -24,32 +24,37 @@ def identify():
     """Search a model's unstated constants for sets that meet the paper's observations."""
 
 
-@identify.command("swim", epilog="\b\nExamples:\n  beerepro identify swim --starts 50 --executor process\n"
-                                 "  beerepro identify swim --starts 4 --seed 3 --results /tmp/out")
+@identify.command("swim", epilog="\b\nExamples:\n  beerepro identify swim --starts 4 --seed 3 --results /tmp/out\n"
+                                 "  beerepro identify swim --starts 50 --executor process --commit")
 @click.option("--starts", type=click.IntRange(min=1), default=None,
               help="CMA-ES starts per model (default: the spec's `starts`).")
 @click.option("--samples", "old_samples", type=click.IntRange(min=1), default=None, hidden=True,
               help="Old name of --starts (the search was a Latin hypercube of this many samples).")
 @click.option("--seed", type=click.IntRange(min=0), default=None, help="Seed of the starts and of CMA-ES.")
+@click.option("--commit", is_flag=True, help="Write the identified sets into experiments/data/, replacing the "
+              "committed identification that `run swim-identify` checks (else they go to RESULTS/identified/).")
 @results_option
 @with_executor
 @user_errors
-def identify_swim(starts, old_samples, seed, results, executor, workers, scheduler):
+def identify_swim(starts, old_samples, seed, commit, results, executor, workers, scheduler):
     """Identify the Text S5 model (both models) against Fig. S2, Movies S1, S5, S6.
 
     CMA-ES from many starts, the drive solved at every point for the 9 Hz ascent target.  Writes
     results/swim-identify/ and the identified sets, every point, the starts, the front and their manifest
-    to experiments/data/swim_identified* (which `beerepro run swim-identify` checks).
+    (swim_identified*) to results/identified/; with --commit to experiments/data/ instead, which
+    `beerepro run swim-identify` checks, saying what they replace.
     """
     if starts is None and old_samples is not None:
         click.echo("note: --samples is the old name of --starts (CMA-ES starts per model)", err=True)
         starts = old_samples
     _FLAGS.update(starts="--starts", seed="--seed")
     _RUNNING.append("swim-identify")
-    out, written = api.identify("swim", starts=starts, seed=seed, results=results, executor=executor,
-                                workers=workers, scheduler=scheduler)
+    out, written, replaced = api.identify("swim", starts=starts, seed=seed, results=results, executor=executor,
+                                          workers=workers, scheduler=scheduler, commit=commit)
     _print_outcome(out)
     click.echo("identified set -> " + ", ".join(str(p) for p in written))
+    for path, what in replaced.items():
+        click.echo(f"replaced {path} (was {what})")
 
 
 @click.command()

@@ -23,11 +23,29 @@ FILES = ["swim_identified.csv", "swim_identified_samples.csv", "swim_identified_
          "swim_identified_front.csv", "swim_identified_pilot.csv"]
 
 
+def _copy_of_experiments(d):
+    import shutil
+
+    shutil.copytree(EXPERIMENTS, d / "experiments")
+    return d / "experiments"
+
+
 @pytest.fixture(scope="module")
 def searched(tmp_path_factory):
+    """A small search into a copy of experiments/, without --commit: the identified sets go beside the
+    results (ROOT/identified/), and the committed identification is left as it was."""
+    from beerepro.engine.store.layout import EXPERIMENTS_DIR_ENV
+
     d = tmp_path_factory.mktemp("identify")
-    out, files = api.identify("swim", starts=3, seed=5, results=d / "results", data_dir=d / "data",
-                              params={**RUN, **OBS, **SEARCH})
+    exp = _copy_of_experiments(d)
+    before = {f.name: f.read_bytes() for f in (exp / "data").glob("swim_identified*")}
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(EXPERIMENTS_DIR_ENV, str(exp))
+        out, files, replaced = api.identify("swim", starts=3, seed=5, results=d / "results",
+                                            params={**RUN, **OBS, **SEARCH})
+    assert {f.name: f.read_bytes() for f in (exp / "data").glob("swim_identified*")} == before
+    assert all(f.parent == d / "results" / "identified" for f in files) and replaced == {}
+    (d / "data").symlink_to(d / "results" / "identified")
     return d, out, files
 
 
@@ -141,6 +159,16 @@ def test_unknown_model_and_bad_sample_count_are_one_line_errors(tmp_path):
     assert not any(tmp_path.iterdir())
 
 
+def test_identify_refuses_an_output_folder_before_searching(monkeypatch):
+    def no_search(*a, **k):
+        raise AssertionError("searched before checking where the results go")
+
+    monkeypatch.setattr(runner, "execute", no_search)
+    for root in ("/proc/beerepro-x", "/sys/beerepro-x"):
+        r = CliRunner().invoke(main, ["identify", "swim", "--starts", "1", "--results", root])
+        assert r.exit_code == 2 and "cannot write results here" in r.output, r.output
+
+
 @pytest.mark.slow
 def test_sweep_runs_under_the_identified_set(searched):
     d, out, _ = searched
@@ -187,10 +215,21 @@ def test_reference_reruns_pair_with_screened_rows_and_give_the_identified_set(se
 
 
 @pytest.mark.slow
-def test_screening_error_is_zero_when_screening_runs_at_the_reference_settings(tmp_path):
+def test_screening_error_is_zero_when_screening_runs_at_the_reference_settings(tmp_path, monkeypatch):
+    """(Run with commit, into a copy of experiments/: the committed files are replaced, and each one
+    replaced is named with the seed and starts of the identification it held.)"""
+    from beerepro.engine.store.layout import EXPERIMENTS_DIR_ENV
+
+    exp = _copy_of_experiments(tmp_path)
+    monkeypatch.setenv(EXPERIMENTS_DIR_ENV, str(exp))
+    old = json.loads((exp / "data" / "swim_identified.json").read_text())
     same = {"screen_rtol": 1e-4, "screen_paper_solver": "RK45", "paper_rtol": 1e-4, "rtol": 1e-4}
-    out, _ = api.identify("swim", starts=1, seed=3, results=tmp_path / "r", data_dir=tmp_path / "d",
-                          params={**RUN, **OBS, **SEARCH, "confirm_samples": 1, **same})
+    out, files, replaced = api.identify("swim", starts=1, seed=3, results=tmp_path / "r", commit=True,
+                                        params={**RUN, **OBS, **SEARCH, "confirm_samples": 1, **same})
+    assert all(f.parent == exp / "data" for f in files)
+    assert set(replaced) == {str(f) for f in files}
+    assert set(replaced.values()) == {f"seed {old['seed']}, {old['starts']} starts"}
+    assert json.loads((exp / "data" / "swim_identified.json").read_text())["seed"] == 3
     acc = out.tables["accuracy"]
     assert (acc["pairs"] >= 1).all()
     # the same runs again, up to the unit round trip of the table's columns

@@ -21,6 +21,7 @@ import contextlib
 import json
 import math
 import os
+import tempfile
 import shutil
 import uuid
 from pathlib import Path
@@ -126,8 +127,9 @@ def writing(where: Path):
 def check_writable(outdir: Path) -> None:
     """Refuse, before any computing, a results folder that cannot be created or written.
 
-    The nearest existing ancestor of ``outdir`` must be a folder this process may write into; nothing is
-    created here.  (Some refusals are known only on writing, e.g. /proc for root: :func:`writing` words those.)
+    The nearest existing ancestor of ``outdir`` must be a folder this process may write into: a probe
+    folder is made in it and removed at once, so that a place that refuses only on writing (/proc for root,
+    a read-only mount) is found before a long computation; nothing is left behind.
     """
 
     p = Path(os.path.abspath(outdir))
@@ -139,6 +141,13 @@ def check_writable(outdir: Path) -> None:
     if not os.access(target, os.W_OK | os.X_OK):
         raise SpecError("cannot write results here (permission denied); choose another results folder",
                         where=str(p))
+    # some places refuse only when written to, whatever the permissions say (/proc, /sys for root, a
+    # read-only mount): a folder made and removed at once shows it before any computing
+    try:
+        os.rmdir(tempfile.mkdtemp(prefix=".beerepro-probe-", dir=target))
+    except OSError as exc:
+        raise SpecError(f"cannot write results here ({exc.strerror or type(exc).__name__}); choose another "
+                        "results folder", where=str(p)) from None
 
 
 def check_replaceable(outdir: Path, experiment_id: str | None = None) -> Path:
