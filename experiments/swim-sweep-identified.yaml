@@ -171,10 +171,10 @@ claims:
     tolerance: {abs: 0}
   - id: movie-s5-5hz-plunges-identified
     observes: [movie-s5-low-frequency-plunges]
-    claim: "At 5 Hz the robot is unstable and plunges (a Text S7.2 condition fails)."
+    claim: "At 5 Hz the robot is unstable and plunges: it tips past the upright bound and sinks."
     where: "Movie S5 legend (previous design)"
     paper_value: true
-    computed: low_frequency_unstable
+    computed: low_frequency_plunges
   - id: movie-s5-11hz-rises-identified
     observes: [movie-s6-high-frequency-upright, movie-s6-high-frequency-ascends]
     claim: "At 11 Hz the robot is stable and swims upward to the surface."

@@ -162,10 +162,10 @@ claims:
     computed: resonant_ascent_speed
     tolerance: {abs: 0}
   - id: movie-s5-5hz-plunges
-    claim: "At 5 Hz the robot is unstable and plunges (a Text S7.2 condition fails)."
+    claim: "At 5 Hz the robot is unstable and plunges: it tips past the upright bound and sinks."
     where: "Movie S5 legend (previous design)"
     paper_value: true
-    computed: low_frequency_unstable
+    computed: low_frequency_plunges
     note: "The paper's 5 Hz robot is the previous design, whose parameters are not given; the one design modelled here stands in for both."
   - id: movie-s5-11hz-rises
     claim: "At 11 Hz the robot is stable and swims upward to the surface."
@@ -204,10 +204,10 @@ claims:
     computed: cal_resonant_pitch_amplitude
     tolerance: {abs: 0}
   - id: movie-s5-5hz-plunges-calibrated
-    claim: "With the drive that swims at 2 cm/s at 9 Hz, the robot is unstable at 5 Hz."
+    claim: "With the drive that swims at 2 cm/s at 9 Hz, the robot is unstable at 5 Hz and plunges: it tips past the upright bound and sinks."
     where: "Movie S5 legend"
     paper_value: true
-    computed: cal_low_frequency_unstable
+    computed: cal_low_frequency_plunges
   - id: movie-s5-11hz-rises-calibrated
     claim: "With that drive the robot is stable and rises at 11 Hz."
     where: "Movie S5 legend"

@@ -96,6 +96,27 @@ def conditions(row: dict, res: dict[str, float], complete: bool) -> Conditions:
     return Conditions(complete, up, rising, text)
 
 
+def plunges(c: Conditions, tipped_over: bool = False) -> tuple[float, str]:
+    """Movie S5's "unstable and plunging", a claim of two parts that holds only when both do: the robot
+    tips past the upright bound (Text S7.2's first condition fails beyond resolution, or the run stopped
+    because it tipped over) *and* it sinks (its mean ascent speed is below zero beyond resolution).
+
+    Returns (1 both parts hold, 0 a part is settled against it, NaN a part within resolution) and a sentence
+    saying how each part stands."""
+    tips = "fails" if tipped_over else c.upright
+    parts = {"tips over": {"fails": "yes", "holds": "no"}.get(tips, "within resolution"),
+             "sinks": {"fails": "yes", "holds": "no"}.get(c.rising, "within resolution")}
+    if all(v == "yes" for v in parts.values()):
+        value = 1.0
+    elif "no" in parts.values():
+        value = 0.0
+    else:
+        value = math.nan
+    said = "; ".join(f"{k}: {v}" for k, v in parts.items())
+    verdict = "has both" if value == 1 else "lacks one" if value == 0 else "settles neither"
+    return value, f"A plunge needs both parts, and this run {verdict} ({said})"
+
+
 def flat_sentence(c: Conditions) -> str:
     """A sentence for a note when a condition is within resolution ("" otherwise)."""
     flat = [n for n, k in (("upright", c.upright), ("rising", c.rising)) if k == "flat"]

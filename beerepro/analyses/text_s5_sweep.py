@@ -106,18 +106,20 @@ def _trends(t: pd.DataFrame, p: SweepParams, fine: dict[float, dict]):
     res_amp = rf.get("pitch_amplitude")
     done = t[t["status"] == "ok"]
     freqs = ", ".join(f"{f:g}" for f in sorted(fine)) or "none"
+    plunge, plunge_text = rz.plunges(cond["low"], lo["status"] == "tipped-over")
     values = {
-        "low_frequency_unstable": (float(cond["low"].stable == "fails"), "1", None),
+        "low_frequency_plunges": (plunge, "1", None),
         "high_frequency_stable": (float(cond["high"].stable == "holds"), "1", None),
         "resonant_stable": (float(cond["resonant"].stable == "holds"), "1", None),
         "resonant_pitch_amplitude": (fr["pitch_amplitude"], "rad", res_amp),
         "resonant_ascent_speed": (fr["mean_ascent_speed_mps"], "m/s", rf.get("mean_ascent_speed_mps")),
     }
     notes = {}
-    for name, key, f in (("low_frequency_unstable", "low", lo), ("high_frequency_stable", "high", hi),
+    for name, key, f in (("low_frequency_plunges", "low", lo), ("high_frequency_stable", "high", hi),
                          ("resonant_stable", "resonant", fr)):
         c = cond[key]
-        notes[name] = f"At {f['frequency_hz']:g} Hz: " + rz.flat_sentence(c) + c.text + "."
+        notes[name] = (f"At {f['frequency_hz']:g} Hz: " + (rz.flat_sentence(c) if key != "low" else "") + c.text
+                       + (f". {plunge_text}" if key == "low" else "") + ".")
     for name, col, absolute, what in (("amplitude_falls_with_frequency", "pitch_amplitude", False,
                                        "the pitch amplitude"),
                                       ("bias_falls_with_frequency", "pitch_bias", True, "the |pitch bias|")):
@@ -150,7 +152,7 @@ def swim_sweep(ctx) -> Result:
     res.add_table("sweep", *_written(table, beside))
     cb = "calibrated"  # the wing scale is calibrated to the hover lift (see experiments/swim.yaml)
     trends, notes = _trends(table, p, _fine_rows(ctx, table, points, p))
-    for k in ("low_frequency_unstable", "high_frequency_stable", "resonant_stable", "resonant_pitch_amplitude",
+    for k in ("low_frequency_plunges", "high_frequency_stable", "resonant_stable", "resonant_pitch_amplitude",
               "resonant_ascent_speed", "amplitude_falls_with_frequency", "bias_falls_with_frequency"):
         value, unit, r = trends[k]
         res.add_value(k, value, unit, basis=cb, resolution=r,
@@ -158,8 +160,8 @@ def swim_sweep(ctx) -> Result:
         res.explain(k, notes.get(k, ""))
     res.add_value("stable_points", float(table["stable"].sum()), "1")
     if not table["stable"].any():
-        res.explain("low_frequency_unstable", "Only trivially: no frequency of the sweep is stable with these "
-                    "assumptions (the robot sinks at every frequency), so 5 Hz failing says nothing about frequency.")
+        res.explain("low_frequency_plunges", "No frequency of the sweep is stable with these assumptions (the "
+                    "robot sinks at every frequency), so what the robot does at 5 Hz says nothing about frequency.")
     if (table["mean_ascent_speed_mps"] <= 0).all():
         for name in ("resonant_stable", "resonant_ascent_speed", "high_frequency_stable"):
             res.explain(name, "The modelled wings do not lift the robot's weight net of buoyancy at any swept "
@@ -187,7 +189,7 @@ def swim_sweep(ctx) -> Result:
     return res
 
 
-CAL_VALUES = ("resonant_ascent_speed", "resonant_pitch_amplitude", "resonant_stable", "low_frequency_unstable",
+CAL_VALUES = ("resonant_ascent_speed", "resonant_pitch_amplitude", "resonant_stable", "low_frequency_plunges",
               "high_frequency_stable", "amplitude_falls_with_frequency", "bias_falls_with_frequency")
 CAL_UNITS = {"resonant_ascent_speed": "m/s", "resonant_pitch_amplitude": "rad"}
 

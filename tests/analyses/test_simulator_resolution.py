@@ -30,6 +30,18 @@ def test_error_and_margin_by_hand():
     assert rz.margin(1.0, 0.0, float("nan")) == "flat"  # no estimate: nothing is settled
 
 
+def test_a_plunge_needs_both_parts():
+    res = {"max_abs_pitch": math.radians(0.01), "max_abs_roll": 1e-17, "mean_ascent_speed_mps": 1e-4}
+    sinks_upright = rz.conditions(_row(speed=-0.1), res, True)
+    assert rz.plunges(sinks_upright)[0] == 0.0
+    tipped_and_sinking = rz.conditions(_row(pitch=95.0, speed=-0.1), res, True)
+    assert rz.plunges(tipped_and_sinking)[0] == 1.0
+    assert rz.plunges(rz.conditions(_row(pitch=95.0, speed=0.1), res, True))[0] == 0.0  # tips but rises
+    stopped = rz.conditions(_row(pitch=90.0, speed=-0.1), res, False)
+    assert rz.plunges(stopped, tipped_over=True)[0] == 1.0  # the run stopped because it tipped over
+    assert math.isnan(rz.plunges(rz.conditions(_row(pitch=95.0, speed=-5e-5), res, True))[0])  # sinking flat
+
+
 def test_conditions_flat_when_the_ascent_is_within_resolution():
     res = {"max_abs_pitch": math.radians(0.01), "max_abs_roll": 1e-17, "mean_ascent_speed_mps": 1e-4}
     c = rz.conditions(_row(speed=5e-5), res, True)
@@ -63,7 +75,8 @@ def test_sweep_trends_flat_steps_do_not_fall():
     assert "1 are flat" in notes["amplitude_falls_with_frequency"]
     # 6 Hz rises by 1e-6 m/s, within its 1e-5 m/s resolution: flat, so neither stable nor settled unstable
     assert values["resonant_stable"][0] == 0.0 and "Flat" in notes["resonant_stable"]
-    assert values["low_frequency_unstable"][0] == 1.0  # 5 Hz sinks at 2 cm/s: clearly unstable
+    # 5 Hz sinks at 10 cm/s but stays upright: half of Movie S5's plunge, so no plunge
+    assert values["low_frequency_plunges"][0] == 0.0 and "tips over: no; sinks: yes" in notes["low_frequency_plunges"]
     assert values["high_frequency_stable"][0] == 1.0
     assert values["resonant_pitch_amplitude"][2] == pytest.approx(math.radians(0.01))
     # with no resolution (the engine's nudged reruns) the same table reads as before
