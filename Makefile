@@ -80,7 +80,7 @@ report: $(STAMP)
 
 # every shipped experiment rerun in a scratch folder; exits 1 if a verdict moved from the baseline
 check-claims: $(STAMP)
-	@d=$$(mktemp -d) && $(BIN)/beerepro run --all --executor process --results $$d && \
+	@d=$$(mktemp -d) && $(BIN)/beerepro run --all --no-figures --executor process --results $$d && \
 	  $(BIN)/beerepro report --results $$d --strict; rc=$$?; rm -rf $$d; exit $$rc
 
 # each physics mutation of docs/mutations.md applied to a copy of the committed tree: the guard must catch it

@@ -113,27 +113,29 @@ def describe(ref: str | Path, params: dict[str, Any] | None = None) -> dict[str,
 
 def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str | Path | None = None,
         force: bool = False, write: bool = True, executor: str = "serial", workers: int | None = None,
-        scheduler: str | None = None):
+        scheduler: str | None = None, figures: bool = True):
     """Run experiment ``ref`` (an id such as ``"fig-s4"`` or a path to a YAML spec).
 
     ``params`` overrides parameters/assumptions by name; values may carry
     units (``"72.8 mN/m"``) and ``"sweep.NAME"`` keys replace a sweep.
     Returns a :class:`~beerepro.engine.run.runner.RunOutcome` with ``.tables``,
-    ``.values`` and ``.claims``.
+    ``.values`` and ``.claims``.  ``figures=False`` writes no figures (``figures(ID)`` draws them later,
+    and so does the next run that asks for them).
     """
     runner = _engine()
     if write and not force:
-        quick = runner.quick_up_to_date(ref, params, results_root=results)
+        quick = runner.quick_up_to_date(ref, params, results_root=results, figures=figures)
         if quick is not None:
             return quick
     resolved = runner.prepare(ref, params)
     ex = _executor(executor, workers, scheduler)
-    return runner.execute(resolved, results_root=results, force=force, executor=ex, write=write)
+    return runner.execute(resolved, results_root=results, force=force, executor=ex, write=write, figures=figures)
 
 
 def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None, *,
              results: str | Path | None = None, force: bool = False, executor: str = "serial",
-             workers: int | None = None, scheduler: str | None = None, on_start=None) -> Iterator:
+             workers: int | None = None, scheduler: str | None = None, on_start=None,
+             figures: bool = True) -> Iterator:
     """Run several experiments (``None``: every shipped one), yielding each outcome as it finishes.
 
     Everything is resolved first, so a bad name or value stops before anything is written.
@@ -147,7 +149,7 @@ def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None
         refs = [e.id for e in experiments()]
     todo = []
     for r in refs:
-        quick = None if force else runner.quick_up_to_date(r, params, results_root=results)
+        quick = None if force else runner.quick_up_to_date(r, params, results_root=results, figures=figures)
         todo.append(quick if quick is not None else runner.prepare(r, params))
     ex = None
     for item in todo:
@@ -157,7 +159,7 @@ def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None
         ex = ex or _executor(executor, workers, scheduler)
         if on_start is not None:
             on_start(item.id)
-        yield runner.execute(item, results_root=results, force=force, executor=ex)
+        yield runner.execute(item, results_root=results, force=force, executor=ex, figures=figures)
 
 
 def fit_options(name: str) -> tuple[dict, dict]:

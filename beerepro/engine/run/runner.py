@@ -181,8 +181,14 @@ def quick_key(spec_path: Path, overrides: dict | None, inputs: dict | None, user
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
+def _figures_there(outdir: Path, figures: bool) -> bool:
+    """Whether a run that asks for figures may take the stored results as they are: they were drawn
+    (a run made with figures off leaves them to the next run that wants them)."""
+    return not figures or (read_manifest(outdir) or {}).get("figures_drawn", True) is not False
+
+
 def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = None, user_fit: bool = False,
-                     results_root: Path | None = None) -> RunOutcome | None:
+                     results_root: Path | None = None, figures: bool = True) -> RunOutcome | None:
     """The stored outcome if the results for exactly this request are up to date, else None.
 
     Never raises for a bad request: anything unusual falls through to the full resolution.
@@ -211,7 +217,7 @@ def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = N
             return None
     except OSError:
         return None
-    if not up_to_date(outdir, m.get("cache_key"), check_inputs=True):
+    if not up_to_date(outdir, m.get("cache_key"), check_inputs=True) or not _figures_there(outdir, figures):
         return None
     return RunOutcome(spec_id, "up-to-date", outdir, None)
 
@@ -229,9 +235,10 @@ def load_inputs(resolved: "spec_mod.Resolved") -> dict:
 
 def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, force: bool = False,
             executor: "Executor | None" = None, write: bool = True, outdir: Path | None = None,
-            dependencies: dict | None = None) -> RunOutcome:
+            dependencies: dict | None = None, figures: bool = True) -> RunOutcome:
     """Run ``resolved`` and write its results to :func:`outdir_for` (or ``outdir``, for a command such as
-    ``identify`` whose results have a fixed home of their own)."""
+    ``identify`` whose results have a fixed home of their own).  ``figures``: draw the figures (off, the
+    tables, values and claims are written alone, as a check that needs no figure does)."""
     from beerepro.engine.claims import claims as claims_mod  # start-up time
     from beerepro.engine.spec.locate import locate_param_error
     from beerepro.engine.store.result import Result  # start-up time
@@ -247,7 +254,7 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
         if writer.has_traces(outdir):  # else there is nothing to check or tidy, and nothing is created
             with writer.lock(outdir):
                 writer.recover(outdir)
-                fresh = not force and up_to_date(outdir, key)
+                fresh = not force and up_to_date(outdir, key) and _figures_there(outdir, figures)
         if fresh:
             return RunOutcome(resolved.id, "up-to-date", outdir, None, resolved)
     data = load_inputs(resolved)
@@ -300,9 +307,11 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
         "value_depends_on": {n: list(d) for n, d in dependency_map(result).items()},
         # each value's numerical resolution where one was estimated: the values guard's tolerance
         "value_resolution": {n: v.resolution for n, v in result.values.items() if v.resolution == v.resolution},
+        "figures_drawn": bool(figures),
     }
     writer.write_result(result, outdir, manifest, f"{resolved.id}: {resolved.spec.title}",
-                       figures=resolved.analysis.figures, build_params=resolved.analysis.build_params)
+                       figures=resolved.analysis.figures if figures else None,
+                       build_params=resolved.analysis.build_params)
     return RunOutcome(resolved.id, "ran", outdir, result, resolved, wall)
 
 
