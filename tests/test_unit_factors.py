@@ -37,7 +37,7 @@ CONVERTED = (
     "analyses/text_s7_freefall.py", "plots/text_s7_freefall.py",
     "analyses/text_s7_stability_map.py", "analyses/text_s7_sweep.py",
     "analyses/resolution.py",
-    "plots/text_s5_identify.py",
+    "analyses/text_s5_identify.py", "plots/text_s5_identify.py",
 )
 
 

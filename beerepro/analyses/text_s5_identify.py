@@ -6,7 +6,8 @@ identified sets are run again at every observation.  With ``search: true`` (what
 constrained search of :mod:`~..physics.identify.workflow` runs (the pilot, CMA-ES from many starts, the
 reference reruns, the front), for the paper's model as printed (no wing added mass) and the shipped one,
 its runs through the engine's executor (``ctx.map``) and its pilot sampled by the engine's Latin hypercube
-and RBD-FAST.  This module turns what it returns into tables (in the units they show), values and notes.
+and RBD-FAST.  This module turns what it returns into tables (SI, each declaring the units it is written in),
+values and notes; the committed files, written in those units, are read back to SI.
 
 The conclusion per model (:func:`~..physics.identify.workflow.conclusion`) is feasible, infeasible only on
 converged evidence, or undecided.
@@ -22,8 +23,8 @@ from beerepro.engine.fragility import sampling as smp
 from beerepro.errors import SpecError
 from beerepro.engine.spec.registry import Input, analysis
 from beerepro.engine.store.result import Result
-from beerepro.engine.spec.units import from_si, to_si
-from beerepro.engine.store.quantities import fmt_q, in_unit, si_of
+from beerepro.engine.spec.units import to_si
+from beerepro.engine.store.quantities import factor_from_si, fmt_q, in_unit, si_of
 from ..params import choice, flag
 from ..physics.dynamics.kinematics import ITHETA
 from ..physics.identify import constrained as cs, observations as obs_mod, workflow as wf
@@ -32,6 +33,7 @@ from ..physics.identify.workflow import SearchSettings, conclusion, model_settin
 from ..plots import text_s5_identify as _figures  # noqa: F401  (registers the figures)
 from .text_s5_sweep import SweepParams, swim_sweep
 from .text_s5_swim import PLANFORM_INPUT, SwimParams
+from .text_s7_sweep import rounded_in
 
 MODELS = (("paper", 0.0), ("added-mass", 1.0))  # wing_added_mass of each model
 SET_COLUMNS = ("model", "parameter", "value", "unit", "range_low", "range_high")
@@ -81,24 +83,41 @@ def _merits(df: pd.DataFrame) -> np.ndarray:
     return np.array([cs.merit(f, v) for f, v in zip(df["objective"].to_numpy(float), V)], float)
 
 
+#: the written units of the columns of tables/samples.csv that are not an unknown's (:func:`sample_units`)
+SAMPLE_UNITS = {"actuator_amplitude" + slug("uN*m"): "uN*m", "pitch_amplitude_9hz_deg": "deg",
+                "ascent_speed_9hz_cm_s": "cm/s"}
+
+
+def sample_units(names, unk) -> dict[str, str]:
+    """The written unit of every column of tables/samples.csv (and of the committed
+    swim_identified_samples.csv) that has one: each unknown's column (named after it and its declared unit)
+    in that unit, the drive in µN·m, the 9 Hz pitch in degrees and its ascent in cm/s."""
+    return {**{n + slug(unk[n][2]): unk[n][2] for n in names}, **SAMPLE_UNITS}
+
+
+def declared(df: pd.DataFrame, units: dict[str, str]) -> dict[str, str]:
+    """The ``units`` of the columns ``df`` has (a table's declaration)."""
+    return {c: u for c, u in units.items() if c in df.columns}
+
+
 def _shown(row: dict, names, unk) -> dict:
-    """A point's row of the workflow (SI) as tables/samples.csv shows it: each unknown in its declared unit
-    (the column named after it), the drive in µN·m, the 9 Hz pitch in degrees and its ascent in cm/s."""
+    """A point's row of the workflow (SI) with the columns of tables/samples.csv (:func:`sample_units`): each
+    unknown, the drive, the 9 Hz pitch and ascent, still SI."""
     out = {k: row[k] for k in ("model", "stage", "start")}
     for n in names:
-        out[n + slug(unk[n][2])] = row[n] * from_si(1.0, unk[n][2])
-    out["actuator_amplitude" + slug("uN*m")] = row["drive_used"] * from_si(1.0, "uN*m")
+        out[n + slug(unk[n][2])] = row[n]
+    out["actuator_amplitude" + slug("uN*m")] = row["drive_used"]
     out.update({k: row[k] for k in ("drive_solved", "drive_runs", "objective")})
-    out["pitch_amplitude_9hz_deg"] = row["pitch_amplitude_swim"] * from_si(1.0, "deg")
-    out["ascent_speed_9hz_cm_s"] = row["ascent_speed_swim"] * from_si(1.0, "cm/s")
+    out["pitch_amplitude_9hz_deg"] = row["pitch_amplitude_swim"]
+    out["ascent_speed_9hz_cm_s"] = row["ascent_speed_swim"]
     out.update({k: row[k] for k in ["violation_" + o for o in VIOLATIONS] + ["feasible", "feasible_with_previous_design",
                                                                               "status"]})
     return out
 
 
 def _search_tables(ms: wf.ModelSearch, unk) -> dict[str, pd.DataFrame]:
-    """The tables of one model's search (samples and reference in the units they show; the front in SI,
-    :data:`FRONT_UNITS`)."""
+    """The tables of one model's search, SI (samples and reference written in :func:`sample_units`, the
+    front in :data:`FRONT_UNITS`)."""
     df = pd.DataFrame([_shown(r, ms.free, unk) for r in ms.samples])
     ref = pd.DataFrame([_shown(r, ms.free, unk) for r in ms.reference])
     if len(ref):
@@ -145,6 +164,42 @@ def in_si(table: pd.DataFrame, units: dict[str, str]) -> pd.DataFrame:
     return table.assign(**{c: si_of(table[c].to_numpy(float), u) for c, u in units.items() if c in table.columns})
 
 
+def rows_in_si(table: pd.DataFrame, row_units: dict[str, str]) -> pd.DataFrame:
+    """A long table as written (each row's value columns in the unit its unit column names) in SI."""
+    return table.assign(**{c: table[c].to_numpy(float) / table[ucol].map(lambda u: factor_from_si(str(u))).to_numpy(float)
+                           for c, ucol in row_units.items() if c in table.columns})
+
+
+#: the significant digits the engine writes a table's floats with (its CSV float format, %.10g)
+SIGNIFICANT = 10
+
+
+def as_written(table: pd.DataFrame, row_units: dict[str, str]) -> pd.DataFrame:
+    """A long table (SI) in the units its rows name, as the CSV writes it (:data:`SIGNIFICANT` digits): the
+    numbers a reader of the committed file gets."""
+    return table.assign(**{c: [float(f"{in_unit(float(x), str(u)):.{SIGNIFICANT}g}") for x, u in
+                               zip(table[c], table[ucol])] for c, ucol in row_units.items() if c in table.columns})
+
+
+def written_digits(x: float, unit: str) -> float:
+    """SI ``x`` rounded to :data:`SIGNIFICANT` digits in ``unit``, still SI: the float the writer turns back
+    into the rounded number (:func:`~.text_s7_sweep.rounded_in`), so the identified set stored is the one
+    written."""
+    shown = float(f"{in_unit(float(x), unit):.{SIGNIFICANT}g}")
+    if shown == 0 or not np.isfinite(shown):
+        return float(si_of(shown, unit))
+    exponent = int(f"{shown:e}".split("e")[1])
+    return float(rounded_in(np.array([si_of(shown, unit)]), unit, SIGNIFICANT - 1 - exponent)[0])
+
+
+#: the written units of tables/best.csv (swim_identified.csv): the value and range of each row in its unit
+BEST_UNITS = {"value": "unit", "range_low": "unit", "range_high": "unit"}
+#: the written units of tables/extent.csv: each row's range and feasible span in its unit
+EXTENT_UNITS = {"range_low": "unit", "range_high": "unit", "feasible_min": "unit", "feasible_max": "unit"}
+#: the written units of tables/accuracy.csv: each row's errors in its unit
+ACCURACY_UNITS = {"max_abs_error": "unit", "median_abs_error": "unit"}
+
+
 #: what each observation's row of tables/observations.csv shows of a set: (quantity of measure_solved, unit)
 SHOWN = {"fig-s2a-ascent-2cm-s": ("ascent_speed_swim", "cm/s"), "fig-s2b-pitch-under-5deg": ("pitch_amplitude_swim", "deg"),
          "movie-s5-low-frequency-plunges": ("max_tilt_low", "deg"), "movie-s6-high-frequency-upright": ("max_tilt_high", "deg"),
@@ -152,16 +207,19 @@ SHOWN = {"fig-s2a-ascent-2cm-s": ("ascent_speed_swim", "cm/s"), "fig-s2b-pitch-u
 VIOLATIONS = wf.VIOLATIONS
 
 
-def accuracy(samples: pd.DataFrame) -> pd.DataFrame:
-    """The screening error, from each ``reference`` row and the screened row it reruns (``of_sample``).
+def accuracy(written: pd.DataFrame) -> pd.DataFrame:
+    """The screening error, from each ``reference`` row and the screened row it reruns (``of_sample``), of the
+    samples table in its written units (:func:`sample_units`; in check mode the committed numbers as read):
+    the difference of two nearly equal numbers is taken there, so the error is that of the numbers a reader
+    sees, and then stored in SI.
 
-    Columns: model, quantity, pairs, max_abs_error, median_abs_error, unit, verdict_flips (pairs whose
-    feasibility differs).
+    Columns: model, quantity, pairs, max_abs_error, median_abs_error (SI, written in the row's unit:
+    :data:`ACCURACY_UNITS`), unit, verdict_flips (pairs whose feasibility differs).
     """
     rows = []
     cols = (("pitch_amplitude_9hz_deg", "deg"), ("ascent_speed_9hz_cm_s", "cm/s"), ("objective", "1"))
     for model, _ in MODELS:
-        d = samples[samples["model"] == model]
+        d = written[written["model"] == model]
         ref = d[d["stage"] == "reference"]
         scr = d.set_index("sample").loc[ref["of_sample"]] if len(ref) else d.iloc[:0]
         for col, unit in cols:
@@ -169,15 +227,16 @@ def accuracy(samples: pd.DataFrame) -> pd.DataFrame:
             e = e[np.isfinite(e)]
             flips = int(np.sum(ref["feasible"].to_numpy(bool) != scr["feasible"].to_numpy(bool)))
             rows.append({"model": model, "quantity": col, "pairs": int(len(ref)),
-                         "max_abs_error": float(e.max()) if e.size else float("nan"),
-                         "median_abs_error": float(np.median(e)) if e.size else float("nan"), "unit": unit,
+                         "max_abs_error": float(si_of(e.max(), unit)) if e.size else float("nan"),
+                         "median_abs_error": float(si_of(np.median(e), unit)) if e.size else float("nan"), "unit": unit,
                          "verdict_flips": flips})
     return pd.DataFrame(rows)
 
 
 def _best_rows(samples, names, unk):
-    """The identified set of each model: the reference rerun that is feasible with the largest margin (else
-    the smallest merit), with the drive it was solved for."""
+    """The identified set of each model (SI, written in each row's unit: :data:`BEST_UNITS`): the reference
+    rerun that is feasible with the largest margin (else the smallest merit), with the drive it was solved for,
+    each value rounded to the digits written (:func:`written_digits`)."""
     rows = []
     for model, w in MODELS:
         d = samples[(samples["model"] == model) & (samples["stage"] == "reference")]
@@ -186,22 +245,21 @@ def _best_rows(samples, names, unk):
         k = int(np.lexsort((_merits(d), ~d["feasible"].to_numpy(bool)))[0])
         r = d.iloc[k]
         for n in ["actuator_amplitude"] + [n for n in names if n != "actuator_amplitude"]:
-            f = from_si(1.0, unk[n][2])
-            rows.append((model, n, float(f"{r[n + slug(unk[n][2])]:.10g}"), unk[n][2], unk[n][0] * f, unk[n][1] * f))
+            rows.append((model, n, written_digits(r[n + slug(unk[n][2])], unk[n][2]), unk[n][2], unk[n][0], unk[n][1]))
         rows.append((model, "wing_added_mass", w, "1", w, w))
     return pd.DataFrame(rows, columns=list(SET_COLUMNS))
 
 
 def distinct_feasible(samples: pd.DataFrame, names, unk, min_distance: float = 0.05) -> pd.DataFrame:
-    """The feasible reference reruns, one per distinct set: a set closer than ``min_distance`` (RMS over the
-    unknowns of the unit cube) to one already listed is the same set."""
+    """The feasible reference reruns (SI, as ``samples``), one per distinct set: a set closer than
+    ``min_distance`` (RMS over the unknowns of the unit cube) to one already listed is the same set."""
     out = []
     for model, _ in MODELS:
         d = samples[(samples["model"] == model) & (samples["stage"] == "reference") & samples["feasible"].astype(bool)]
         d = d.iloc[np.argsort(d["objective"].to_numpy(float), kind="stable")]
         kept: list[np.ndarray] = []
         for _, r in d.iterrows():
-            u = np.array([(r[n + slug(unk[n][2])] * 1 / from_si(1.0, unk[n][2]) - unk[n][0]) /
+            u = np.array([(r[n + slug(unk[n][2])] - unk[n][0]) /
                           (unk[n][1] - unk[n][0]) if unk[n][1] > unk[n][0] else 0.0 for n in names])
             if all(np.sqrt(np.mean((u - k) ** 2)) >= min_distance for k in kept):
                 kept.append(u)
@@ -217,8 +275,9 @@ def distinct_feasible(samples: pd.DataFrame, names, unk, min_distance: float = 0
 
 def extent(samples: pd.DataFrame, names, unk, pinned_fraction: float) -> pd.DataFrame:
     """Per model and unknown: its range and the span of the feasible points the search evaluated (a lower
-    bound on the feasible region's extent); ``pinned`` when that span is under ``pinned_fraction`` of the
-    range while other unknowns span more."""
+    bound on the feasible region's extent), SI (written in the row's unit: :data:`EXTENT_UNITS`); ``pinned``
+    when that span is under ``pinned_fraction`` of the range while other unknowns span more (the fraction of
+    the numbers as written, in the row's unit)."""
     rows = []
     for model, _ in MODELS:
         d = samples[(samples["model"] == model) & (samples["stage"] == "search") & samples["feasible"].astype(bool)]
@@ -227,11 +286,11 @@ def extent(samples: pd.DataFrame, names, unk, pinned_fraction: float) -> pd.Data
                 col, unit = "actuator_amplitude" + slug("uN*m"), unk[n][2]
             else:
                 col, unit = n + slug(unk[n][2]), unk[n][2]
-            f = from_si(1.0, unit)
-            lo, hi = unk[n][0] * f, unk[n][1] * f
+            lo, hi = unk[n][0], unk[n][1]
             x = d[col].to_numpy(float)
             mn, mx = (float(x.min()), float(x.max())) if x.size else (float("nan"), float("nan"))
-            span = (mx - mn) / (hi - lo) if x.size and hi > lo else float("nan")
+            span = ((in_unit(mx, unit) - in_unit(mn, unit)) / (in_unit(hi, unit) - in_unit(lo, unit))
+                    if x.size and hi > lo else float("nan"))
             rows.append({"model": model, "parameter": n, "unit": unit, "range_low": lo, "range_high": hi,
                          "feasible_min": mn, "feasible_max": mx, "feasible_points": int(x.size),
                          "span_fraction": span, "pinned": bool(x.size > 1 and span < pinned_fraction)})
@@ -239,8 +298,9 @@ def extent(samples: pd.DataFrame, names, unk, pinned_fraction: float) -> pd.Data
 
 
 def starts_table(samples: pd.DataFrame, stops: pd.DataFrame | None) -> pd.DataFrame:
-    """One row per start and model: its best point (every unknown), the converged objective, every
-    constraint's violation there, feasible, and how the start stopped (from the committed stops)."""
+    """One row per start and model: its best point (every unknown, as ``samples`` holds it), the converged
+    objective, every constraint's violation there, feasible, and how the start stopped (from the committed
+    stops)."""
     d = samples[samples["stage"] == "search"]
     rows = []
     for (model, start), g in d.groupby(["model", "start"], sort=True):
@@ -286,17 +346,23 @@ def swim_identify(ctx) -> Result:
                               for ms, _ in parts for i, r in enumerate(ms.outcome.runs)])
         front = pd.concat([q["front"] for _, q in parts], ignore_index=True)
         sens = pd.concat([q["pilot"] for _, q in parts], ignore_index=True)
+        shown = samples.assign(**{c: in_unit(samples[c].to_numpy(float), u)
+                                  for c, u in declared(samples, sample_units(names, unk)).items()})
         best = _best_rows(samples, names, unk)
+        written = as_written(best, BEST_UNITS)  # the set as swim_identified.csv will hold it
     else:
-        best, samples = _committed(ctx)
+        written, samples = _committed(ctx)
+        best = rows_in_si(written, BEST_UNITS)
         missing = [n for n in names if n != "actuator_amplitude" and n + slug(unk[n][2]) not in samples.columns]
         if missing:
             raise ctx.data_error("samples", f"the committed identification has no column for {', '.join(missing)}, "
                                  "an unknown of this spec: rerun `beerepro identify swim`", key=missing[0])
+        shown = samples
+        samples = in_si(samples, sample_units(names, unk))
         stops = ctx.data.get("starts")
         front = in_si(ctx.data.get("front", pd.DataFrame(columns=FRONT_COLUMNS)), FRONT_UNITS)
         sens = ctx.data.get("pilot", pd.DataFrame())
-    sets = [(model, w, identified_values(best, model)) for model, w in MODELS if (best["model"] == model).any()]
+    sets = [(model, w, identified_values(written, model)) for model, w in MODELS if (written["model"] == model).any()]
     fixed_point = obs_mod.SolvedPoint(p.target_ascent_speed, p.speed_tolerance, 0.0, np.inf, lazy_bound=np.inf,
                                       solve=False)
     again = ctx.map(obs_mod.measure_solved, [(model_settings(p, w), v, p, fixed_point, True) for _, w, v in sets],
@@ -304,14 +370,17 @@ def swim_identify(ctx) -> Result:
     spread = ctx.map(obs_mod.lift_spread, [(model_settings(p, w), v, p,
                                             tuple(p.lift_perturbation * np.linspace(-1, 1, p.lift_runs)))
                                            for _, w, v in sets], stage="lift spread")
-    res.add_table("samples", samples)
-    res.add_table("best", best)
-    res.add_table("starts", starts_table(samples, stops))
-    res.add_table("feasible", distinct_feasible(samples, names, unk))
-    res.add_table("extent", extent(samples, names, unk, p.pinned_fraction))
+    units = sample_units(names, unk)
+    res.add_table("samples", samples, units=declared(samples, units))
+    res.add_table("best", best, row_units=BEST_UNITS)
+    starts = starts_table(samples, stops)
+    res.add_table("starts", starts, units=declared(starts, units))
+    feasible = distinct_feasible(samples, names, unk)
+    res.add_table("feasible", feasible, units=declared(feasible, units))
+    res.add_table("extent", extent(samples, names, unk, p.pinned_fraction), row_units=EXTENT_UNITS)
     res.add_table("front", front, units={c: u for c, u in FRONT_UNITS.items() if c in front.columns})
     res.add_table("sensitivity", sens)
-    res.add_table("accuracy", accuracy(samples))
+    res.add_table("accuracy", accuracy(shown), row_units=ACCURACY_UNITS)
     res.add_table("mechanism", mechanism(ctx, p, sets, unk), units=MECHANISM_UNITS, row_units={"value": "unit"})
     _report(res, p, samples, sets, again, spread, front)
     return _calibrated(res)

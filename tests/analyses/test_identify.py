@@ -122,7 +122,9 @@ def test_tables_have_the_columns_users_read(searched):
 @pytest.mark.parametrize("model", ["paper", "added-mass"])
 def test_best_set_reproduces_through_run_swim(searched, tmp_path, model):
     _, out, _ = searched
-    best = out.tables["best"]
+    # the set as written (tables/best.csv, 10 digits), what a reader passes: the table holds SI, and its
+    # in-memory view in µN·m can differ from the written number in the last bit, which this run feels
+    best = pd.read_csv(out.outdir / "tables" / "best.csv")
     sets = []
     for r in best[best["model"] == model].itertuples():
         sets += ["--set", f"{r.parameter}={r.value!r}" + ("" if r.unit == "1" else f" {r.unit}")]
