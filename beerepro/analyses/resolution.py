@@ -26,8 +26,14 @@ SAMPLES_FACTOR = 2
 SUMMARY_SI = {"max_abs_pitch": "rad", "max_abs_roll": "rad", "pitch_amplitude": "rad", "pitch_bias": "rad",
               "mean_ascent_speed_mps": "m/s", "stroke_amplitude": "rad", "hinge_pitch_amplitude": "rad"}
 
+#: a relative change of the drive whose effect on a run is part of the run's resolution: where the motion is
+#: chaotic (the hinge beating on its stop), the last digits of the drive move a summary number by more than
+#: the solver's error, and the number is known no better than that spread
+PERTURBATION = 1e-9
+
 HOW = (f"rerun at rtol/{RTOL_FACTOR:g} with {SAMPLES_FACTOR}x the output samples: |coarse - fine| plus the fine "
-       "run's relative tolerance times |fine|")
+       f"run's relative tolerance times |fine|, or the change a drive {PERTURBATION:.0e} larger makes where "
+       "that is more")
 
 
 def fine_settings(s):
@@ -43,9 +49,30 @@ def error(coarse: float, fine: float, rtol_fine: float) -> float:
     return abs(c - f) + rtol_fine * abs(f)
 
 
-def row_resolution(coarse: dict, fine: dict, rtol_fine: float) -> dict[str, float]:
-    """The error estimate of every numeric summary entry both rows have (SI, as the rows)."""
-    return {k: error(coarse[k], fine[k], rtol_fine) for k in SUMMARY_SI if k in coarse and k in fine}
+def perturbed(P):
+    """The robot ``P`` (a :class:`RobotParams`) with its drive larger by :data:`PERTURBATION`."""
+    return replace(P, actuator_amplitude=P.actuator_amplitude * (1.0 + PERTURBATION))
+
+
+def spread(value: float, other: float) -> float:
+    """|value − other|, the run's sensitivity to a tiny change (NaN when either is not finite)."""
+    a, b = float(value), float(other)
+    return abs(a - b) if math.isfinite(a) and math.isfinite(b) else math.nan
+
+
+def worse(*estimates) -> float:
+    """The largest of several error estimates; NaN when any is NaN (not known is not small)."""
+    xs = [float(x) for x in estimates]
+    return math.nan if any(not math.isfinite(x) for x in xs) else max(xs)
+
+
+def row_resolution(coarse: dict, fine: dict, rtol_fine: float, nearby: dict | None = None) -> dict[str, float]:
+    """The error estimate of every numeric summary entry both rows have (SI, as the rows): the step to the
+    fine rerun, or the spread to the ``nearby`` run (the drive :data:`PERTURBATION` larger) where larger."""
+    out = {k: error(coarse[k], fine[k], rtol_fine) for k in SUMMARY_SI if k in coarse and k in fine}
+    if nearby is not None:
+        out = {k: worse(v, spread(coarse[k], nearby[k])) if k in nearby else v for k, v in out.items()}
+    return out
 
 
 #: each difference ``falls``, ``rises`` or is ``flat`` (within its threshold; NaN is flat): the claims' rule

@@ -1,6 +1,8 @@
 """Text S5: the 10-DOF model in air at the flight frequency (experiment ``hover``)."""
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 
 import pandas as pd
@@ -44,10 +46,15 @@ def hover(ctx) -> Result:
         "weight_mn": h.weight, "lift_to_weight": h.lift_to_weight}]), units=LIFT_UNITS)
     # numerical resolution: the same run at rtol/10 with twice the output samples (not in nudged reruns)
     f = None if getattr(ctx, "nudged", False) else scenarios.hover(P, rz.fine_settings(p), clamp_body=p.clamp_body)
+    # and with the drive a hair larger: where the hinge beats on its stop the lift is known no better
+    near = None if f is None else scenarios.hover(rz.perturbed(P), p, clamp_body=p.clamp_body)
     rtol_f = p.rtol / rz.RTOL_FACTOR
 
     def err(name):
-        return rz.error(getattr(h, name), getattr(f, name), rtol_f) if f is not None and f.complete else None
+        if f is None or not f.complete:
+            return None
+        other = getattr(near, name) if near.complete else math.nan
+        return rz.worse(rz.error(getattr(h, name), getattr(f, name), rtol_f), rz.spread(getattr(h, name), other))
 
     how = f"resolution: {rz.HOW}"
     res.add_value("stroke_amplitude", h.stroke_amplitude, "rad", basis="calibrated", resolution=err("stroke_amplitude"),

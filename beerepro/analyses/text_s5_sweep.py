@@ -67,13 +67,16 @@ def _fine_rows(ctx, t: pd.DataFrame, jobs, p: SweepParams) -> dict[float, dict]:
     if getattr(ctx, "nudged", False):
         return {}
     freqs = _representative(t, p)
-    pick = [(P, rz.fine_settings(q)) for P, q in jobs if any(np.isclose(P.frequency, f) for f in freqs)]
-    fine = ctx.map(scenarios.run_point, pick, stage="resolution reruns")
+    at = [(P, q) for P, q in jobs if any(np.isclose(P.frequency, f) for f in freqs)]
+    # each point at the fine settings, and with the drive a hair larger (its spread, where the run is chaotic)
+    pick = [(P, rz.fine_settings(q)) for P, q in at] + [(rz.perturbed(P), q) for P, q in at]
+    rows = ctx.map(scenarios.run_point, pick, stage="resolution reruns")
+    fine, near = rows[:len(at)], rows[len(at):]
     rtol_f = p.rtol / rz.RTOL_FACTOR
     out = {}
-    for row in fine:
+    for row, other in zip(fine, near):
         f = float(row["frequency_hz"])
-        out[f] = rz.row_resolution(_nearest(t, f).to_dict(), row, rtol_f)
+        out[f] = rz.row_resolution(_nearest(t, f).to_dict(), row, rtol_f, other)
     return out
 
 

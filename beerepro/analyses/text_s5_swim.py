@@ -6,6 +6,7 @@ spec states it) and :class:`RunSettings` (how a run is made).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import pandas as pd
@@ -112,7 +113,8 @@ def swim(ctx) -> Result:
     basis = "calibrated"
     fine = fine_run(ctx, P, p)
     rtol_f = p.rtol / rz.RTOL_FACTOR
-    reso = rz.row_resolution(summ, fine[0], rtol_f) if fine else dict.fromkeys(rz.SUMMARY_SI, 0.0)
+    near = nearby_run(ctx, P, p) if fine else None
+    reso = rz.row_resolution(summ, fine[0], rtol_f, near[0]) if fine else dict.fromkeys(rz.SUMMARY_SI, 0.0)
     for name in SUMMARY_ANGLES:
         res.add_value(name, summ[name], "rad", basis=basis, resolution=reso[name] if fine else None,
                       description=f"resolution: {rz.HOW}" if name == "max_abs_pitch" else "")
@@ -134,8 +136,9 @@ def swim(ctx) -> Result:
     wing_force = r.mean_wing_vertical_force
     fz_fine = fine[1] if fine else None
     res.add_value("mean_wing_vertical_force", float("nan") if wing_force is None else wing_force, "N",
-                  resolution=rz.error(wing_force, fz_fine, rtol_f) if wing_force is not None and fz_fine is not None
-                  else None, description="cycle mean over the steady window (NaN if the run is shorter)")
+                  resolution=rz.worse(rz.error(wing_force, fz_fine, rtol_f),
+                                      rz.spread(wing_force, near[1] if near[1] is not None else math.nan))
+                  if wing_force is not None and fz_fine is not None else None, description="cycle mean over the steady window (NaN if the run is shorter)")
     res.add_value("net_weight", r.net_weight, "N", description="weight net of buoyancy")
     for name, key, desc in PRINTED_VALUES:
         res.add_value(name, float(r.printed[key]), "1", description=desc, derived_from=())  # printed vs derived form
@@ -161,6 +164,17 @@ def fine_run(ctx, P: RobotParams, p: SwimParams) -> tuple[dict, float | None] | 
     force or None).  None in the engine's nudged reruns, which compare values only (no resolution needed)."""
     if getattr(ctx, "nudged", False):
         return None
-    sim = scenarios.run(P, rz.fine_settings(p))
-    fz = cycle_mean_wing_force(sim, p.steady_periods)[2] if sim.t_end >= p.steady_periods / P.frequency else None
-    return summarize(sim, p.steady_periods), fz
+    return _summary_and_force(scenarios.run(P, rz.fine_settings(p)), p.steady_periods, P.frequency)
+
+
+def nearby_run(ctx, P: RobotParams, p: SwimParams) -> tuple[dict, float | None] | None:
+    """The same run with the drive :data:`.resolution.PERTURBATION` larger, at the run's own settings: how
+    far the last digits of the drive move it (chaos, where the hinge beats on its stop)."""
+    if getattr(ctx, "nudged", False):
+        return None
+    return _summary_and_force(scenarios.run(rz.perturbed(P), p), p.steady_periods, P.frequency)
+
+
+def _summary_and_force(sim, periods: int, frequency: float) -> tuple[dict, float | None]:
+    fz = cycle_mean_wing_force(sim, periods)[2] if sim.t_end >= periods / frequency else None
+    return summarize(sim, periods), fz

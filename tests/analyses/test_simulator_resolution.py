@@ -129,3 +129,20 @@ def test_stability_map_borderline_points_are_its_resolution():
     out2 = beerepro.run("stability-map", {**grid, "max_pitch": f"{edge} deg"}, write=False)
     assert out2.result.values["stable_fraction"].resolution == pytest.approx(1 / len(t))
     assert any("not resolved" in n for n in out2.result.notes)
+
+
+def test_a_runs_spread_under_a_tiny_drive_change_is_part_of_its_resolution():
+    """Where the motion is chaotic, the last digits of the drive move a number by more than the solver's
+    error: the resolution is the larger of the two, and a number that cannot be rerun is not known."""
+    coarse, fine = {"pitch_amplitude": 0.1, "mean_ascent_speed_mps": 0.02}, {"pitch_amplitude": 0.1001,
+                                                                            "mean_ascent_speed_mps": 0.02}
+    calm = {"pitch_amplitude": 0.1000001, "mean_ascent_speed_mps": 0.02}
+    wild = {"pitch_amplitude": 0.13, "mean_ascent_speed_mps": float("nan")}
+    step = rz.row_resolution(coarse, fine, 1e-5)
+    assert rz.row_resolution(coarse, fine, 1e-5, calm) == step  # a calm run: the solver's error decides
+    r = rz.row_resolution(coarse, fine, 1e-5, wild)
+    assert r["pitch_amplitude"] == pytest.approx(0.03) and math.isnan(r["mean_ascent_speed_mps"])
+    from beerepro.physics.dynamics import RobotParams
+
+    P = RobotParams()
+    assert rz.perturbed(P).actuator_amplitude == P.actuator_amplitude * (1 + rz.PERTURBATION)
