@@ -44,6 +44,20 @@ AMPLITUDE_COLUMNS = ["method", "amplitude_deg", "stderr_deg", "frame_a", "frame_
                      "n_frames", "frequency_hz", "mean_pitch_deg", "fit_rms_residual_deg"]
 
 
+def _why_degenerate(data) -> str:
+    """What makes every frame of ``data`` unsolvable, as far as the files show it."""
+    geo = np.asarray(data.body_points, float)
+    rank = np.linalg.matrix_rank(geo - geo.mean(axis=0), tol=1e-9 * max(1e-12, float(np.abs(geo).max(initial=0))))
+    if rank < 2:
+        return ("the geometry's reference points coincide" if rank == 0 else
+                "the geometry's reference points lie on one line") + ", which fixes no rotation about that line"
+    px = np.asarray(data.pixels, float)
+    spread = np.nanmax(np.nanmax(px, axis=1) - np.nanmin(px, axis=1), axis=-1)
+    if np.all(~(spread > 0)):
+        return "every frame labels all its points at one pixel"
+    return "the labelled points do not constrain the rotation (too few, or in a line in the image)"
+
+
 @analysis("pose", params=PoseExperimentParams, inputs={
     "labels": LABELS,
     "geometry": GEOMETRY,
@@ -55,6 +69,9 @@ def pose(ctx) -> Result:
     check_image_pattern(p.frame_image)  # before the fit: a bad pattern costs nothing
     data, geo = read_pose_data(ctx)
     sol = tracking.solve(p, data, spread=SPREAD)
+    if sol.counts["degenerate"] == len(data.frames):
+        raise ctx.data_error("labels", f"no frame can be solved: all {len(data.frames)} are degenerate (a small "
+                             f"rotation leaves the image unchanged), because {_why_degenerate(data)}", key="point")
     fit, frames, cen, scale = sol.fit, data.frames, data.centroid_px, p.scale
     res = Result()
     res.add_table("pose", pd.DataFrame({

@@ -318,3 +318,37 @@ def test_a_bad_combination_is_refused_before_the_run_starts(tmp_path, args):
     assert not (tmp_path / "res").exists()
     # the error is traced to the override that gave the value (the inertia bound used to name the spec file)
     assert r.stderr.startswith(f"error: --set {args[3].split('=')[0]}"), r.stderr
+
+
+@pytest.mark.parametrize("how,says", [
+    ("zero", "reference points coincide"),
+    ("line", "reference points lie on one line"),
+    ("one-pixel", "every frame labels all its points at one pixel"),
+])
+def test_pose_that_no_frame_can_solve_fails_with_the_reason(tmp_path, how, says):
+    geo = [ln for ln in (DATA / "pose_geometry.csv").read_text().splitlines() if not ln.startswith("#")]
+    head, rows = geo[0], geo[1:]
+    cols = head.split(",")
+    ix, iy, iz = (cols.index(c) for c in ("x_m", "y_m", "z_m"))
+    labels = DATA / "pose_labels_synthetic.csv"
+    if how in ("zero", "line"):
+        out = []
+        for k, ln in enumerate(rows):
+            c = ln.split(",")
+            if c[0] != "centroid":
+                c[ix], c[iy], c[iz] = ("0", "0", "0") if how == "zero" else (f"{0.001 * (k + 1)}", "0", "0")
+            out.append(",".join(c))
+        geometry = _spec(tmp_path, "\n".join([head] + out) + "\n", "geometry.csv")
+    else:
+        geometry = DATA / "pose_geometry.csv"
+        lhead, lrows = _labels_rows()
+        lc = lhead.split(",")
+        iu, iv = lc.index("u_px"), lc.index("v_px")
+        out = []
+        for ln in lrows:
+            c = ln.split(",")
+            c[iu], c[iv] = "100", "200"
+            out.append(",".join(c))
+        labels = _spec(tmp_path, "\n".join([lhead] + out) + "\n", "labels.csv")
+    line = refused(["fit", "pose", "--geometry", geometry, "--labels", labels, "--results", tmp_path / "res"], tmp_path)
+    assert "no frame can be solved" in line and says in line, line
