@@ -125,9 +125,9 @@ def test_collinear_geometry_frames_are_degenerate(tmp_path):
         rows += [(f, "centroid", 100.0, 100.0), (f, "a", 200.0, 100.0 + f), (f, "b", 0.0, 100.0 - f),
                  (f, "c", 300.0, 100.0 + 2 * f)]
     df = pd.DataFrame(rows, columns=["frame", "point", "u_px", "v_px"])
-    out = beerepro.fit("pose", _files(tmp_path, df, geo), {"scale": "0.1 mm"}, write=False)
-    t = out.tables["pose"]
-    assert (t["status"] == "degenerate").all() and t["pitch_deg"].isna().all()
+    # every frame degenerate: no pose at all is a failure with its reason, not a success with n_ok = 0
+    with pytest.raises(SpecError, match="no frame can be solved: all 3 are degenerate.*lie on one line"):
+        beerepro.fit("pose", _files(tmp_path, df, geo), {"scale": "0.1 mm"}, write=False)
 
 
 def test_scale_bad_points(tmp_path):
