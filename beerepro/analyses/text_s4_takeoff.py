@@ -98,8 +98,22 @@ def takeoff_speed(ctx) -> Result:
         [{"trial": tr.name, "t_s": t, "rise_m": z - tr.z[0]}
          for tr in trials if tr.name in {g.first_trial for g in sol.groups[:4]} for t, z in zip(tr.t, tr.z)],
         columns=["trial", "t_s", "rise_m"]))
+    # SI (s): what each fit had, and its sampling step; a track whose last sample falls short of the window's
+    # end by more than one step ended early
+    span = per["window_end_ms"] - per["window_start_ms"]
+    step = span / (per["n_points"] - 1).clip(lower=1)
+    short = per[span + 1.5 * step < p.fit_window]
+    if len(short):
+        worst = short.loc[(short["window_end_ms"] - short["window_start_ms"]).idxmin()]
+        res.notes.append(
+            f"WARNING: {len(short)} of {len(per)} trials end before the {fmt_q(p.fit_window, 'ms')} window does, so "
+            f"their fits cover less (shortest: {worst['trial']}, "
+            f"{fmt_q(worst['window_end_ms'] - worst['window_start_ms'], 'ms', '.3g')} over {int(worst['n_points'])} "
+            "points); their speeds rest on fewer points than the others' (tables/takeoff_speed.csv gives each "
+            "window).")
     res.notes.append(
-        f"Speeds are the ballistic fit over {fmt_q(p.fit_window, 'ms')} after the tracked point has risen "
+        f"Speeds are the ballistic fit over {fmt_q(p.fit_window, 'ms')} (or the rest of a shorter track) after the "
+        "tracked point has risen "
         f"{fmt_q(p.clearance_height, 'mm')}; gravity is in the model, air drag (k = ½ρC_DA/m = {sol.drag_per_mass:.3g} "
         f"1/m) is added as a known deceleration. It moves vz by at most {fmt_q(sol.max_drag_correction_vz, 'mm/s', '.2g')} "
         f"({sol.max_drag_correction_over_stderr:.2g} standard errors); median vz standard error "

@@ -8,6 +8,8 @@ from beerepro.engine.spec.data import write_csv_with_header
 from beerepro.engine.spec.spec import experiments_dir
 from beerepro.physics import takeoff as tk
 from beerepro.synthetic import pressure as psyn
+
+from ..conftest import EXPERIMENTS
 from beerepro.synthetic import takeoff as tsyn
 
 
@@ -149,3 +151,20 @@ def test_water_momentum_with_a_trajectory_uses_it(tmp_path):
     # u = 3000 t for t < 1 ms, then 3 m/s: drag ∝ ∫u² = 9 (1e-3/3 + 0.1e-3)
     expect = -0.5 * 998 * 1.0 * 94e-6 * 9 * (1e-3 / 3 + 0.1e-3)
     assert prof.loc["trajectory", "drag_mn_s"] * 1e-3 == pytest.approx(expect, rel=0.02)
+
+
+def test_a_track_shorter_than_the_window_is_said_and_warned(tmp_path):
+    import pandas as pd
+
+    src = EXPERIMENTS / "data" / "takeoff_fig_s6_synthetic.csv"
+    df = pd.read_csv(src, comment="#")
+    first = df["trial"].iloc[0]
+    t0 = df.loc[df["trial"] == first, "t_s"].min()
+    df = df[~((df["trial"] == first) & (df["t_s"] > t0 + 0.003))]
+    f = tmp_path / "short.csv"
+    df.to_csv(f, index=False)
+    out = beerepro.fit("takeoff-speed", {"data": f}, write=False)
+    warned = [n for n in out.result.notes if n.startswith("WARNING")]
+    assert len(warned) == 1 and f"1 of {df['trial'].nunique()} trials" in warned[0] and first in warned[0]
+    shipped = beerepro.fit("takeoff-speed", {"data": src}, write=False)
+    assert not [n for n in shipped.result.notes if n.startswith("WARNING")]
