@@ -1,4 +1,5 @@
-"""Compare two sets of results: values and claim verdicts side by side (``beerepro diff A B``).
+"""Compare two sets of results: the parameters each run was given, then values and claim verdicts side by
+side (``beerepro diff A B``).
 
 ``A`` and ``B`` are each either one experiment's results folder (it holds
 ``manifest.json``) or a results root (``results/``), whose experiment folders
@@ -19,7 +20,8 @@ from beerepro.errors import SpecError
 @dataclass(frozen=True)
 class Row:
     experiment: str
-    kind: str          # "value", "claim" (computed value) or "verdict"
+    kind: str          # "param" (what the run was given), "value", "claim" (computed value), "verdict", or
+    #                    "experiment" (results of it on one side only: one row, not one per value)
     name: str
     a: str
     b: str
@@ -96,6 +98,36 @@ def _compare(a: str | None, b: str | None, rtol: float, atol: float) -> tuple[st
     return f"{d:+.3g} (rel {rel:.2g})", within
 
 
+def _params(folder: Path) -> dict[str, tuple[str, str]]:
+    """``{name: (value, unit)}`` the run was given (its manifest's params_si, SI), and its seed."""
+    import json
+
+    try:
+        m = json.loads((folder / "manifest.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    out = {}
+    for name, entry in (m.get("params_si") or {}).items():
+        if isinstance(entry, dict):
+            v = entry.get("value")
+            shown = f"{v:.10g}" if isinstance(v, float) else str(v)  # 10 digits, as the CSVs write numbers
+            out[name] = (shown, str(entry.get("unit") or ""))
+    if "seed" in m:
+        out["seed"] = (str(m["seed"]), "")
+    return out
+
+
+def _param_rows(exp: str, pa: Path, pb: Path, rtol: float, atol: float) -> list[Row]:
+    """The parameters that differ between the two runs, first: what explains the values that follow."""
+    qa, qb = _params(pa), _params(pb)
+    rows = []
+    for name in sorted(set(qa) | set(qb)):
+        a, b = qa.get(name), qb.get(name)
+        change, within = _compare(a and a[0], b and b[0], rtol, atol)
+        rows.append(Row(exp, "param", name, a[0] if a else "", b[0] if b else "", (a or b)[1], change, within))
+    return rows
+
+
 def diff(dir_a: Path, dir_b: Path, *, rtol: float = 1e-9, atol: float = 0.0) -> list[Row]:
     """Every value and claim of the experiments in ``dir_a`` and ``dir_b``, compared."""
     if not (rtol >= 0 and atol >= 0):
@@ -107,6 +139,15 @@ def diff(dir_a: Path, dir_b: Path, *, rtol: float = 1e-9, atol: float = 0.0) -> 
     rows: list[Row] = []
     for exp in sorted(set(ea) | set(eb)):
         pa, pb = ea.get(exp), eb.get(exp)
+        if pa is None or pb is None:  # on one side only: say so once, with what it holds
+            there = pa or pb
+            n_v = len(_read(there / "values.csv", "name", "value"))
+            n_c = len(_read(there / "claims.csv", "claim_id", "computed_value", "verdict"))
+            held = f"{n_v} values, {n_c} claims"
+            rows.append(Row(exp, "experiment", exp, held if pa else "", held if pb else "", "",
+                            "removed" if pb is None else "added", False))
+            continue
+        rows += _param_rows(exp, pa, pb, rtol, atol)
         va = _read(pa / "values.csv", "name", "value") if pa else {}
         vb = _read(pb / "values.csv", "name", "value") if pb else {}
         for name in sorted(set(va) | set(vb)):
