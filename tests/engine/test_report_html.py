@@ -45,7 +45,14 @@ def test_html_report_is_self_contained_and_complete(results, tmp_path, monkeypat
         assert r.claim_id in page.cells, r.claim_id
     assert "Surface tension influence on height" in text  # the paper's caption beside the figure
     assert "contact_angle" in text and "—" in text  # ledger, and the robustness slot before a fragility run
-    assert not page.links  # no script, stylesheet or link to fetch
+    # no script, stylesheet or link to fetch: the only links are the contents' anchors within the page
+    assert all(tag == "a" and a.get("href", "").startswith("#") for tag, a in page.links)
+    anchors = {a["href"][1:] for _, a in page.links}
+    assert {"counts", "fig-s4", "table-s1"} <= anchors
+    html_text = (results / "report.html").read_text(encoding="utf-8")
+    for a in anchors:
+        assert f'id="{a}"' in html_text, a  # every link has its target
+    assert 'name="viewport"' in html_text
     assert page.imgs
     from matplotlib.image import imread
 
@@ -82,3 +89,17 @@ def test_claims_rows_take_missing_robustness_and_fragility_as_empty():
     rows = {r["claim"]: r for r in claims_rows(df)}
     assert rows["a"]["robustness"] == "—"
     assert rows["b"]["robustness"] == "0.25 FRAGILE"
+
+
+def test_sections_follow_the_paper_and_merge_one_part():
+    from types import SimpleNamespace as NS
+
+    from beerepro.engine.report.html import section_of
+
+    def spec(section):
+        return NS(source=NS(section=section, text=lambda: section))
+
+    keys = [section_of(spec(x)) for x in ("Text S7.2", "Text S5; Text S7.2", "Text S5, Text S7.2", "Table S1",
+                                          "Text S1", "Text S4")]
+    assert keys[1] == keys[2] and keys[1][1] == "Text S5"
+    assert [h for _, h in sorted(keys)] == ["Text S1", "Table S1", "Text S4", "Text S5", "Text S5", "Text S7"]

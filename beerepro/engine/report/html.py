@@ -14,15 +14,19 @@ from pathlib import Path
 
 import pandas as pd
 
+from beerepro.engine.claims.claims import BASIS_ORDER, VERDICTS
 from beerepro.engine.report.collect import accepted_run
 from beerepro.engine.store.layout import experiments_dir
 
 STYLE = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
-table{border-collapse:collapse;width:100%;margin:.5em 0 1.5em;font-size:.86em}
+.wide{overflow-x:auto;max-width:100%}nav ul{columns:2 16em;margin:.3em 0 1em}
+table{border-collapse:collapse;width:100%;margin:.5em 0 1.5em;font-size:.86em}td{overflow-wrap:anywhere}
 th,td{border:1px solid #ccc;padding:3px 6px;vertical-align:top;text-align:left}th{background:#f0f0f0}
 .reproduced{background:#e3f4e3}.discrepancy{background:#fde9d9}.erratum{background:#fbd3d3}
 .not-checkable{background:#eee}.holds{background:#e3f4e3}.changes{background:#fbd3d3}.undecided{background:#eee}figure{display:flex;gap:1em;align-items:flex-start;margin:1em 0}
-figure img{max-width:55%;border:1px solid #ddd}figcaption{font-size:.85em}h2{border-bottom:2px solid #444}"""
+figure img{max-width:55%;border:1px solid #ddd}figcaption{font-size:.85em}h2{border-bottom:2px solid #444}
+@media (max-width:700px){body{margin:1em auto}figure{flex-direction:column}figure img{max-width:100%}
+table{font-size:.78em}}"""
 
 
 #: the environment variable naming the supplement's text, whose figure captions report.html shows
@@ -87,11 +91,29 @@ def _table(rows: list[dict], verdict_col: str | None = None) -> str:
     if not rows:
         return "<p>None.</p>"
     cols = list(rows[0])
-    out = ["<table><tr>" + "".join(f"<th>{_e(c)}</th>" for c in cols) + "</tr>"]
+    out = ['<div class="wide"><table><tr>' + "".join(f"<th>{_e(c)}</th>" for c in cols) + "</tr>"]
     for r in rows:
         cls = f' class="{_e(r[verdict_col])}"' if verdict_col else ""
         out.append(f"<tr{cls}>" + "".join(f"<td>{_e(r[c])}</td>" for c in cols) + "</tr>")
-    return "\n".join(out) + "</table>"
+    return "\n".join(out) + "</table></div>"
+
+
+_PART = re.compile(r"\b(Text|Table|Fig\.|Movie)\s*S(\d+)")
+_KIND_ORDER = {"Text": 0, "Table": 1, "Fig.": 2, "Movie": 3}
+
+
+def section_of(spec) -> tuple[tuple[int, int], str]:
+    """(sort key, heading) of the supplement part an experiment belongs to: the first Text/Table/Fig./Movie
+    S-number its source names, so that "Text S5; Text S7.2" and "Text S5, Text S7.2" are one section
+    (Text S5) and the sections run in the paper's order."""
+    m = _PART.search(spec.source.section or "") or _PART.search(spec.source.text())
+    if m is None:
+        return (10 ** 6, 0), spec.source.section or "Other"
+    return (int(m.group(2)), _KIND_ORDER[m.group(1)]), f"{m.group(1)} S{m.group(2)}"
+
+
+def _anchor(text: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
 
 
 def _figures(root: Path, spec, captions: dict[str, str]) -> str:
@@ -104,6 +126,13 @@ def _figures(root: Path, spec, captions: dict[str, str]) -> str:
         out.append(f'<figure><img alt="{_e(png.stem)}" src="data:image/png;base64,{data}">'
                    f"<figcaption>{text}</figcaption></figure>")
     return "\n".join(out)
+
+
+def counts_table(claims: pd.DataFrame) -> pd.DataFrame:
+    t = pd.crosstab(claims["verdict"], claims["basis"]) if len(claims) else pd.DataFrame()
+    t = t.reindex(index=list(VERDICTS), columns=list(BASIS_ORDER), fill_value=0)
+    t["total"] = t.sum(axis=1)
+    return t
 
 
 CONCLUSIONS_INTRO = (
@@ -135,17 +164,31 @@ def render(root: Path, claims: pd.DataFrame, specs, intro: str, decided=None) ->
     # figures only of the runs the claims come from (shipped default runs, up to date)
     shown = {s.id for s in specs if accepted_run(root, s.id, experiments_dir() / f"{s.id}.yaml") == "ok"}
     by_id = {s.id: s for s in specs}
-    body = [f"<h1>beerepro claims report</h1><p>{_e(intro)}</p>", _conclusions(decided)]
-    groups: dict[str, list] = {}
+    groups: dict[tuple, list] = {}
     for s in specs:
-        groups.setdefault(s.source.section, []).append(s)
-    for section, members in groups.items():
-        body.append(f"<h2>{_e(section)}</h2>")
+        key, heading = section_of(s)
+        groups.setdefault((key, heading), []).append(s)
+    order = sorted(groups)
+    toc = ['<nav><h2>Contents</h2><ul>', '<li><a href="#conclusions">Conclusions</a></li>' if decided is not None
+           and len(decided) else "", '<li><a href="#counts">Counts</a></li>']
+    for key, heading in order:
+        toc.append(f'<li><a href="#{_anchor(heading)}">{_e(heading)}</a>: ' + ", ".join(
+            f'<a href="#{_e(s.id)}">{_e(s.id)}</a>' for s in groups[(key, heading)]) + "</li>")
+    toc.append("</ul></nav>")
+    counts = counts_table(claims).reset_index().rename(columns={"index": "verdict"})
+    body = [f"<h1>beerepro claims report</h1><p>{_e(intro)}</p>", "".join(toc), _conclusions(decided),
+            '<h2 id="counts">Counts</h2>' + _table(counts.to_dict("records"), "verdict")]
+    for key, heading in order:
+        members = groups[(key, heading)]
+        body.append(f'<h2 id="{_anchor(heading)}">{_e(heading)}</h2>')
         for s in members:
             df = claims[claims["experiment"] == s.id] if len(claims) else claims
             body.append(f"<h3 id=\"{_e(s.id)}\">{_e(s.id)} — {_e(s.title)}</h3><p>Source: {_e(s.source.text())}.</p>")
-            if not len(df):
-                body.append("<p>No claims computed (not run, or no claims).</p>")
+            if not s.claims:
+                body.append("<p>This experiment states no claims of its own: it draws "
+                            + ("its figures (below)." if s.id in shown else "figures, once it has run.") + "</p>")
+            elif not len(df):
+                body.append("<p>No claims computed: not run yet, or its results are stale (run it again).</p>")
             else:
                 body.append("<h4>Claims</h4>" + _table(claims_rows(df), "verdict"))
                 if "sampled" in df.columns and _text(df["sampled"].iloc[0]):
@@ -163,7 +206,8 @@ def render(root: Path, claims: pd.DataFrame, specs, intro: str, decided=None) ->
             figs = _figures(root, s, captions) if s.id in shown else ""
             if figs:
                 body.append("<h4>Figures</h4>" + figs)
-    return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>beerepro claims report</title>"
+    return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
+            "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>beerepro claims report</title>"
             f"<style>{STYLE}</style></head><body>" + "\n".join(body) + "</body></html>\n")
 
 

@@ -17,10 +17,10 @@ from beerepro.engine.claims.baseline import (
     values_rows,
 )
 from beerepro.engine.claims import conclusions as concl
-from beerepro.engine.claims.claims import BASIS_ORDER, VERDICTS, basis_legend
+from beerepro.engine.claims.claims import basis_legend
 from beerepro.engine.report import html as html_report
 from beerepro.engine.report.collect import collect, collect_values
-from beerepro.engine.report.html import CONCLUSIONS_INTRO, claims_rows, conclusions_rows, ledger_rows
+from beerepro.engine.report.html import CONCLUSIONS_INTRO, claims_rows, conclusions_rows, counts_table, ledger_rows
 from beerepro.engine.run.runner import default_results_root
 from beerepro.engine.spec import spec as spec_mod
 from beerepro.engine.store.manifest import read_manifest
@@ -41,13 +41,6 @@ class ReportOutcome:
     @property
     def counts(self) -> pd.DataFrame:
         return counts_table(self.claims)
-
-
-def counts_table(claims: pd.DataFrame) -> pd.DataFrame:
-    t = pd.crosstab(claims["verdict"], claims["basis"]) if len(claims) else pd.DataFrame()
-    t = t.reindex(index=list(VERDICTS), columns=list(BASIS_ORDER), fill_value=0)
-    t["total"] = t.sum(axis=1)
-    return t
 
 
 def _md_table(df: pd.DataFrame) -> str:
