@@ -152,3 +152,12 @@ def test_compare_values_reports_moved_new_and_gone():
     d = report_mod.compare_values(base, now)
     assert len(d) == 3 and d[0].startswith("e/a: value 2.5025, baseline 2.5 m")
     assert any("e/gone" in x and "not computed" in x for x in d) and any("e/new" in x for x in d)
+
+
+def test_a_moved_basis_fails_the_guard():
+    """The basis decides whether a mismatch is the paper's erratum or a discrepancy: a move is a change."""
+    row = {"experiment": "e", "claim_id": "c", "verdict": "reproduced", "basis": "assumed", "computed_value": "1",
+           "unit": "1", "value_tolerance": "exact", "evidence": ""}
+    base = pd.DataFrame([row])
+    assert report_mod.compare(base, pd.DataFrame([row])) == []
+    assert report_mod.compare(base, pd.DataFrame([{**row, "basis": "paper"}])) == ["e/c: basis paper, baseline assumed"]

@@ -60,7 +60,7 @@ def value_moved(old: str, new: str, tol: str) -> bool:
 
 
 def compare(base: pd.DataFrame, claims: pd.DataFrame) -> list[str]:
-    """Every claim whose verdict changed or whose value moved beyond its tolerance: claim, old, new."""
+    """Every claim whose verdict or basis changed or whose value moved beyond its tolerance: claim, old, new."""
     diffs = []
     for name, was, now in _paired(base, claims, "claim_id"):
         if now is None:
@@ -70,6 +70,8 @@ def compare(base: pd.DataFrame, claims: pd.DataFrame) -> list[str]:
         else:
             if was["verdict"] != now["verdict"]:
                 diffs.append(f"{name}: verdict {now['verdict']}, baseline {was['verdict']}")
+            if "basis" in was and "basis" in now and was["basis"] != now["basis"]:  # it decides erratum or not
+                diffs.append(f"{name}: basis {now['basis']}, baseline {was['basis']}")
             old, new = str(was.get("computed_value", "")), str(now.get("computed_value", ""))
             if "computed_value" in was and value_moved(old, new, str(was.get("value_tolerance", "exact"))):
                 diffs.append(f"{name}: value {new}, baseline {old} {was.get('unit', '')} "
