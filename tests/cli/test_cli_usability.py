@@ -28,7 +28,7 @@ def _one_line_error(r) -> str:
     return lines[0]
 
 
-# ------------------------------------------------------------------ item 10: a bare number on the command line
+# ------------------------------------------------------------------ a bare number on the command line
 
 def test_bare_number_for_a_dimensional_parameter_is_refused_with_the_unit_suggested(cli, results):
     line = _one_line_error(cli.invoke(main, ["run", "fig-s4", "--set", "surface_tension=24.3",
@@ -56,7 +56,7 @@ def test_numbers_that_need_no_unit_still_work(cli, results):
     assert out.values["max_radius"] > 0
 
 
-# ------------------------------------------------------------------ item 13: where results go by default
+# ------------------------------------------------------------------ where results go by default
 
 @pytest.mark.slow
 def test_default_results_root_is_the_project_you_stand_in_else_dot_results(cli, tmp_path, monkeypatch):
@@ -80,7 +80,7 @@ def test_default_results_root_is_the_project_you_stand_in_else_dot_results(cli, 
     assert "./results" in help_text and "experiments/*.yaml" in help_text
 
 
-# ------------------------------------------------------------------ item 14: per-experiment help
+# ------------------------------------------------------------------ per-experiment help
 
 @pytest.mark.slow
 def test_fit_help_for_one_experiment_lists_its_inputs_and_parameters(cli):
@@ -116,7 +116,7 @@ def test_the_help_examples_of_fit_run(cli, results):
     assert (results / "user" / "plate-resistance" / "claims.csv").is_file()
 
 
-# ------------------------------------------------------------------ item 16: name what the user typed
+# ------------------------------------------------------------------ name what the user typed
 
 @pytest.mark.slow
 def test_fit_pose_without_geometry_says_which_file_it_used(cli, results):
@@ -132,7 +132,7 @@ def test_a_unit_error_in_a_fit_option_names_that_option(cli, results):
     assert line.startswith("error: --exit-time: ") and "--set" not in line
 
 
-# ------------------------------------------------------------------ item 18: --json
+# ------------------------------------------------------------------ --json
 
 @pytest.mark.slow
 def test_json_output_of_list_show_run_and_report(cli, results):
@@ -150,7 +150,7 @@ def test_json_output_of_list_show_run_and_report(cli, results):
     assert rep["verdicts"] == ran[0]["verdicts"] and "text-s1" in rep["missing"]
 
 
-# ------------------------------------------------------------------ item 20: shell completion
+# ------------------------------------------------------------------ shell completion
 
 @pytest.mark.slow
 def test_shell_completion_offers_experiment_ids(cli):
@@ -167,7 +167,7 @@ def test_shell_completion_offers_experiment_ids(cli):
                                        ("swim", "run `beerepro run swim` first"),
                                        ("runs/swim-0a1b2c3d", "`beerepro run EXPERIMENT --set NAME=VALUE`")])
 def test_figures_of_missing_results_names_the_command_that_makes_them(tmp_path, ref, says):
-    """(issue 24, item 16) `figures user/ID` suggested `beerepro run user/ID`, which is not a command."""
+    """`figures user/ID` names the command that writes there, not `beerepro run user/ID`, which is none."""
     from click.testing import CliRunner
 
     from beerepro.cli import main

@@ -45,7 +45,7 @@ def test_spec_non_finite_paper_value_and_negative_seed(tmp_path, text, frag):
 
 
 # ----------------------------------------------------------------------------------------------------------
-# The rest of items 7-9 and item 11: each case through the command line, refused by the one contract of
+# Each case below goes through the command line and is refused by the one contract of
 # tests/engine/refusal.py (exit 2, one line, no traceback, nothing written, a short line).
 
 import os  # noqa: E402

@@ -211,7 +211,7 @@ def test_pool_workers_die_when_the_parent_is_killed(tmp_path):
 
 
 def test_a_refused_input_leaves_no_lock_file(tmp_path):
-    """(issue 24, item 13) The lock is taken only when there is a results folder to check or tidy: a fit
+    """The lock is taken only when there is a results folder to check or tidy: a fit
     whose data file is refused creates nothing, not even an empty .ID.lock beside where it would write."""
     from click.testing import CliRunner
 
