@@ -44,10 +44,15 @@ AMPLITUDE_COLUMNS = ["method", "amplitude_deg", "stderr_deg", "frame_a", "frame_
                      "n_frames", "frequency_hz", "mean_pitch_deg", "fit_rms_residual_deg"]
 
 
+#: singular values below this share of the geometry's size count as zero: points in a line or on one spot
+RANK_TOLERANCE = 1e-9
+
+
 def _why_degenerate(data) -> str:
     """What makes every frame of ``data`` unsolvable, as far as the files show it."""
     geo = np.asarray(data.body_points, float)
-    rank = np.linalg.matrix_rank(geo - geo.mean(axis=0), tol=1e-9 * max(1e-12, float(np.abs(geo).max(initial=0))))
+    size = max(float(np.abs(geo).max(initial=0.0)), np.finfo(float).tiny)
+    rank = np.linalg.matrix_rank(geo - geo.mean(axis=0), tol=RANK_TOLERANCE * size)
     if rank < 2:
         return ("the geometry's reference points coincide" if rank == 0 else
                 "the geometry's reference points lie on one line") + ", which fixes no rotation about that line"

@@ -20,7 +20,7 @@ from beerepro.engine.store.layout import experiments_dir
 
 STYLE = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
 .wide{overflow-x:auto;max-width:100%}nav ul{columns:2 16em;margin:.3em 0 1em}
-table{border-collapse:collapse;width:100%;margin:.5em 0 1.5em;font-size:.86em}td{overflow-wrap:anywhere}
+table{border-collapse:collapse;width:100%;margin:.5em 0 1.5em;font-size:.86em}td{overflow-wrap:break-word;min-width:3.5em}
 th,td{border:1px solid #ccc;padding:3px 6px;vertical-align:top;text-align:left}th{background:#f0f0f0}
 .reproduced{background:#e3f4e3}.discrepancy{background:#fde9d9}.erratum{background:#fbd3d3}
 .not-checkable{background:#eee}.holds{background:#e3f4e3}.changes{background:#fbd3d3}.undecided{background:#eee}figure{display:flex;gap:1em;align-items:flex-start;margin:1em 0}
