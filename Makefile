@@ -35,10 +35,11 @@ test: $(STAMP)
 	@$(WARM_KERNELS)
 	$(BIN)/python -m pytest $(XDIST)
 
-# the inner loop: everything but the tests marked slow (engine runs, subprocesses, numba compiles, Dask)
+# the inner loop: everything but the tests marked slow (engine runs, subprocesses, numba compiles, Dask), on the
+# same two workers (848 tests: 73 s serially, 40 s on two workers, measured on this machine when idle)
 test-fast: $(STAMP)
 	@$(WARM_KERNELS)
-	$(BIN)/python -m pytest -m "not slow"
+	$(BIN)/python -m pytest $(XDIST) -m "not slow"
 
 # the suite against the lowest versions pyproject.toml allows (requirements-min.txt), in its own venv
 VENV_MIN ?= .venv-min
