@@ -144,24 +144,29 @@ def check_sweeps(data: Sweeps) -> None:
             raise PlateDataError(f"must be a positive length, got {values[i] * 1e3:g} mm", column, i)
 
 
-def _labels_in_order(labels) -> list:
-    """The distinct plate labels in the order they first appear (labels are names, not numbers)."""
-    _, first = np.unique(labels, return_index=True)
-    return [labels[i] for i in sorted(first)]
+def _rows_by_label(labels) -> list[tuple[object, np.ndarray]]:
+    """``(label, its rows in file order)`` for each distinct label, in the order the labels first appear:
+    one sort of the whole column (a comparison of every row with every label is quadratic, minutes for a
+    million rows of thousands of plates)."""
+    labels = np.asarray(labels)
+    _, first, inverse = np.unique(labels, return_index=True, return_inverse=True)
+    inverse = inverse.reshape(-1)
+    by_label = np.argsort(inverse, kind="stable")  # rows grouped by label, each group in file order
+    ends = np.cumsum(np.bincount(inverse, minlength=len(first)))
+    groups = np.split(by_label, ends[:-1])
+    return [(labels[first[k]], groups[k]) for k in np.argsort(first, kind="stable")]
 
 
 def fit_plates(data: Sweeps, method: str, min_voltage: float) -> tuple[PlateFit, ...]:
     """Fit every plate's sweep; raises :class:`PlateDataError` naming the plate and its first row."""
     check_sweeps(data)
     out = []
-    for plate in _labels_in_order(data.plate):
-        m = data.plate == plate
-        rows = np.flatnonzero(m)
-        w, g = np.unique(data.width[m]), np.unique(data.gap[m])
+    for plate, rows in _rows_by_label(data.plate):
+        w, g = np.unique(data.width[rows]), np.unique(data.gap[rows])
         if len(w) != 1 or len(g) != 1:
-            odd = rows[(data.width[m] != data.width[rows[0]]) | (data.gap[m] != data.gap[rows[0]])][0]
+            odd = rows[(data.width[rows] != data.width[rows[0]]) | (data.gap[rows] != data.gap[rows[0]])][0]
             raise PlateDataError(f"plate {plate} has more than one width or gap", "plate", int(odd))
-        v, i = data.voltage[m], data.current[m]
+        v, i = data.voltage[rows], data.current[rows]
         need = MIN_DISTINCT_VOLTAGES.get(method, 3)
         if len(np.unique(v)) < need:
             raise PlateDataError(f"plate {plate}: {len(np.unique(v))} distinct voltage(s); a sweep needs at least "

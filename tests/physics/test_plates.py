@@ -144,3 +144,12 @@ def test_plate_labels_are_kept_in_order_of_appearance():
     labels = np.array(["b", "10", "2"])[d.plate - 1]
     sol = pl.solve(_params(), pl.Sweeps(labels, d.width, d.gap, d.voltage, d.current))
     assert [f.plate for f in sol.plates] == ["b", "10", "2"]
+
+
+def test_rows_are_grouped_by_plate_in_first_appearance_and_file_order():
+    from beerepro.physics.plates import _rows_by_label
+
+    got = _rows_by_label(np.array(["b", "a", "b", "c", "a"], dtype=object))
+    assert [(k, list(r)) for k, r in got] == [("b", [0, 2]), ("a", [1, 4]), ("c", [3])]
+    got = _rows_by_label(np.array([3, 3, 1, 2, 1, 3]))
+    assert [(int(k), list(r)) for k, r in got] == [(3, [0, 1, 5]), (1, [2, 4]), (2, [3])]
