@@ -39,15 +39,28 @@ def trapezoid_between(t: np.ndarray, y: np.ndarray, a: float, b: float) -> float
     return float(np.trapezoid(yy, tt))
 
 
+#: above this many multiply-adds (samples x window) the moving average is taken from running sums, in time
+#: linear in the trace, instead of the direct sum: a million samples with a window of thousands would be
+#: minutes. The two agree to about 1e-12 of the signal's size (a test holds them to it)
+DIRECT_WORK = 5e7
+
+
 def moving_average(y: np.ndarray, n: int) -> np.ndarray:
     """Centred moving average over ``n`` samples (edges use the samples available)."""
     if n <= 1:
         return np.asarray(y, dtype=float).copy()
     y = np.asarray(y, dtype=float)
-    k = np.ones(n)
-    num = np.convolve(y, k, mode="same")
-    den = np.convolve(np.ones_like(y), k, mode="same")
-    return num / den
+    if float(n) * y.size <= DIRECT_WORK:
+        k = np.ones(n)
+        num = np.convolve(y, k, mode="same")
+        den = np.convolve(np.ones_like(y), k, mode="same")
+        return num / den
+    # the same centred window as np.convolve(..., mode="same"): samples i - n//2 .. i - n//2 + n - 1
+    lo = np.arange(y.size) - n // 2
+    hi = np.minimum(lo + n, y.size)
+    lo = np.maximum(lo, 0)
+    c = np.concatenate([[0.0], np.cumsum(y - y.mean())])  # centred: running sums of deviations lose less
+    return (c[hi] - c[lo]) / (hi - lo) + y.mean()
 
 
 def samples_in(t: np.ndarray, window: float, name: str = "window") -> int:
