@@ -49,7 +49,7 @@ def diff_cmd(dir_a, dir_b, rtol, atol, show_all, as_json):
     \b
     Examples:
       beerepro diff results/ /tmp/other-results/
-      beerepro diff results/fig-s4 results/runs/fig-s4-1a2b3c4d --all
+      beerepro diff results/fig-s4 results/runs/fig-s4-1a2b3c4d5e --all
     """
     rows = api.diff(dir_a, dir_b, rtol=rtol, atol=atol)
     shown = rows if show_all else [r for r in rows if not r.within]

@@ -19,7 +19,8 @@ from .cli_options import (
 )
 
 
-@click.group()
+@click.group(epilog="\b\nExamples:\n  beerepro identify swim --starts 4 --seed 3 --results /tmp/out\n"
+                    "  beerepro identify swim --help")
 def identify():
     """Search a model's unstated constants for sets that meet the paper's observations."""
 
@@ -57,7 +58,9 @@ def identify_swim(starts, old_samples, seed, commit, results, executor, workers,
         click.echo(f"replaced {path} (was {what})")
 
 
-@click.command()
+@click.command(epilog="\b\nExamples:\n  beerepro fragility freefall --samples 16 --seed 1\n"
+                      "  beerepro fragility fig-s12 --executor process\n"
+                      "  beerepro fragility --all --committed")
 @click.argument("experiment", required=False)
 @click.option("--all", "run_all", is_flag=True, help="Every experiment with ranged assumptions and claims.")
 @click.option("--samples", type=int, default=64, show_default=True, help="Samples (sobol: base N, a power of 2).")
@@ -70,7 +73,7 @@ def identify_swim(starts, old_samples, seed, commit, results, executor, workers,
 @user_errors
 def fragility(experiment, run_all, samples, seed, method, committed, commit, results, executor, workers, scheduler):
     """Sample the assumptions' ranges, rerun, recheck every claim: results/ID/fragility/ and the
-    robustness column of claims.csv.  E.g. `beerepro fragility fig-s12 --executor process`."""
+    robustness column of claims.csv."""
     if run_all == bool(experiment):
         raise click.UsageError("name an experiment (see `beerepro list`) or use --all, not both")
 
