@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import errno
 import functools
+import signal
 import sys
+import threading
 from pathlib import Path
 
 import click
@@ -38,12 +40,53 @@ CLI_HINTS = {
 }
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (kill, systemd, a batch scheduler), raised where Ctrl-C raises KeyboardInterrupt, so that every
+    clean-up that runs on Ctrl-C (temporary folders, locks, pool workers) runs on it too."""
+
+
+def _on_sigterm(signum, frame):
+    raise Terminated()
+
+
+def catch_signals():
+    """Make SIGTERM raise :class:`Terminated` in the main thread (Python's default is to die with no clean-up and
+    no word); returns the handler it replaced (to put back), or None.  SIGINT keeps Python's KeyboardInterrupt; a
+    signal this process was started ignoring (``nohup``) stays ignored."""
+    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "SIGTERM"):
+        return None
+    old = signal.getsignal(signal.SIGTERM)
+    if old is signal.SIG_IGN or old is _on_sigterm:
+        return None
+    signal.signal(signal.SIGTERM, _on_sigterm)
+    return old
+
+
+def _interrupt_behind(exc: BaseException) -> KeyboardInterrupt | None:
+    """The KeyboardInterrupt (or :class:`Terminated`) an error was raised from, if any."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return exc
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return None
+
+
+def _interrupted(exc: KeyboardInterrupt):
+    which = f" of {_RUNNING[-1]}" if _RUNNING else ""
+    what = "terminated" if isinstance(exc, Terminated) else "interrupted"
+    click.echo(f"{what}; previous results{which} kept", err=True)
+    sys.exit(143 if isinstance(exc, Terminated) else 130)
+
+
 def user_errors(fn):
     """Turn a user mistake into one line on stderr (one per mistake, when several were found at once) and
-    exit status 2."""
+    exit status 2; Ctrl-C and SIGTERM into one line and 130 or 143 (128 + the signal's number)."""
 
     @functools.wraps(fn)
     def wrapper(*a, **kw):
+        replaced = catch_signals()
         try:
             empty = [k for k, v in kw.items() if isinstance(v, _EmptyPath)]
             if empty:  # click reads "" as the current folder; a user who typed nothing meant no folder
@@ -61,13 +104,19 @@ def user_errors(fn):
             shown = name if len(name) <= 60 else f"{name[:30]}…{name[-20:]} ({len(name)} characters)"
             click.echo(f"error: {shown}: a file name too long for this system", err=True)
             sys.exit(2)
-        except KeyboardInterrupt:
-            which = f" of {_RUNNING[-1]}" if _RUNNING else ""
-            click.echo(f"interrupted; previous results{which} kept", err=True)
-            sys.exit(130)
+        except KeyboardInterrupt as exc:
+            _interrupted(exc)
+        except SystemError as exc:
+            # a signal whose handler ran inside a compiled (numba) call: the interrupt is this error's cause
+            cause = _interrupt_behind(exc)
+            if cause is None:
+                raise
+            _interrupted(cause)
         finally:
             _FLAGS.clear()
             _RUNNING.clear()
+            if replaced is not None:  # a command called in-process (a test's CliRunner) leaves SIGTERM as it was
+                signal.signal(signal.SIGTERM, replaced)
 
     return wrapper
 

@@ -6,7 +6,10 @@ compute each item on its own, so every executor gives the same table.
 """
 from __future__ import annotations
 
+import contextlib
 import os
+import signal
+import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, Callable, Iterable, Protocol
@@ -37,13 +40,25 @@ class SerialExecutor:
         return out
 
 
-def _die_with_parent(parent: int, interval: float = 0.5) -> None:
-    """Pool-worker initializer: exit as soon as the process that started the pool is gone.
+#: the signals a pool's workers leave to the process that started them
+_PARENT_SIGNALS = tuple(getattr(signal, n) for n in ("SIGINT", "SIGTERM") if hasattr(signal, n))
 
-    A SIGKILL of ``beerepro run`` gives the pool no chance to stop its workers; each worker watches
+
+def _die_with_parent(parent: int, interval: float = 0.5) -> None:
+    """Pool-worker initializer: ignore Ctrl-C and SIGTERM, and exit as soon as the process that started the pool
+    is gone.
+
+    A Ctrl-C reaches every process of the terminal's group, and a scheduler's SIGTERM often the whole group too; the
+    process that started the pool answers them (one line) and stops its workers, which would otherwise each print a
+    traceback.  A SIGKILL of ``beerepro run`` gives the pool no chance to stop its workers; each worker watches
     its parent's pid from a daemon thread and leaves with it.
     """
     import threading
+
+    for s in _PARENT_SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
+    if hasattr(signal, "pthread_sigmask"):  # held by the parent while it started this worker (see ProcessExecutor)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, _PARENT_SIGNALS)
 
     def watch():
         while True:
@@ -69,13 +84,46 @@ class ProcessExecutor:
         chunk = max(1, len(items) // (4 * self.workers))
         bar = Progress(len(items))
         out = []
-        with ProcessPoolExecutor(max_workers=min(self.workers, len(items)), initializer=_die_with_parent,
-                                 initargs=(os.getpid(),)) as pool:
-            for r in pool.map(fn, items, chunksize=chunk):
+        pool = ProcessPoolExecutor(max_workers=min(self.workers, len(items)), initializer=_die_with_parent,
+                                   initargs=(os.getpid(),))
+        try:
+            with _signals_blocked():  # a worker forked with them held ignores them before it unblocks them
+                results = pool.map(fn, items, chunksize=chunk)  # submits every item: the workers start here
+            for r in results:
                 out.append(r)
                 bar.update()
+        except BaseException:  # Ctrl-C, SIGTERM or a failed item: stop the workers now, not after their items
+            _stop(pool)
+            raise
+        pool.shutdown()
         bar.close()
         return out
+
+
+@contextlib.contextmanager
+def _signals_blocked():
+    """SIGINT and SIGTERM held (not lost) in this thread while it starts pool workers; delivered when it ends."""
+    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, _PARENT_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def _stop(pool: ProcessPoolExecutor) -> None:
+    """Cancel what has not started and kill the workers (they ignore SIGINT and SIGTERM), quietly."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        try:
+            p.kill()
+        except (OSError, ValueError):  # gone already
+            pass
+    for p in procs:
+        p.join(timeout=5)
 
 
 class DaskExecutor:
@@ -105,7 +153,14 @@ class DaskExecutor:
         n = self.workers or os.cpu_count() or 1
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
                 Client(cluster) as client:
-            return self._run(client, fn, items)
+            try:
+                return self._run(client, fn, items)
+            except BaseException:
+                import logging
+
+                # the workers stopped while busy, as asked: no warnings about it (one line says what happened)
+                logging.getLogger("distributed").setLevel(logging.ERROR)
+                raise
 
     @staticmethod
     def _run(client, fn, items):

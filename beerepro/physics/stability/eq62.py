@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import signal
+import threading
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -119,14 +121,84 @@ class Eq62Kernel:
         if n_periods < 1:
             return th.copy(), om.copy(), None, None
         c = np.ascontiguousarray
-        th1, om1, phi, smp = _eq62_rk4.integrate(th, om, c(self.A1), c(self.A2), c(self.invA0), c(self.Fl),
-                                                 c(self.tau), c(self.Ra0w), c(self.Rp), c(self.period),
-                                                 self._table(n_steps), int(n_periods), bool(jacobian),
-                                                 bool(record))
+        coeffs = [c(v) for v in (self.A1, self.A2, self.invA0, self.Fl, self.tau, self.Ra0w, self.Rp, self.period)]
+        table = self._table(n_steps)
+        # in pieces that return to Python often (a signal lands between them): points are independent, and a
+        # run of periods is the same arithmetic as its parts in turn, so the pieces give the same bits
+        per_call = max(1, _STEPS_PER_CALL // n_steps)  # point-periods per call
+        points = max(1, per_call // n_periods)
+        periods = max(1, min(n_periods, per_call))
+        parts = []
+        with _HeldSignals() as held:
+            for a in range(0, max(th.shape[0], 1), points):
+                sl = slice(a, a + points)
+                t, o = th[sl], om[sl]
+                args = [v[sl] for v in coeffs]
+                left = n_periods
+                while left > periods:
+                    t, o, _, _ = _eq62_rk4.integrate(t, o, *args, table, periods, False, False)
+                    left -= periods
+                    held.deliver()
+                parts.append(_eq62_rk4.integrate(t, o, *args, table, left, bool(jacobian), bool(record)))
+                held.deliver()
+        if len(parts) == 1:
+            th1, om1, phi, smp = parts[0]
+        else:
+            th1, om1, phi = (np.concatenate([q[j] for q in parts]) for j in range(3))
+            smp = np.concatenate([q[3] for q in parts], axis=1)
         return th1, om1, (phi if jacobian else None), (smp if record else None)
 
 
 _KERNELS: list = []
+
+#: RK4 steps (of one point) per call of a compiled kernel, about 20–50 ms: a Ctrl-C or SIGTERM waits at most that
+_STEPS_PER_CALL = 200_000
+
+
+class _HeldSignals:
+    """SIGINT and SIGTERM held while a compiled kernel runs, and delivered between its calls.
+
+    A Python signal handler may run inside numba's dispatcher (while it unpickles, for one); the exception it raises
+    there is lost (the run goes on) or turned into ``SystemError: CPUDispatcher(…) returned a result with an
+    exception set``.  Inside this block the handlers only note the signal; :meth:`deliver`, called between kernel
+    calls, and the end of the block hand it to the handler that was installed, which raises (KeyboardInterrupt, or
+    what the command line raises for SIGTERM).  Outside the main thread, or for a signal ignored or left to the
+    system's default, nothing changes.
+    """
+
+    _SIGNALS = tuple(getattr(signal, n) for n in ("SIGINT", "SIGTERM") if hasattr(signal, n))
+
+    def __enter__(self):
+        self.noted: list = []
+        self.saved: dict = {}
+        if threading.current_thread() is threading.main_thread():
+            for s in self._SIGNALS:
+                h = signal.getsignal(s)
+                if callable(h):
+                    self.saved[s] = h
+                    signal.signal(s, self._note)
+        return self
+
+    def _note(self, signum, frame):
+        self.noted.append((signum, frame))
+
+    def _restore(self):
+        for s, h in self.saved.items():
+            signal.signal(s, h)
+        self.saved = {}
+
+    def deliver(self):
+        """Hand a signal noted so far to its own handler (which raises), once."""
+        if self.noted:
+            self._restore()
+            signum, frame = self.noted[0]
+            self.noted.clear()
+            signal.getsignal(signum)(signum, frame)
+
+    def __exit__(self, *exc):
+        self._restore()
+        self.deliver()  # raised from here, it takes the place of any error of the block
+        return False
 
 
 def compiled_kernels():
@@ -196,9 +268,22 @@ def _window(arr: dict, duration: float, n_steps: int):
     _eq62_rk4 = compiled_kernels()
     if kern.compiled and _eq62_rk4.available():  # read on the fly, nothing recorded (the same arithmetic)
         c = np.ascontiguousarray
-        return _eq62_rk4.window(c(kern.A1), c(kern.A2), c(kern.invA0), c(kern.Fl), c(kern.tau), c(kern.Ra0w),
-                                c(kern.Rp), c(kern.period), kern._table(n_steps), c(periods),
-                                c(duration * arr["frequency"]))
+        args = [c(v) for v in (kern.A1, kern.A2, kern.invA0, kern.Fl, kern.tau, kern.Ra0w, kern.Rp, kern.period)]
+        x = c(duration * arr["frequency"])
+        table = kern._table(n_steps)
+        # a few points per call, so that a signal lands between calls (each point's arithmetic is its own)
+        done = np.concatenate([[0], np.cumsum(periods * n_steps)])  # steps before each point, and in all
+        out = []
+        with _HeldSignals() as held:
+            a = 0
+            while a == 0 or a < len(periods):
+                b = max(a + 1, int(np.searchsorted(done, done[a] + _STEPS_PER_CALL, side="right")) - 1)
+                out.append(_eq62_rk4.window(*[v[a:b] for v in args], table, c(periods[a:b]), x[a:b]))
+                held.deliver()
+                a = b
+        if len(out) == 1:
+            return out[0]
+        return tuple(np.concatenate([q[j] for q in out]) for j in range(3))
     return _window_from_samples(arr, periods, duration, n_steps)
 
 
