@@ -158,7 +158,8 @@ def _path_or_empty(ctx, param, value):
 
 results_option = click.option("--results", "results", type=click.Path(file_okay=False, path_type=str),
                               callback=_path_or_empty,
-                              default=None, help="Results root; outputs go to DIR/ID/ (default: results/ of the project you are in, "
+                              default=None, help="Results root: a run of the shipped spec writes DIR/ID/, one with --set (or a spec of "
+                                   "your own with a shipped id) DIR/runs/ID-<hash>/, a fit DIR/user/ID/ (default: results/ of the project you are in, "
                                    "i.e. the nearest folder upwards holding experiments/*.yaml, else ./results).")
 force_option = click.option("--force", is_flag=True, help="Rerun even if the results are up to date.")
 executor_options = [
