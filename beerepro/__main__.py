@@ -8,7 +8,7 @@ def _start() -> None:
     yet) ends in one line too.  Once a command runs, :func:`beerepro.cli_options.user_errors` handles both."""
     if hasattr(signal, "SIGTERM") and signal.getsignal(signal.SIGTERM) is signal.SIG_DFL:
         signal.signal(signal.SIGTERM, lambda signum, frame: _leave("terminated", 143))
-    try:
+    try:  # start-up time: the import takes most of a second, and a signal during it must end in one line
         from beerepro.cli import main
     except KeyboardInterrupt:
         _leave("interrupted", 130)
