@@ -15,6 +15,7 @@ from pathlib import Path
 import pandas as pd
 
 from beerepro.engine.claims.claims import BASIS_ORDER, VERDICTS
+from beerepro.engine.claims.conclusions import feeds
 from beerepro.engine.report.collect import accepted_run
 from beerepro.engine.store.layout import experiments_dir
 
@@ -150,6 +151,14 @@ def conclusions_rows(decided: pd.DataFrame) -> list[dict]:
              "fragile": r["fragile"] or "—"} for r in decided.to_dict("records")]
 
 
+def _bears(bears: dict, experiment: str, claim: str) -> str:
+    """`` Bears on: <a>conclusion</a> (status), …`` for a finding, or nothing."""
+    on = bears.get(f"{experiment}/{claim}")
+    if not on:
+        return ""
+    return " Bears on: " + ", ".join(f'<a href="#conclusions">{_e(x)}</a>' for x in on) + "."
+
+
 def _conclusions(decided) -> str:
     if decided is None or not len(decided):
         return ""
@@ -164,6 +173,7 @@ def render(root: Path, claims: pd.DataFrame, specs, intro: str, decided=None) ->
     # figures only of the runs the claims come from (shipped default runs, up to date)
     shown = {s.id for s in specs if accepted_run(root, s.id, experiments_dir() / f"{s.id}.yaml") == "ok"}
     by_id = {s.id: s for s in specs}
+    bears = feeds(decided) if decided is not None and len(decided) else {}
     groups: dict[tuple, list] = {}
     for s in specs:
         key, heading = section_of(s)
@@ -199,7 +209,8 @@ def render(root: Path, claims: pd.DataFrame, specs, intro: str, decided=None) ->
                 bad = [r for r in claims_rows(df) if r["verdict"] in ("discrepancy", "erratum")]
                 body.append("<h4>Findings</h4>" + ("<ul>" + "".join(
                     f"<li><b>{_e(r['claim'])}</b> ({_e(r['verdict'])}, basis {_e(r['basis'])}): paper "
-                    f"{_e(r['paper value'])}, computed {_e(r['computed ± resolution'])}. {_e(r['note'])}</li>"
+                    f"{_e(r['paper value'])}, computed {_e(r['computed ± resolution'])}. {_e(r['note'])}"
+                    + _bears(bears, s.id, r["claim"]) + "</li>"
                     for r in bad) + "</ul>" if bad else "<p>None.</p>"))
             if s.assumptions:
                 body.append("<h4>Assumptions (not stated in the paper)</h4>" + _table(ledger_rows(by_id[s.id], df)))
