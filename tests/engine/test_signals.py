@@ -141,3 +141,25 @@ def test_a_signal_during_a_sweep_ends_in_one_line_and_stops_the_workers(tmp_path
     while any(_alive(w) for w in workers) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not any(_alive(w) for w in workers)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_a_signal_during_the_compiled_text_s5_integrator_ends_in_one_line(tmp_path, sig):
+    """The Text S5 runs integrate in one compiled call each: the signal is held during it and lands when it
+    returns (sent to the main process alone, the case a signal inside numba used to be lost in)."""
+    res = tmp_path / "res"
+    p = subprocess.Popen([sys.executable, "-m", "beerepro", "run", "swim-sweep", "--force", "--results", str(res)],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=ENV, start_new_session=True)
+    try:
+        first = p.stderr.readline().decode()
+        while first.startswith("compiling"):
+            first = p.stderr.readline().decode()
+        assert first.startswith("[1/1] swim-sweep"), first
+        time.sleep(1.5)  # inside the sweep's runs, one compiled integration after another
+        assert p.poll() is None, "swim-sweep ended before it was signalled"
+        _signal(p, sig, group=False)
+    except BaseException:
+        os.killpg(p.pid, signal.SIGKILL)
+        raise
+    _check(p, sig, res, "swim-sweep", within=15)

@@ -17,6 +17,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 import beerepro.physics.dynamics.kernels as kernels
+from beerepro.physics.held_signals import HeldSignals
 from .packing import packed
 from .inertia import coriolis_vector, gravity_vector, mass_matrix_and_coriolis, mass_matrix_and_derivatives
 from .kinematics import IAL, IAR, IBL, IBR, IPHI, IPSI, ITHETA, NQ
@@ -163,9 +164,10 @@ def simulate(P: RobotParams, duration: float, *, q0=None, qd0=None, method: str 
     kw = {"max_step": max_step} if max_step else {}
     try:
         if use_compiled:
-            T, Y, status_code, nfev = kernels.integrate(
-                y0, float(duration), t_eval, float(rtol), np.broadcast_to(np.asarray(atol, float), (2 * NQ,)).copy(),
-                float(max_step or np.inf), bool(stop_on_tip), *model._packed, *kernels.method_tables(method))
+            with HeldSignals():  # a Ctrl-C or SIGTERM lands when the compiled loop returns, not inside numba
+                T, Y, status_code, nfev = kernels.integrate(
+                    y0, float(duration), t_eval, float(rtol), np.broadcast_to(np.asarray(atol, float), (2 * NQ,)).copy(),
+                    float(max_step or np.inf), bool(stop_on_tip), *model._packed, *kernels.method_tables(method))
             model.nfev = int(nfev)
             message = {0: "The solver successfully reached the end of the integration interval.",
                        1: "A termination event occurred.", -1: "Required step size is less than spacing between "

@@ -11,14 +11,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import signal
-import threading
 from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
 
 from ...params import integer, quantity
+from beerepro.physics.held_signals import HeldSignals as _HeldSignals
 import beerepro.physics.stability._eq62_rhs as _eq62_rhs
 import beerepro.physics.stability.memo as memo
 import beerepro.physics.stability.shooting as shooting
@@ -153,52 +152,6 @@ _KERNELS: list = []
 
 #: RK4 steps (of one point) per call of a compiled kernel, about 20–50 ms: a Ctrl-C or SIGTERM waits at most that
 _STEPS_PER_CALL = 200_000
-
-
-class _HeldSignals:
-    """SIGINT and SIGTERM held while a compiled kernel runs, and delivered between its calls.
-
-    A Python signal handler may run inside numba's dispatcher (while it unpickles, for one); the exception it raises
-    there is lost (the run goes on) or turned into ``SystemError: CPUDispatcher(…) returned a result with an
-    exception set``.  Inside this block the handlers only note the signal; :meth:`deliver`, called between kernel
-    calls, and the end of the block hand it to the handler that was installed, which raises (KeyboardInterrupt, or
-    what the command line raises for SIGTERM).  Outside the main thread, or for a signal ignored or left to the
-    system's default, nothing changes.
-    """
-
-    _SIGNALS = tuple(getattr(signal, n) for n in ("SIGINT", "SIGTERM") if hasattr(signal, n))
-
-    def __enter__(self):
-        self.noted: list = []
-        self.saved: dict = {}
-        if threading.current_thread() is threading.main_thread():
-            for s in self._SIGNALS:
-                h = signal.getsignal(s)
-                if callable(h):
-                    self.saved[s] = h
-                    signal.signal(s, self._note)
-        return self
-
-    def _note(self, signum, frame):
-        self.noted.append((signum, frame))
-
-    def _restore(self):
-        for s, h in self.saved.items():
-            signal.signal(s, h)
-        self.saved = {}
-
-    def deliver(self):
-        """Hand a signal noted so far to its own handler (which raises), once."""
-        if self.noted:
-            self._restore()
-            signum, frame = self.noted[0]
-            self.noted.clear()
-            signal.getsignal(signum)(signum, frame)
-
-    def __exit__(self, *exc):
-        self._restore()
-        self.deliver()  # raised from here, it takes the place of any error of the block
-        return False
 
 
 def compiled_kernels():
