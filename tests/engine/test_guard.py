@@ -161,3 +161,8 @@ def test_a_moved_basis_fails_the_guard():
     base = pd.DataFrame([row])
     assert report_mod.compare(base, pd.DataFrame([row])) == []
     assert report_mod.compare(base, pd.DataFrame([{**row, "basis": "paper"}])) == ["e/c: basis paper, baseline assumed"]
+
+
+def test_nan_written_as_an_empty_field_is_the_same_nan():
+    assert not report_mod.value_moved("", "nan", "rel 1e-07") and not report_mod.value_moved("nan", "", "exact")
+    assert report_mod.value_moved("", "1", "rel 1e-07") and report_mod.value_moved("1", "", "rel 1e-07")

@@ -45,8 +45,12 @@ def value_moved(old: str, new: str, tol: str) -> bool:
     """Whether ``new`` differs from the baseline's ``old`` beyond ``tol`` (see :func:`value_tolerance`)."""
     if old == new:
         return False
+
+    def number(text: str) -> float:  # a CSV writes NaN as an empty field, a format as "nan": both are NaN
+        return float("nan") if text.strip() == "" else float(text)
+
     try:
-        a, b = float(old), float(new)
+        a, b = number(old), number(new)
     except ValueError:
         return True
     if a != a and b != b:
