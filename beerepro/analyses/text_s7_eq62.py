@@ -119,7 +119,12 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
         res.add_value(f"{stem}_relative_change", total / level if level else math.nan, "1",
                       description=f"{label}: change over the sweep as a share of its mean")
         holds = float(tr.monotonic(dn.FALLS, complete=enough))
-        if stem == "bias_from_rest" and unsettled:
+        if not len(freqs):  # no point of the sweep settled on a periodic orbit: there is no curve to read
+            holds = math.nan
+            res.explain(value, f"No frequency of the sweep reached a periodic state (statuses: "
+                               f"{', '.join(sorted(set(map(str, table['status']))))}), so the {label} has no curve "
+                               "to read.")
+        elif stem == "bias_from_rest" and unsettled:
             holds = math.nan
             res.explain(value, f"The {T:g} s window from rest is shorter than {rd.SETTLING_E_FOLDS:g} "
                                f"e-folding times of the slowest mode at {unsettled} of {len(tau)} frequencies (up to "
@@ -131,6 +136,8 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
                       description=f"{label} falling beyond the numerical error, at every corner of the plausible "
                                   "box, over every interval of the sweep, by a visible share of its level"
                                   + (", over a window that has settled" if stem == "bias_from_rest" else ""))
+        if not len(freqs):
+            continue
         kinds = tr.kinds
         n = {k: tr.count(k) for k in dn.KINDS}
         res.explain(value, f"Over {freqs[0]:g}–{freqs[-1]:g} Hz the {label} changes by "
@@ -237,7 +244,8 @@ def fig_s12(ctx) -> Result:
     steady = (f"Both are steady states (shooting; slowest Floquet multiplier {mu.min():.2f}–{mu.max():.2f} per "
               f"period, so a run from rest needs ~{sol.settling_periods_high:.0f} periods to settle).")
     if direction == dn.FLAT:
-        lo_c, hi_c = float(np.nanmin(d_corners)), float(np.nanmax(d_corners))
+        lo_c, hi_c = ((float(np.nanmin(d_corners)), float(np.nanmax(d_corners))) if np.isfinite(d_corners).any()
+                      else (math.nan, math.nan))
         why = {dn.NOT_VISIBLE: f"only {abs(d_amp) / mean_amp:.2%} of the mean amplitude, below the "
                                f"{p.visible_change:.0%} a reader of the figure could see",
                dn.WITHIN_RESOLUTION: f"within the numerical error ({fmt_q(thr, 'deg', '.2g')})",
