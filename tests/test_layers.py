@@ -500,3 +500,36 @@ def _acc(A1, A2, invA0, Fl, tau, Ra0w, Rp, th, om, cs):
     assert here["eq62"] == ONE_DEFINITION["eq62"]
     assert planted["eq62"] == ONE_DEFINITION["eq62"] | {("beerepro/physics/stability/_eq62_rk4.py", "_acc")}
     assert planted != ONE_DEFINITION
+
+
+def _package_graph() -> dict[str, set[str]]:
+    """{module: beerepro modules it imports}, over the whole package and at any depth of a file, where
+    ``from P import y`` imports the package P itself too (its ``__init__`` runs and may import back)."""
+    files = {".".join(f.relative_to(PKG.parent).with_suffix("").parts).removesuffix(".__init__"): f
+             for f in _files(".")}
+    graph = {m: set() for m in files}
+    for mod, f in files.items():
+        package = mod.split(".") if f.name == "__init__.py" else mod.split(".")[:-1]
+        for node in ast.walk(ast.parse(f.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Import):
+                named = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = ".".join(package[: len(package) - node.level + 1] + ([node.module] if node.module else [])) \
+                    if node.level else (node.module or "")
+                named = [base] + [f"{base}.{a.name}" for a in node.names]
+            else:
+                continue
+            graph[mod] |= {n for n in named if n in files and n != mod}
+    return graph
+
+
+def test_no_import_circle_anywhere_through_a_package_init():
+    """A sibling taken with ``from . import x`` names its package, whose ``__init__`` may import the module
+    back: such a circle counts (function-level imports included), across the whole package."""
+    assert _cycles(_package_graph()) == []
+
+
+def test_the_package_graph_sees_a_package_init_and_its_submodules():
+    g = _package_graph()
+    assert "beerepro.physics.stability.eq62" in g["beerepro.physics.stability"]  # __init__ imports eq62
+    assert "beerepro.physics.stability._eq62_rhs" in g["beerepro.physics.stability._eq62_rk4"]

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import available, njit  # noqa: F401  (available: for this module's users)
-from . import _eq62_rhs
+import beerepro.physics.stability._eq62_rhs as _eq62_rhs  # by its full name: "from ." names the package, whose __init__ imports eq62, which imports this module
 
 # eq. 62 itself, θ̈ and its derivatives: the numpy route's own functions, compiled for one point's floats
 _acc = njit(cache=True)(_eq62_rhs.acceleration)
