@@ -181,10 +181,10 @@ def quick_key(spec_path: Path, overrides: dict | None, inputs: dict | None, user
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
-def _figures_there(outdir: Path, figures: bool) -> bool:
-    """Whether a run that asks for figures may take the stored results as they are: they were drawn
-    (a run made with figures off leaves them to the next run that wants them)."""
-    return not figures or (read_manifest(outdir) or {}).get("figures_drawn", True) is not False
+def _figures_there(manifest: dict | None, figures: bool) -> bool:
+    """Whether a run that asks for figures may take the stored results (``manifest``) as they are: they were
+    drawn (a run made with figures off leaves them to the next run that wants them)."""
+    return not figures or (manifest or {}).get("figures_drawn", True) is not False
 
 
 def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = None, user_fit: bool = False,
@@ -217,7 +217,7 @@ def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = N
             return None
     except OSError:
         return None
-    if not up_to_date(outdir, m.get("cache_key"), check_inputs=True) or not _figures_there(outdir, figures):
+    if not up_to_date(outdir, m.get("cache_key"), check_inputs=True) or not _figures_there(m, figures):
         return None
     return RunOutcome(spec_id, "up-to-date", outdir, None)
 
@@ -254,7 +254,7 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
         if writer.has_traces(outdir):  # else there is nothing to check or tidy, and nothing is created
             with writer.lock(outdir):
                 writer.recover(outdir)
-                fresh = not force and up_to_date(outdir, key) and _figures_there(outdir, figures)
+                fresh = not force and up_to_date(outdir, key) and _figures_there(read_manifest(outdir), figures)
         if fresh:
             return RunOutcome(resolved.id, "up-to-date", outdir, None, resolved)
     data = load_inputs(resolved)
