@@ -7,6 +7,7 @@ so a claim resting on it is not reproduced (the verdict is ``discrepancy``) and 
 """
 from __future__ import annotations
 
+import contextlib
 import math
 from dataclasses import dataclass, replace
 
@@ -34,6 +35,16 @@ PERTURBATION = 1e-9
 HOW = (f"rerun at rtol/{RTOL_FACTOR:g} with {SAMPLES_FACTOR}x the output samples: |coarse - fine| plus the fine "
        f"run's relative tolerance times |fine|, or the change a drive {PERTURBATION:.0e} larger makes where "
        "that is more")
+
+
+#: the timing label of the resolution reruns (the manifest's timings; benchmarks/bench_verdict_cost.py)
+TIMING = "resolution_s"
+
+
+def timed(ctx):
+    """A block that times a resolution rerun into the run's ``timings`` (a no-op for a context without
+    a clock, as some callers pass)."""
+    return ctx.timed(TIMING) if hasattr(ctx, "timed") else contextlib.nullcontext()
 
 
 def fine_settings(s):

@@ -45,9 +45,12 @@ def hover(ctx) -> Result:
         "hinge_pitch_amplitude_deg": h.hinge_pitch_amplitude, "mean_lift_mn": h.mean_lift,
         "weight_mn": h.weight, "lift_to_weight": h.lift_to_weight}]), units=LIFT_UNITS)
     # numerical resolution: the same run at rtol/10 with twice the output samples (not in nudged reruns)
-    f = None if getattr(ctx, "nudged", False) else scenarios.hover(P, rz.fine_settings(p), clamp_body=p.clamp_body)
-    # and with the drive a hair larger: where the hinge beats on its stop the lift is known no better
-    near = None if f is None else scenarios.hover(rz.perturbed(P), p, clamp_body=p.clamp_body)
+    f = near = None
+    if not getattr(ctx, "nudged", False):
+        with rz.timed(ctx):
+            f = scenarios.hover(P, rz.fine_settings(p), clamp_body=p.clamp_body)
+            # and with the drive a hair larger: where the hinge beats on its stop the lift is known no better
+            near = scenarios.hover(rz.perturbed(P), p, clamp_body=p.clamp_body)
     rtol_f = p.rtol / rz.RTOL_FACTOR
 
     def err(name):

@@ -70,7 +70,8 @@ def _fine_rows(ctx, t: pd.DataFrame, jobs, p: SweepParams) -> dict[float, dict]:
     at = [(P, q) for P, q in jobs if any(np.isclose(P.frequency, f) for f in freqs)]
     # each point at the fine settings, and with the drive a hair larger (its spread, where the run is chaotic)
     pick = [(P, rz.fine_settings(q)) for P, q in at] + [(rz.perturbed(P), q) for P, q in at]
-    rows = ctx.map(scenarios.run_point, pick, stage="resolution reruns")
+    with rz.timed(ctx):
+        rows = ctx.map(scenarios.run_point, pick, stage="resolution reruns")
     fine, near = rows[:len(at)], rows[len(at):]
     rtol_f = p.rtol / rz.RTOL_FACTOR
     out = {}

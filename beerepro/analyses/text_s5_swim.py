@@ -164,7 +164,8 @@ def fine_run(ctx, P: RobotParams, p: SwimParams) -> tuple[dict, float | None] | 
     force or None).  None in the engine's nudged reruns, which compare values only (no resolution needed)."""
     if getattr(ctx, "nudged", False):
         return None
-    return _summary_and_force(scenarios.run(P, rz.fine_settings(p)), p.steady_periods, P.frequency)
+    with rz.timed(ctx):
+        return _summary_and_force(scenarios.run(P, rz.fine_settings(p)), p.steady_periods, P.frequency)
 
 
 def nearby_run(ctx, P: RobotParams, p: SwimParams) -> tuple[dict, float | None] | None:
@@ -172,7 +173,8 @@ def nearby_run(ctx, P: RobotParams, p: SwimParams) -> tuple[dict, float | None] 
     far the last digits of the drive move it (chaos, where the hinge beats on its stop)."""
     if getattr(ctx, "nudged", False):
         return None
-    return _summary_and_force(scenarios.run(rz.perturbed(P), p), p.steady_periods, P.frequency)
+    with rz.timed(ctx):
+        return _summary_and_force(scenarios.run(rz.perturbed(P), p), p.steady_periods, P.frequency)
 
 
 def _summary_and_force(sim, periods: int, frequency: float) -> tuple[dict, float | None]:

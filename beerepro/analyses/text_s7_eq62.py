@@ -77,7 +77,7 @@ def _with_rest_columns(p: Fig12Params, table: pd.DataFrame) -> pd.DataFrame:
     return out
 
 
-def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: str) -> None:
+def _monotonic_claims(ctx, res: Result, p: Fig12Params, table: pd.DataFrame, steady: str) -> None:
     """Fig. S12 F's 'decreases monotonically', judged three ways over the sweep: the steady amplitude, the
     steady |bias|, and |mean θ| over the traces' window from rest.  A curve falls only when every step is
     beyond its numerical error (step doubling) and falls at every corner of the plausible box, and the
@@ -88,10 +88,18 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
     N, T = p.steps_per_period, p.trace_duration
     good = good.copy()
     good["from_rest_error_rad"] = good["from_rest_error_rad"].fillna(np.inf)
+    # a run from rest stands for the model only once its start has decayed: a window shorter than the slow
+    # mode's settling reads a transient, an artefact of the window, which can neither reproduce nor refute
+    tau = good["slow_mode_time_s"].to_numpy(float)
+    unsettled = int(np.sum(~(T >= rd.SETTLING_E_FOLDS * tau)))
     if len(freqs):
-        fine = rd.step_doubled([p.at(f) for f in freqs], p)
+        with ctx.timed("resolution_s"):
+            fine = rd.step_doubled([p.at(f) for f in freqs], p)
         c_amp, c_bias = rd.corner_values(p, freqs)
-        rest_c = rd.from_rest(p, freqs, T, n_steps=N, corners=True).window.mean
+        # the box corners of the runs from rest decide only a settled window's verdict: an unsettled one is
+        # undecided whatever they show, so they are not solved (nor shown in its note)
+        rest_c = (np.zeros((len(freqs), 0)) if unsettled
+                  else rd.from_rest(p, freqs, T, n_steps=N, corners=True).window.mean)
     else:
         fine, c_amp, c_bias, rest_c = None, np.zeros((0, 8)), np.zeros((0, 8)), np.zeros((0, 8))
     amp = good["pitch_amplitude_deg"].to_numpy()
@@ -106,10 +114,6 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
         ("bias_from_rest_monotonic_decreasing", "bias_from_rest",
          f"|mean θ| over {T:g} s from rest", rest, good["from_rest_error_rad"].to_numpy(), np.abs(rest_c), ()),
     )
-    # a run from rest stands for the model only once its start has decayed: a window shorter than the slow
-    # mode's settling reads a transient, an artefact of the window, which can neither reproduce nor refute
-    tau = good["slow_mode_time_s"].to_numpy(float)
-    unsettled = int(np.sum(~(T >= rd.SETTLING_E_FOLDS * tau)))
     res.add_value("from_rest_window_settled", float(len(tau) > 0 and unsettled == 0), "1", derived_from=(),
                   description=f"the {T:g} s window from rest outlasts {rd.SETTLING_E_FOLDS:g} e-folding times of the "
                               "slowest mode at every frequency of the sweep")
@@ -129,7 +133,8 @@ def _monotonic_claims(res: Result, p: Fig12Params, table: pd.DataFrame, steady: 
             res.explain(value, f"The {T:g} s window from rest is shorter than {rd.SETTLING_E_FOLDS:g} "
                                f"e-folding times of the slowest mode at {unsettled} of {len(tau)} frequencies (up to "
                                f"{np.nanmax(tau):.2g} s each), so the curve is a transient of the window, not the "
-                               "model's bias; what follows describes that transient.")
+                               "model's bias; what follows describes that transient, at the nominal point only (the box corners "
+                               "decide only a settled window's verdict, so they are not solved).")
         res.add_value(value, holds, "1",
                       derived_from=derived + (f"{stem}_relative_change", "visible_change")
                       + (("from_rest_window_settled",) if stem == "bias_from_rest" else ()),
@@ -191,16 +196,19 @@ def fig_s12(ctx) -> Result:
     _failed_note(res, table)
     f_lo, f_hi = p.low_frequency, p.high_frequency
     # the same sweep read with a torque-limited stroke: α0(f) = α0 · f_high / f (capped at 180°)
-    res.add_table("pitch_vs_frequency_torque_limited", run_sweep(ctx, rd.torque_limited_points(points, f_hi),
-                                                                 p.batch_size), units=SWEEP_UNITS)
+    # (a table only, which the dependency pass's nudged reruns, comparing values alone, leave out)
+    if not ctx.nudged:
+        res.add_table("pitch_vs_frequency_torque_limited", run_sweep(ctx, rd.torque_limited_points(points, f_hi),
+                                                                     p.batch_size), units=SWEEP_UNITS)
 
     # --- the model as printed, nominal assumptions, steady state
-    sol = rd.solve(p)
+    sol = rd.solve(p, traces=not ctx.nudged)  # the traces are a figure's data, which a nudged rerun leaves out
     pair, ratio, cal, win = sol.pair, sol.ratio, sol.calibration, sol.window
     amp_lo, amp_hi = pair.amplitude
     bias_lo, bias_hi = pair.bias
     # numerical resolution by step doubling, and the spread over the plausible (R, R', α0) box
-    fine = rd.step_doubled([p.at(f_lo), p.at(f_hi)], p)
+    with ctx.timed("resolution_s"):
+        fine = rd.step_doubled([p.at(f_lo), p.at(f_hi)], p)
     r_amp = rd.resolution(pair.amplitude, fine.amplitude, p.tolerance)
     r_bias = rd.resolution(pair.bias, fine.bias, p.tolerance)
     pair_corners = rd.corner_values(p, [f_lo, f_hi])  # solved once: the spreads and the direction read them
@@ -259,7 +267,7 @@ def fig_s12(ctx) -> Result:
                 f"{fmt_q(abs(d_amp), 'deg', '.3g')}. ")
     for name in ("text_direction_holds", "caption_direction_holds"):
         res.explain(name, text + steady)
-    _monotonic_claims(res, p, table, steady)
+    _monotonic_claims(ctx, res, p, table, steady)
     res.add_value("buoyancy_weight_fraction", sol.buoyancy_weight_fraction, "1")
     res.add_value("mass_for_stated_fraction", sol.mass_for_stated_fraction, "kg",
                   description="robot mass for which F_b,b would be 25 % of the weight")
@@ -331,6 +339,8 @@ def fig_s12(ctx) -> Result:
                                    f"window {win.ratio_whole:.3f}; closest calibrated {cal.best_ratio:.4f}.")
 
     # --- traces from rest (Fig. S12 D/E)
+    if sol.traces is None:
+        return res
     t, th = sol.traces
     step = max(1, p.steps_per_period // 50)
     parts = []

@@ -14,6 +14,8 @@ from ..plots import text_s7_freefall as _figures  # noqa: F401  (registers the f
 #: the pitch columns of the traces and of the eq. 57 tables (rad in the tables), written in degrees
 TRACE_UNITS = {"theta_linear_deg": "deg", "theta_nonlinear_deg": "deg"}
 EQ57_UNITS = {"theta_closed_form_deg": "deg", "theta_numeric_deg": "deg"}
+#: the values of the eq. 57 section (:func:`_eq57_section`)
+EQ57_VALUES = ("eq57_peak_pitch", "eq57_a", "eq57_b", "eq57_horizon", "eq57_max_error", "eq57_closed_form_matches")
 
 
 @analysis("freefall", params=ff.FreefallParams)
@@ -21,7 +23,9 @@ def freefall(ctx) -> Result:
     """Eq. 52 and its linearisation eq. 54 from a perturbed start, the Lyapunov function of eq. 55,
     and the closed form of the time-varying eq. 57 against numerics, with the errors of eq. 58."""
     p: ff.FreefallParams = ctx.params
-    sol = ff.solve(p)
+    # eq. 57's closed form is most of the cost: a nudged rerun of the dependency pass that asks for none of its
+    # values leaves it out (engine/run/runner.Context.wants)
+    sol = ff.solve(p, eq57=ctx.wants(*EQ57_VALUES))
     tr, e57, e58 = sol.traces, sol.eq57, sol.eq58
     res = Result()
     res.add_table("freefall_traces", pd.DataFrame({
@@ -36,7 +40,10 @@ def freefall(ctx) -> Result:
     # numerical resolution: DOP853 at rtol/10 with twice the samples (skipped in the engine's nudged reruns).
     # The yes/no checks below do not name the values they read (derived_from): naming them would make the
     # dependency pass nudge the seven assumptions one by one (seven more runs of the eq. 57 closed form)
-    r = None if getattr(ctx, "nudged", False) else ff.resolve(p, sol)
+    r = None
+    if not ctx.nudged:
+        with ctx.timed("resolution_s"):
+            r = ff.resolve(p, sol)
     how = (f"resolution: |coarse - fine|, fine = DOP853 at rtol/{ff.RESOLUTION_FACTOR} with twice the samples "
            "(the finite-difference dV/dt step-doubled too)")
 
@@ -82,6 +89,15 @@ def freefall(ctx) -> Result:
                   description="amplitude left after the window, √(V_end/V_0)")
 
     # --- eq. 57: ż = -g t
+    if e57 is not None:
+        _eq57_section(res, p, e57, reso)
+    _eq58_section(res, e58)
+    _notes(res, p, sol, checks)
+    return res
+
+
+def _eq57_section(res: Result, p: ff.FreefallParams, e57, reso) -> None:
+    """Eq. 57's closed form against numerics: its tables, values (:data:`EQ57_VALUES`) and the text."""
     res.add_table("eq57", pd.DataFrame({"t_s": e57.t, "theta_closed_form_deg": e57.closed,
                                         "theta_numeric_deg": e57.numeric,
                                         "difference_rad": e57.closed - e57.numeric}), units=EQ57_UNITS)
@@ -112,7 +128,10 @@ def freefall(ctx) -> Result:
         f"{k2.real:g}{k2.imag:+.6g}i.\n"
         f"Checked against DOP853 (rtol 1e-12) over {e57.horizon:.4g} s: max |difference| = {e57.max_error:.3g} rad.\n"))
 
-    # --- eq. 58's printed elements, one at a time
+
+
+def _eq58_section(res: Result, e58) -> None:
+    """Eq. 58's printed elements, one at a time."""
     res.add_table("eq58_errata", pd.DataFrame([
         {"element": e.key, "basis_solution": e.basis_solution, "printed": e.printed, "derived": e.derived,
          "residual_printed": float(f"{e.residual_printed:.3g}"), "residual_derived": float(f"{e.residual_derived:.3g}")}
@@ -123,6 +142,9 @@ def freefall(ctx) -> Result:
     res.add_value("eq58_as_printed_solves", float(e58.as_printed_solves), "1", derived_from=())
     res.add_value("eq58_derived_solves", float(e58.derived_solves), "1", derived_from=())
 
+
+def _notes(res: Result, p: ff.FreefallParams, sol, checks: dict) -> None:
+    e57 = sol.eq57
     roots, v_up = sol.roots, sol.lyapunov_largest_rise
     res.notes.append(
         f"Linear eq. 54: α1 = {sol.alpha1:.3g} N·m, α2 = {sol.alpha2:.3g} N·m·s, natural frequency "
@@ -135,6 +157,8 @@ def freefall(ctx) -> Result:
         f"Over the {p.duration:g} s window the perturbation keeps {100 * sol.attenuation_in_window:.1f} % of its "
         "amplitude: the quadratic rotational drag of eq. 52 damps only weakly, and α2 = c2|θ̇0| vanishes for a start "
         "at rest (θ̇0 = 0), where eq. 54 is undamped and only the nonlinear drag remains.")
+    if e57 is None:  # a nudged rerun that left eq. 57 out: its notes are not compared
+        return
     res.notes.append(
         f"Eq. 57 closed form agrees with numerical integration to {e57.max_error:.1e} rad over {e57.horizon:.3g} s "
         + (f"({p.eq57_decay_times:g} decay times 2/a). " if e57.horizon * e57.a >= 2 * p.eq57_decay_times * (1 - 1e-12)
@@ -147,4 +171,3 @@ def freefall(ctx) -> Result:
         f"{fmt_q(abs(p.initial_pitch_rate), 'deg/s', bare=True)}°/s carries eq. 57 to "
         f"{fmt_q(e57.peak_pitch, 'deg', '.0f')} before "
         "the drag builds up; beyond about 30° the linear model is only a mathematical check.")
-    return res

@@ -134,14 +134,15 @@ def _changed(base, other) -> set[str]:
             if n not in other.values or not _same(v.value, other.values[n].value)}
 
 
-def _rerun(run_analysis, resolved, changes: dict[str, Any]):
-    """The analysis's Result with ``changes`` applied to the params (None if that run fails)."""
+def _rerun(run_analysis, resolved, changes: dict[str, Any], needed: set[str] | None = None):
+    """The analysis's Result with ``changes`` applied to the params (None if that run fails); ``needed``, the
+    values compared, is passed on (an analysis may skip a section that produces none of them)."""
     params = dict(resolved.params)
     params.update(changes)
     sweep = {k: v for k, v in resolved.sweep.items()}
     r2 = dataclasses.replace(resolved, params=params, sweep=sweep)
     try:
-        return run_analysis(r2)
+        return run_analysis(r2, needed)
     except (SpecError, ArithmeticError, ValueError, RuntimeError):
         return None  # the nudged run fails: every value is taken to depend on the nudged names
 
@@ -149,7 +150,8 @@ def _rerun(run_analysis, resolved, changes: dict[str, Any]):
 def trace(resolved, run_analysis, result, read_params: set[str], needed: set[str]) -> dict[str, set[str]]:
     """``{value name: assumptions it depends on}`` for the values in ``needed``.
 
-    ``run_analysis(resolved)`` runs the analysis on a modified spec and returns its Result.
+    ``run_analysis(resolved, needed)`` runs the analysis on a modified spec and returns its Result; it is
+    asked only for the values in ``needed`` (a missing other value is never compared).
     Only assumptions the run read are nudged; a swept assumption is taken to affect every value.
     A value that moves when all are nudged together but under no single nudge (an interaction, or a
     threshold crossed only jointly) is taken to rest on all of them.
@@ -174,7 +176,7 @@ def trace(resolved, run_analysis, result, read_params: set[str], needed: set[str
             nudges[n] = nv
     if not nudges:
         return deps
-    moved = _changed(result, _rerun(run_analysis, resolved, nudges)) & needed  # all together first
+    moved = _changed(result, _rerun(run_analysis, resolved, nudges, needed)) & needed  # all together first
     if not moved:
         return deps
     if len(nudges) > SINGLE_LIMIT or len(nudges) == 1:
@@ -182,7 +184,7 @@ def trace(resolved, run_analysis, result, read_params: set[str], needed: set[str
             deps[name].update(nudges)
         return deps
     for n, nv in nudges.items():  # then one by one, for the values that moved
-        for name in _changed(result, _rerun(run_analysis, resolved, {n: nv})) & moved:
+        for name in _changed(result, _rerun(run_analysis, resolved, {n: nv}, moved)) & moved:
             deps[name].add(n)
     for name in moved:  # moved together, by no single nudge: conservatively, on every nudged name
         if not deps[name] & set(nudges):

@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -71,6 +72,26 @@ class Context:
         # True in the dependency pass's nudged reruns (engine/run/depends.py): only values are compared
         # there, so an analysis may skip work that only estimates numerical resolution
         self.nudged = False
+        # the values a nudged rerun is asked for (None: every value); see :meth:`wants`
+        self.needed: frozenset[str] | None = None
+        self.timings: dict[str, float] = {}  # seconds per label of :meth:`timed` (manifest only)
+
+    def wants(self, *values: str) -> bool:
+        """Whether this run needs any of ``values``: always, except in a nudged rerun of the dependency pass
+        that asks for none of them.  A section of an analysis that produces only ``values`` may be skipped
+        when this is False: the pass compares only the values it asks for, so the skip cannot change what
+        any value is found to rest on (tests/engine/test_wants.py)."""
+        return self.needed is None or any(v in self.needed for v in values)
+
+    @contextmanager
+    def timed(self, label: str):
+        """Add the block's clock time to ``timings[label]`` (e.g. ``resolution_s``: the reruns that only
+        estimate numerical error, which ``benchmarks/bench_verdict_cost.py`` sets against the run)."""
+        t = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.timings[label] = self.timings.get(label, 0.0) + time.perf_counter() - t
 
     def points(self) -> list[Any]:
         build = self.resolved.analysis.build_params
@@ -269,6 +290,9 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
     if not isinstance(result, Result):
         raise TypeError(f"analysis {resolved.analysis.name!r} returned {type(result).__name__}, not Result")
     t1 = time.perf_counter()
+    for label, seconds in ctx.timings.items():
+        result.add_timing(label, seconds)
+    result.add_timing("analysis_s", t1 - t0)
     record_dependencies(resolved, data, executor, ctx, result, given=dependencies)
     result.add_timing("dependency_pass_s", time.perf_counter() - t1)
     result.claims = claims_mod.evaluate(resolved, result)
@@ -324,9 +348,10 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
     on every assumption read), so each sample costs one run, not one per nudge."""
     from beerepro.engine.spec.spec import stated_overrides  # start-up time
 
-    def run_analysis(r2):
+    def run_analysis(r2, needed=None):
         c2 = Context(r2, data, executor)
         c2.nudged = True
+        c2.needed = None if needed is None else frozenset(needed)
         return r2.analysis.func(c2)
 
     claims = resolved.spec.claims
@@ -347,22 +372,14 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
     if given is not None:
         deps = {n: (set(given[n]) & set(assumed)) if n in given else set(assumed) for n in result.values}
     elif checkable and not costly:
-        needed = {c.computed for c in checkable}
-        while True:  # and the values they are derived from
-            more = {s for n in needed if n in result.values for s in result.values[n].derived_from or ()} - needed
-            if not more:
-                break
-            needed |= more
-        deps = depends.trace(resolved, run_analysis, result, read, needed)
+        deps = depends.trace(resolved, run_analysis, result, read, traced_values(resolved, result))
     else:  # nothing to decide: every value is taken to rest on every assumption the run read
         deps = {n: set(assumed) for n in result.values}
     deps = depends.close_derived(result, deps)
     for name in result.values:
         deps.setdefault(name, set()).update(overridden)
-    for c in claims:  # a yes/no value that does not say what it was derived from: every assumption read
-        if isinstance(c.paper_value, bool) and c.computed in result.values and \
-                result.values[c.computed].derived_from is None:
-            deps.setdefault(c.computed, set()).update(assumed)
+    for name in forced_values(resolved, result):
+        deps.setdefault(name, set()).update(assumed)
     for name, v in result.values.items():
         ins = sorted(i for i in ctx.inputs_read if i in resolved.input_basis
                      and (resolved.input_basis[i] == v.basis or v.basis == "calibrated"))
@@ -370,6 +387,29 @@ def record_dependencies(resolved: "spec_mod.Resolved", data: dict, executor: "Ex
         v.basis = depends.derive_basis(v.basis, deps.get(name, set()), [resolved.input_basis[i] for i in ins])
     result.params_read = sorted(read)
     record_fits(resolved, result)
+
+
+def forced_values(resolved: "spec_mod.Resolved", result: "Result") -> set[str]:
+    """The claims' yes/no values that do not say what they were derived from: each is taken to rest on every
+    assumption the run read, whatever a nudge shows (a nudge seldom flips a yes into a no)."""
+    return {c.computed for c in resolved.spec.claims if isinstance(c.paper_value, bool)
+            and c.computed in result.values and result.values[c.computed].derived_from is None}
+
+
+def traced_values(resolved: "spec_mod.Resolved", result: "Result") -> set[str]:
+    """The values the dependency pass must trace: those of the checkable claims and the values they are
+    derived from, less the :func:`forced_values`, whose dependencies a trace could not change."""
+    checkable = [c for c in resolved.spec.claims if not c.target and c.verdict != "not-checkable"]
+    needed = {c.computed for c in checkable}
+    while True:  # and the values they are derived from
+        more = {s for n in needed if n in result.values for s in result.values[n].derived_from or ()} - needed
+        if not more:
+            break
+        needed |= more
+    forced = forced_values(resolved, result)
+    # a forced value that any value is derived from is still traced: that value takes on what the trace finds
+    sources = {s for v in result.values.values() for s in v.derived_from or ()}
+    return needed - (forced - sources)
 
 
 def record_fits(resolved: "spec_mod.Resolved", result: "Result") -> None:

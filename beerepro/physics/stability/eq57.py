@@ -14,6 +14,7 @@ maps each onto its complex conjugate), and θ(0) = C1, θ̇(0) = C2 − a C1/2. 
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -174,8 +175,19 @@ class Eq58Check:
 
 def check_eq58(a: float = 1.0, b: float = 4.0, t_grid=None) -> Eq58Check:
     """Swap each printed element of eq. 58 into the derived solution alone, and all at once, and take
-    the eq. 57 residual.  The default (a, b) = (1, 4) is a scale-free test problem (any a, b > 0 shows the same)."""
-    grid = np.linspace(0.3, 3.0, 7) if t_grid is None else t_grid
+    the eq. 57 residual.  The default (a, b) = (1, 4) is a scale-free test problem (any a, b > 0 shows the same).
+    The check depends on its arguments alone, so a repeat on the default grid is looked up (the result is frozen)."""
+    if t_grid is None:
+        return _check_eq58_default(float(a), float(b))
+    return _check_eq58(a, b, t_grid)
+
+
+@functools.lru_cache(maxsize=8)
+def _check_eq58_default(a: float, b: float) -> Eq58Check:
+    return _check_eq58(a, b, np.linspace(0.3, 3.0, 7))
+
+
+def _check_eq58(a: float, b: float, grid) -> Eq58Check:
     base = {w: eq57_residual(eq58_variant(a, b, w), a, b, grid) for w in ("y1", "y2")}
     elements = tuple(
         PrintedElement(key, which, printed, derived,

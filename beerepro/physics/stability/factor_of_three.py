@@ -80,7 +80,7 @@ class FactorOfThreeResult:
     torque_limited_ratio: float
     window: Window
     calibration: Calibration
-    traces: tuple[np.ndarray, np.ndarray]  # (t, θ) from rest, each (M, 2): low and high frequency
+    traces: tuple[np.ndarray, np.ndarray] | None  # (t, θ) from rest, each (M, 2): low and high frequency
     natural_frequency: float          # ω0 = √(F_b,b l / A0), rad/s
     buoyancy_weight_fraction: float   # F_b,b / (m g)
     mass_for_stated_fraction: float   # kg: the robot mass for which F_b,b would be 25 % of the weight
@@ -117,8 +117,9 @@ def torque_limited_points(points, reference_frequency: float) -> list:
             for q in points]
 
 
-def solve(p: FactorOfThreeParams, *, target: float = PAPER_FACTOR) -> FactorOfThreeResult:
-    """Every reading of the factor of ``target`` between the low and the high frequency."""
+def solve(p: FactorOfThreeParams, *, target: float = PAPER_FACTOR, traces: bool = True) -> FactorOfThreeResult:
+    """Every reading of the factor of ``target`` between the low and the high frequency; ``traces=False``
+    leaves out the θ(t) traces from rest (a figure's data: no reading rests on them; ``traces`` is then None)."""
     f_lo, f_hi = p.low_frequency, p.high_frequency
     pair = solve_points([p.at(f_lo), p.at(f_hi)], p, record=True)
     ok = all(s == "periodic" for s in pair.status)
@@ -133,7 +134,7 @@ def solve(p: FactorOfThreeParams, *, target: float = PAPER_FACTOR) -> FactorOfTh
     window = Window(*window_amplitude(wmodel, p.fixed_duration, n_steps=p.steps_per_period))
     cal = calibrate_ratio(p, p.box(), target=target, f_low=f_lo, f_high=f_hi, n=p.calibration_grid,
                           n_steps=p.steps_per_period)
-    traces = simulate(wmodel, p.trace_duration, n_steps=p.steps_per_period)
+    traces = simulate(wmodel, p.trace_duration, n_steps=p.steps_per_period) if traces else None
     weight = p.robot_mass * p.gravity
     return FactorOfThreeResult(pair, ratio, a_low, tl, tl_ratio, window, cal, traces, natural_frequency(p),
                                p.buoyancy_force / weight, p.buoyancy_force / (STATED_BUOYANCY_FRACTION * p.gravity))
@@ -161,10 +162,15 @@ def corner_values(p: FactorOfThreeParams, frequencies) -> tuple[np.ndarray, np.n
     """Steady amplitude and bias at each frequency (rows) and each box corner (columns), rad; NaN where a
     corner has no periodic orbit."""
     corners = box_corners(p)
-    ss = solve_points([p.at(f, **c) for f in frequencies for c in corners], p)
-    ok = ss.status == "periodic"
     shape = (len(frequencies), len(corners))
-    return np.where(ok, ss.amplitude, np.nan).reshape(shape), np.where(ok, ss.bias, np.nan).reshape(shape)
+    amp, bias = np.full(shape, np.nan), np.full(shape, np.nan)
+    # one solve per corner (each point's orbit is its own): a rerun that moves one bound of the box changes
+    # half the corners, and eq. 62's memo gives the other half back unsolved
+    for j, c in enumerate(corners):
+        ss = solve_points([p.at(f, **c) for f in frequencies], p)
+        ok = ss.status == "periodic"
+        amp[:, j], bias[:, j] = np.where(ok, ss.amplitude, np.nan), np.where(ok, ss.bias, np.nan)
+    return amp, bias
 
 
 @dataclass(frozen=True)
@@ -189,9 +195,18 @@ def from_rest(p: FactorOfThreeParams, frequencies, duration: float, *, n_steps: 
     ``FROM_REST_ACCURACY`` or is not finite (explicit RK4 beyond its stability limit where the drag is
     strongest) is run again with 2N, 4N, ... steps, up to ``max_refine`` times."""
     changes = box_corners(p) if corners else [{}]
-    models = [p.at(f, **c) for f in frequencies for c in changes]
+    # one corner at a time (each point's run is its own): a rerun that moves one bound of the box changes
+    # half the corners, and eq. 62's memo gives the other half back unsolved
+    cols = [_from_rest_models([p.at(f, **c) for f in frequencies], duration, n_steps, max_refine) for c in changes]
+    out, err, steps = (np.stack([c[k] for c in cols], axis=-1) for k in range(3))  # corners last
+    shape = (len(frequencies), len(changes)) if corners else (len(frequencies),)
+    return FromRest(Window(*(out[k].reshape(shape) for k in range(3))), err.reshape(shape), steps.reshape(shape))
+
+
+def _from_rest_models(models, duration: float, n_steps: int, max_refine: int):
+    """:func:`from_rest` for one list of scalar models: ((whole, last, mean) (3, n), error (n,), steps (n,))."""
     n = len(models)
-    out = [np.full(n, np.nan) for _ in range(3)]
+    out = np.full((3, n), np.nan)
     err, steps = np.full(n, np.nan), np.zeros(n, dtype=int)
     todo, N = np.arange(n), n_steps
     coarse = window_amplitude(stack(models), duration, n_steps=N)
@@ -205,8 +220,7 @@ def from_rest(p: FactorOfThreeParams, frequencies, duration: float, *, n_steps: 
             out[k][todo[ok]] = coarse[k][ok]
         err[todo[ok]], steps[todo[ok]] = e[ok], N
         todo, N, coarse = todo[~ok], 2 * N, tuple(a[~ok] for a in fine)  # the finer run is the next level's coarse
-    shape = (len(frequencies), len(changes)) if corners else (len(frequencies),)
-    return FromRest(Window(*(a.reshape(shape) for a in out)), err.reshape(shape), steps.reshape(shape))
+    return out, err, steps
 
 
 def averaged_bias(p: PitchModel, amplitude) -> np.ndarray:

@@ -226,7 +226,7 @@ class FreefallResult:
     stable_in_window: bool
     attenuation_in_window: float  # √(V_end / V_0)
     traces: Traces
-    eq57: Eq57Check
+    eq57: Eq57Check | None  # None when solve() was asked to leave eq. 57 out
     eq58: e57.Eq58Check
 
     @property
@@ -344,9 +344,10 @@ def resolve(p: FreefallParams, sol: "FreefallResult") -> FreefallResolution:
         eq57_max_error=float(np.abs(e.numeric - num_f).max()))
 
 
-def solve(p: FreefallParams) -> FreefallResult:
+def solve(p: FreefallParams, *, eq57: bool = True) -> FreefallResult:
     """Every number of Text S7.1: eqs. 52/54 from the perturbed start, the Lyapunov function of eqs. 55–56,
-    eq. 57 in closed form and the printed eq. 58 element by element."""
+    eq. 57 in closed form (left out, ``None``, with ``eq57=False``: most of the cost) and the printed eq. 58
+    element by element."""
     I = p.inertia
     alpha1, alpha2 = linear_coefficients(p.drag_coefficient, p.descent_speed, p.moment_arm, p.rotational_damping,
                                          p.initial_pitch_rate)
@@ -363,4 +364,4 @@ def solve(p: FreefallParams) -> FreefallResult:
         energy_largest_rise=max(np.diff(E).max(), 0.0) / E.max(),
         stable_in_window=bool(abs(tr.theta_nonlinear[-1]) <= abs(p.initial_pitch) + 1e-15 and V[-1] <= V[0]),
         attenuation_in_window=float(math.sqrt(V[-1] / V[0])) if V[0] > 0 else 1.0,
-        traces=tr, eq57=solve_eq57(p, alpha2), eq58=e57.check_eq58())
+        traces=tr, eq57=solve_eq57(p, alpha2) if eq57 else None, eq58=e57.check_eq58())

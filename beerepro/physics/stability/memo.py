@@ -23,7 +23,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-MAX_ENTRIES = 64
+MAX_ENTRIES = 512  # fig-s12 solves its box corners one corner at a time: a few dozen entries per run
 MAX_BYTES = 64 * 2**20
 
 _lock = threading.Lock()

@@ -234,6 +234,11 @@ def _shoot(c, n_steps, warmup_periods, max_newton, tol, theta0, thetadot0, max_a
                        np.full(n, n_steps), acc)
 
 
+def _at(start, idx):
+    """A start given per point, at the points ``idx``; a scalar start as it is."""
+    return start if np.ndim(start) == 0 else np.asarray(start, float)[idx]
+
+
 def _newton_step(phi, fth, fom):
     """Δ solving (Φ − I) Δ = −F for every point (2 × 2, by Cramer's rule)."""
     m00, m01 = phi[:, 0, 0] - 1, phi[:, 0, 1]
@@ -287,8 +292,9 @@ def steady_state(kern, *, n_steps: int = 200, warmup_periods: int = 20, max_newt
             if start:
                 sub = _shoot(_subset(kern, idx), n_steps * 2 ** level, 0, max_newton, tol, out.theta[idx],
                              out.thetadot[idx], max_angle)
-            else:
-                sub = _shoot(_subset(kern, idx), n_steps * 2 ** level, *args)
+            else:  # from the given start again (a start per point is taken at these points)
+                sub = _shoot(_subset(kern, idx), n_steps * 2 ** level, warmup_periods, max_newton, tol,
+                             _at(theta0, idx), _at(thetadot0, idx), max_angle)
             for name in ("theta", "thetadot", "amplitude", "bias", "max_abs", "residual", "iterations", "status",
                          "steps", "accuracy"):
                 getattr(out, name)[idx] = getattr(sub, name)
