@@ -24,6 +24,8 @@ from .text_s7_sweep import SWEEP_UNITS, Batching, rounded_in, run_sweep
 REST_UNITS = {c: "deg" for c in ("bias_averaged_balance_deg", "bias_from_rest_deg", "amplitude_from_rest_deg")}
 #: the angle columns of the readings of the factor of three (rad in the table), written in degrees
 READING_UNITS = {c: "deg" for c in ("amplitude_low_deg", "amplitude_high_deg", "bias_low_deg", "bias_high_deg")}
+#: the yes/no values of Fig. S12 F's "decreases monotonically" (:func:`_monotonic_claims`)
+MONOTONIC_VALUES = ("amplitude_monotonic_decreasing", "bias_monotonic_decreasing", "bias_from_rest_monotonic_decreasing")
 #: the calibration grid's (R, R', α0) columns (SI in the table) and the units they are written in
 GRID_UNITS = {"wing_span_mm": "mm", "mean_chord_mm": "mm", "stroke_amplitude_deg": "deg"}
 
@@ -92,7 +94,12 @@ def _monotonic_claims(ctx, res: Result, p: Fig12Params, table: pd.DataFrame, ste
     # mode's settling reads a transient, an artefact of the window, which can neither reproduce nor refute
     tau = good["slow_mode_time_s"].to_numpy(float)
     unsettled = int(np.sum(~(T >= rd.SETTLING_E_FOLDS * tau)))
-    if len(freqs):
+    # the verdicts need the step doubling and the box corners; the curves' changes need neither, and a nudged
+    # rerun asking for no verdict (engine/run/runner.Context.wants) gets the changes alone
+    decide = ctx.wants(*MONOTONIC_VALUES)
+    if len(freqs) and not decide:
+        fine, c_amp, c_bias, rest_c = None, *(np.zeros((len(freqs), 0)) for _ in range(3))
+    elif len(freqs):
         with ctx.timed("resolution_s"):
             fine = rd.step_doubled([p.at(f) for f in freqs], p)
         c_amp, c_bias = rd.corner_values(p, freqs)
@@ -122,6 +129,8 @@ def _monotonic_claims(ctx, res: Result, p: Fig12Params, table: pd.DataFrame, ste
         total, level, seen, noise = tr.total, tr.level, tr.seen, tr.within_resolution
         res.add_value(f"{stem}_relative_change", total / level if level else math.nan, "1",
                       description=f"{label}: change over the sweep as a share of its mean")
+        if not decide:
+            continue
         holds = float(tr.monotonic(dn.FALLS, complete=enough))
         if not len(freqs):  # no point of the sweep settled on a periodic orbit: there is no curve to read
             holds = math.nan
@@ -154,6 +163,8 @@ def _monotonic_claims(ctx, res: Result, p: Fig12Params, table: pd.DataFrame, ste
                            + ("; the rest of one sign at some corners of the plausible R, R', α0 box and of the "
                               "other at others; a step counts only when every corner agrees)."
                               if n["flat"] > noise else ")."))
+    if not decide:
+        return
     res.explain("amplitude_monotonic_decreasing", steady)
     if len(freqs):
         _bias_finding(res, p, good, steady)
