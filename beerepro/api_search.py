@@ -93,15 +93,16 @@ FRAGILITY_COMMITTED = ("swim", "swim-sweep", "hover", "freefall", "swim-identify
 def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, method: str = "lhs",
               results: str | Path | None = None, executor: str = "serial", workers: int | None = None,
               scheduler: str | None = None, committed: bool | None = None, commit: bool = False,
-              on_start=None) -> list:
+              on_start=None, force: bool = False) -> list:
     """Sample every verdict of ``ref`` over its assumptions' ranges (``None``: every experiment with ranged
     assumptions and claims); write ``RESULTS/ID/fragility/`` and a ``robustness`` column in ``claims.csv``.
 
     ``committed``: read the samples committed under ``experiments/data/`` instead of sampling (``None``:
     sample, except under ``ref=None`` where experiments with committed samples use them and those of
     :data:`FRAGILITY_COMMITTED` without any are skipped).  ``commit``: also write the samples there.
-    ``on_start(id, how)`` is called before each experiment (``how``: ``sampling``, ``committed`` or
-    ``skipped: ...``).  Returns one :class:`~beerepro.engine.fragility.run.FragilityOutcome` per experiment run.
+    ``on_start(id, how)`` is called before each experiment that is sampled or read (``how``: ``sampling``,
+    ``committed``), not for one found up to date, and for each one skipped (``skipped: ...``).  An experiment whose default run is up to date and whose stored fragility run is of
+    that run and the same design is not sampled again unless ``force``.  Returns one :class:`~beerepro.engine.fragility.run.FragilityOutcome` per experiment run.
     """
     _engine()
     from beerepro.engine.fragility import design as frag  # start-up time
@@ -124,10 +125,10 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
             if on_start is not None:
                 on_start(str(r), "skipped: too slow to sample here, and no samples of it are committed")
             continue
-        if on_start is not None:
-            on_start(str(r), "committed" if use else "sampling")
+        how = "committed" if use else "sampling"
+        started = None if on_start is None else (lambda r=r, how=how: on_start(str(r), how))
         out.append(frag_run.run(r, samples=samples, seed=seed, method=method, executor=ex, results_root=results,
-                            committed=bool(use), commit=commit, draw=draw))
+                                committed=bool(use), commit=commit, draw=draw, force=force, on_sample=started))
     return out
 
 

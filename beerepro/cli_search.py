@@ -68,10 +68,12 @@ def identify_swim(starts, old_samples, seed, commit, results, executor, workers,
 @click.option("--method", type=click.Choice(["lhs", "sobol"]), default="lhs", show_default=True)
 @click.option("--committed", is_flag=True, help="Read the samples committed under experiments/data/.")
 @click.option("--commit", is_flag=True, help="Also write the samples under experiments/data/.")
+@click.option("--force", is_flag=True, help="Sample again even where the stored samples are up to date.")
 @results_option
 @with_executor
 @user_errors
-def fragility(experiment, run_all, samples, seed, method, committed, commit, results, executor, workers, scheduler):
+def fragility(experiment, run_all, samples, seed, method, committed, commit, force, results, executor, workers,
+              scheduler):
     """Sample the assumptions' ranges, rerun, recheck every claim: results/ID/fragility/ and the
     robustness column of claims.csv."""
     if run_all == bool(experiment):
@@ -86,8 +88,13 @@ def fragility(experiment, run_all, samples, seed, method, committed, commit, res
     for out in api.fragility(None if run_all else experiment, samples=samples, seed=seed, method=method,
                              results=results, executor=executor, workers=workers, scheduler=scheduler,
                              committed=committed or None, commit=commit,
-                             on_start=started):
+                             on_start=started, force=force):
         flips = out.manifest["flips"]
+        if out.status == "up-to-date":
+            click.echo(f"{out.id}: up to date ({out.manifest['evaluations']} samples, "
+                       f"{out.manifest['origin']['kind']}; --force samples again); {len(flips)} of {len(out.table)} "
+                       f"verdicts fragile -> {out.outdir}")
+            continue
         click.echo(f"{out.id}: {out.manifest['evaluations']} samples ({out.manifest['origin']['kind']}) in "
                    f"{out.wall_time_s:.1f} s; {len(flips)} of {len(out.table)} verdicts fragile -> {out.outdir}")
         for cid, f in flips.items():

@@ -288,7 +288,37 @@ def test_an_up_to_date_default_run_lends_its_stored_dependency_map(results, monk
     calls = []
     real = runner.execute
     monkeypatch.setattr(runner, "execute", lambda *a, **k: calls.append(k) or real(*a, **k))
-    api.fragility("fig-s4", samples=4, seed=2, results=results)
+    api.fragility("fig-s4", samples=4, seed=2, results=results, force=True)  # sampled again, on the stored map
     assert (results / "fig-s4" / "fragility" / "tables" / "fragility.csv").read_bytes() == first
     # the default run (found up to date) and the samples: none without write=False and dependencies=None
     assert not [k for k in calls if k.get("write") is False and k.get("dependencies") is None]
+
+
+@pytest.mark.slow
+def test_an_unchanged_experiment_is_not_sampled_again(results, monkeypatch):
+    """Fragility runs are keyed as runs are (issue 24, item 22): the same default run and design find the stored
+    samples up to date, with nothing rerun or rewritten; --force, another design, or a changed spec sample again."""
+    first = api.fragility("fig-s4", samples=4, seed=2, results=results)[0]
+    assert first.status == "ran"
+    d = results / "fig-s4" / "fragility"
+    before = {p: (p.read_bytes(), p.stat().st_mtime_ns) for p in d.rglob("*") if p.is_file()}
+    claims = (results / "fig-s4" / "claims.csv").read_bytes()
+    calls = []
+    real = runner.execute
+    monkeypatch.setattr(runner, "execute", lambda *a, **k: calls.append(k) or real(*a, **k))
+    again = api.fragility("fig-s4", samples=4, seed=2, results=results)[0]
+    assert again.status == "up-to-date" and len(calls) == 1  # the default run's check, no sample
+    assert again.manifest["flips"] == first.manifest["flips"] and len(again.table) == len(first.table)
+    assert {p: (p.read_bytes(), p.stat().st_mtime_ns) for p in d.rglob("*") if p.is_file()} == before
+    assert (results / "fig-s4" / "claims.csv").read_bytes() == claims  # its robustness column kept
+    assert api.fragility("fig-s4", samples=4, seed=2, results=results, force=True)[0].status == "ran"
+    assert api.fragility("fig-s4", samples=4, seed=3, results=results)[0].status == "ran"
+    assert api.fragility("fig-s4", samples=4, seed=3, results=results)[0].status == "up-to-date"
+    (d / "tables" / "samples.csv").unlink()  # a stored run with a file missing is not up to date
+    assert api.fragility("fig-s4", samples=4, seed=3, results=results)[0].status == "ran"
+    spec = runner.prepare("fig-s4").path
+    text = spec.read_text()
+    spec.write_text(text.replace("claims:", "# a comment\nclaims:", 1))  # the same resolved spec: still up to date
+    assert api.fragility("fig-s4", samples=4, seed=3, results=results)[0].status == "up-to-date"
+    spec.write_text(text.replace("n_points: 200", "n_points: 201", 1))  # another spec: the default run reruns
+    assert api.fragility("fig-s4", samples=4, seed=3, results=results)[0].status == "ran"

@@ -71,7 +71,8 @@ def _swap_in(tmp: Path, outdir: Path) -> None:
 
 def write(outdir: Path, table, sens, samples, design, ranges, manifest: dict, draw=None) -> None:
     """Write ``outdir`` (``results/ID/fragility``) whole, swapped in by rename; ``draw(folder)``, if given,
-    draws the figures from the tables written there, before the swap."""
+    draws the figures from the tables written there, before the swap, and returns the files it wrote (listed
+    in the manifest's ``figures``)."""
     outdir = Path(outdir)
     tmp = outdir.parent / f".{outdir.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
     try:
@@ -81,10 +82,14 @@ def write(outdir: Path, table, sens, samples, design, ranges, manifest: dict, dr
         writer.write_csv(samples, t / "samples.csv")
         writer.write_csv(design, t / "design.csv")
         writer.write_csv(ranges, t / "ranges.csv")
-        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True, default=float) + "\n",
-                                           encoding="utf-8")
-        if draw is not None:
-            draw(tmp)
+        def put(m):
+            (tmp / "manifest.json").write_text(json.dumps(m, indent=2, sort_keys=True, default=float) + "\n",
+                                               encoding="utf-8")
+
+        put(manifest)
+        if draw is not None:  # the figures read the manifest; it then lists what they wrote (none: nothing to show)
+            drawn = draw(tmp) or []
+            put({**manifest, "figures": sorted(Path(f).relative_to(tmp).as_posix() for f in drawn)})
         with writer.lock(outdir.parent):
             _swap_in(tmp, outdir)
     except BaseException:

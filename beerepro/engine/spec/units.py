@@ -8,6 +8,7 @@ Angles are SI radians; ``"deg"`` strings convert to radians.
 """
 from __future__ import annotations
 
+import functools
 from functools import lru_cache
 from typing import Any
 
@@ -108,8 +109,20 @@ def to_si(value: Any, unit: str) -> float:
 
     A bare number is taken to be in SI already (so for an angle, radians).
     ``unit`` is the declared unit of the parameter (``'mN/m'``, ``'deg'``...),
-    used only for its dimension.
+    used only for its dimension.  A conversion is a pure function of its two arguments, so a repeat is
+    looked up (pint's parsing is most of the cost of resolving a spec); a refusal is never stored.
     """
+    if isinstance(value, (str, int, float)) and isinstance(unit, str):
+        return _to_si_cached(type(value), value, unit)
+    return _to_si(value, unit)
+
+
+@functools.lru_cache(maxsize=8192)
+def _to_si_cached(kind: type, value: Any, unit: str) -> float:  # kind: True, 1 and 1.0 are equal keys
+    return _to_si(value, unit)
+
+
+def _to_si(value: Any, unit: str) -> float:
     declared = _unit(unit)
     target = Q_(1.0, declared).to_base_units().units
     if isinstance(value, (int, float)) and not isinstance(value, bool):

@@ -12,7 +12,10 @@ A spec is read once into a node graph (PyYAML's composer), checked, then built i
 """
 from __future__ import annotations
 
+import copy
+import hashlib
 import re
+from collections import OrderedDict
 
 from pathlib import Path
 from typing import Any
@@ -168,9 +171,21 @@ def load_yaml(path: Path) -> tuple[Any, dict[tuple, int]]:
         raise SpecError(f"cannot read spec file ({exc.strerror or type(exc).__name__})", where=str(path)) from None
     if len(raw) > MAX_BYTES:
         raise SpecError(f"larger than {MAX_BYTES // 2**20} MiB: not a spec file", where=str(path))
+    key = (str(path), hashlib.sha256(raw).hexdigest())
+    if key in _PARSED:  # the same bytes at the same path parse the same: a command that prepares a spec
+        _PARSED.move_to_end(key)  # several times (fragility --all, report) parses it once
+        return copy.deepcopy(_PARSED[key])
     text = _decode(raw, str(path))
     data, node = _load(text, str(path))
-    return data, (_compose_lines(node) if node is not None else {})
+    out = (data, (_compose_lines(node) if node is not None else {}))
+    _PARSED[key] = copy.deepcopy(out)
+    while len(_PARSED) > 64:
+        _PARSED.popitem(last=False)
+    return out
+
+
+#: parsed specs by (path, SHA-256 of the bytes read), most recently used last; callers get deep copies
+_PARSED: "OrderedDict[tuple[str, str], tuple[Any, dict]]" = OrderedDict()
 
 
 def parse_value(text: str, where: str) -> Any:
