@@ -113,14 +113,14 @@ def describe(ref: str | Path, params: dict[str, Any] | None = None) -> dict[str,
 
 def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str | Path | None = None,
         force: bool = False, write: bool = True, executor: str = "serial", workers: int | None = None,
-        scheduler: str | None = None, figures: bool = True):
+        scheduler: str | None = None, figures=True):
     """Run experiment ``ref`` (an id such as ``"fig-s4"`` or a path to a YAML spec).
 
     ``params`` overrides parameters/assumptions by name; values may carry
     units (``"72.8 mN/m"``) and ``"sweep.NAME"`` keys replace a sweep.
     Returns a :class:`~beerepro.engine.run.runner.RunOutcome` with ``.tables``,
-    ``.values`` and ``.claims``.  ``figures=False`` writes no figures (``figures(ID)`` draws them later,
-    and so does the next run that asks for them).
+    ``.values`` and ``.claims``.  ``figures=False`` writes no figures and ``figures=("png",)`` no PDF copies
+    (``figures(ID)`` draws them later, and so does the next run that asks for them).
     """
     runner = _engine()
     if write and not force:
@@ -135,7 +135,7 @@ def run(ref: str | Path, params: dict[str, Any] | None = None, *, results: str |
 def run_many(refs: list[str | Path] | None, params: dict[str, Any] | None = None, *,
              results: str | Path | None = None, force: bool = False, executor: str = "serial",
              workers: int | None = None, scheduler: str | None = None, on_start=None,
-             figures: bool = True) -> Iterator:
+             figures=True) -> Iterator:
     """Run several experiments (``None``: every shipped one), yielding each outcome as it finishes.
 
     Everything is resolved first, so a bad name or value stops before anything is written.
@@ -362,12 +362,13 @@ def diff(dir_a: str | Path, dir_b: str | Path, *, rtol: float = 1e-9, atol: floa
     return diff_mod.diff(Path(dir_a), Path(dir_b), rtol=rtol, atol=atol)
 
 
-def figures(ref: str, *, results: str | Path | None = None) -> list[Path]:
-    """Redraw the figures of experiment ``ref`` from its stored results (no recomputation)."""
+def figures(ref: str, *, results: str | Path | None = None, pdf: bool = True) -> list[Path]:
+    """Redraw the figures of experiment ``ref`` from its stored results (no recomputation); ``pdf=False``
+    draws the PNGs alone (the PDF copies are about half the cost)."""
     _engine()
     from beerepro.engine.report import figures as figures_io  # start-up time
 
-    return figures_io.redraw(results_root(results) / str(ref), str(ref))
+    return figures_io.redraw(results_root(results) / str(ref), str(ref), ("png", "pdf") if pdf else ("png",))
 
 
 # the searches (identify, fragility) live in their own module; re-exported here

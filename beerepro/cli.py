@@ -115,10 +115,12 @@ def show(experiment, sets, as_json):
 @click.option("--no-figures", "no_figures", is_flag=True,
               help="Write tables, values and claims only (a check of the claims needs no figure); "
                    "`beerepro figures ID` or the next run without it draws them.")
+@click.option("--no-pdf", "no_pdf", is_flag=True,
+              help="Draw the figures as PNGs alone, without their PDF copies (about half the drawing time).")
 @with_executor
 @json_option
 @user_errors
-def run(experiments, run_all, sets, results, force, no_figures, executor, workers, scheduler, as_json):
+def run(experiments, run_all, sets, results, force, no_figures, no_pdf, executor, workers, scheduler, as_json):
     """Run experiments by id (experiments/ID.yaml) or by path to a spec file."""
     if run_all and experiments:
         raise click.UsageError("give experiment ids or --all, not both")
@@ -139,7 +141,7 @@ def run(experiments, run_all, sets, results, force, no_figures, executor, worker
     records = []
     for out in api.run_many(None if run_all else list(experiments), ov, results=results, force=force,
                             executor=executor, workers=workers, scheduler=scheduler, on_start=started,
-                            figures=not no_figures):
+                            figures=False if no_figures else (("png",) if no_pdf else True)):
         done[0] += 1
         if as_json:
             records.append(_outcome_record(out))

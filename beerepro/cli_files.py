@@ -22,15 +22,17 @@ from .cli_options import (
 @click.command()
 @click.argument("experiment", shell_complete=_complete_ids)
 @results_option
+@click.option("--no-pdf", "no_pdf", is_flag=True, help="Draw the PNGs alone, without the PDF copies (quicker).")
 @user_errors
-def figures(experiment, results):
+def figures(experiment, results, no_pdf):
     """Redraw an experiment's figures from its stored results (results/ID/), without recomputing.
 
     \b
-    Example:
+    Examples:
       beerepro figures fig-s4
+      beerepro figures swim --no-pdf
     """
-    for p in api.figures(experiment, results=results):
+    for p in api.figures(experiment, results=results, pdf=not no_pdf):
         click.echo(f"wrote {p}")
 
 

@@ -40,7 +40,7 @@ def write_spec(path: Path, text: str) -> Path:
 def _no_figures(monkeypatch) -> None:
     from beerepro.engine.store import writer
 
-    monkeypatch.setattr(writer, "draw_figures", lambda directory, figures, stored: [])
+    monkeypatch.setattr(writer, "draw_figures", lambda directory, figures, stored, formats=None: [])
 
 
 @pytest.fixture(autouse=True)

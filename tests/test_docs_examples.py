@@ -74,11 +74,13 @@ CONCRETE = {
     "beerepro show NAME": ["beerepro show pose"],
     "beerepro run ID [ID…]": ["beerepro run fig-s4 surface-tension"],
     "beerepro run ID --no-figures": ["beerepro run fig-s4 --no-figures"],
+    "beerepro run ID --no-pdf": ["beerepro run fig-s4 --no-pdf"],
     "beerepro run ID --set KEY=VALUE": ['beerepro run fig-s4 --set surface_tension="72.8 mN/m"'],
     "beerepro run swim --set NAME=VALUE ...": ['beerepro run swim --set frequency="9 Hz" --set hinge_stiffness'
                                                '="2e-6 N*m/rad"'],
     "beerepro run swim --set …": ['beerepro run swim --set frequency="9 Hz"'],
     "beerepro figures ID": ["beerepro figures fig-s4"],
+    "beerepro figures ID --no-pdf": ["beerepro figures fig-s4 --no-pdf"],
     "beerepro fit NAME --data FILE": ["beerepro fit plate-resistance --data my.csv"],
     "beerepro fit NAME --help": ["beerepro fit pose --help"],
     "beerepro fit ID --help": ["beerepro fit scale --help"],

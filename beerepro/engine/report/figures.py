@@ -1,6 +1,7 @@
 """``beerepro figures ID``: redraw an experiment's figures from its stored results."""
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import uuid
@@ -9,6 +10,7 @@ from pathlib import Path
 from beerepro.engine.spec import registry
 from beerepro.engine.store.manifest import read_manifest
 from beerepro.engine.store.reader import Stored
+from beerepro.engine.store import figures as figs
 from beerepro.engine.store import writer
 from beerepro.errors import SpecError
 
@@ -24,8 +26,9 @@ def missing_results(ref: str, outdir: Path) -> SpecError:
     return SpecError(f"no results for {ref!r} here (run `beerepro run {ref}` first)", where=str(outdir))
 
 
-def redraw(outdir: Path, ref: str) -> list[Path]:
-    """Draw every registered figure of the experiment in ``outdir`` again, from its tables and values.
+def redraw(outdir: Path, ref: str, formats: tuple[str, ...] = figs.FORMATS) -> list[Path]:
+    """Draw every registered figure of the experiment in ``outdir`` again, from its tables and values, as
+    ``formats`` (without ``pdf``, a figure's old PDF copy is removed: it would no longer match its PNG).
 
     Each new file replaces the old one in one rename; the tables are not touched.
     """
@@ -44,10 +47,19 @@ def redraw(outdir: Path, ref: str) -> list[Path]:
     stored = Stored.read(outdir, adef.build_params, manifest=manifest)
     tmp = outdir / f".figures.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
     try:
-        names = writer.draw_figures(tmp, adef.figures, stored)  # looked up at call time (tests patch it)
+        names = writer.draw_figures(tmp, adef.figures, stored, formats)  # looked up at call time (tests patch it)
         (outdir / "figures").mkdir(exist_ok=True)
         for n in names:
             os.replace(tmp / n, outdir / "figures" / n)
+            stale = (outdir / "figures" / n).with_suffix(".pdf")
+            if "pdf" not in formats and n.endswith(".png") and stale.is_file():
+                stale.unlink()
+        if list(manifest.get("figure_formats", figs.FORMATS)) != list(formats) or not manifest.get("figures_drawn", True):
+            # the manifest says which formats are there: a later run that asks for PDF copies draws them
+            new = dict(manifest, figures_drawn=True, figure_formats=list(formats))
+            part = outdir / f".manifest.json.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+            part.write_text(json.dumps(new, indent=2, sort_keys=True, default=str) + "\n", encoding="utf-8")
+            os.replace(part, outdir / "manifest.json")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return [outdir / "figures" / n for n in names]

@@ -202,10 +202,17 @@ def quick_key(spec_path: Path, overrides: dict | None, inputs: dict | None, user
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
-def _figures_there(manifest: dict | None, figures: bool) -> bool:
-    """Whether a run that asks for figures may take the stored results (``manifest``) as they are: they were
-    drawn (a run made with figures off leaves them to the next run that wants them)."""
-    return not figures or (manifest or {}).get("figures_drawn", True) is not False
+def _figures_there(manifest: dict | None, figures) -> bool:
+    """Whether a run that asks for figures (True, False, or the formats: engine/store/figures.formats_of) may
+    take the stored results (``manifest``) as they are: they were drawn, in every format asked for (a run made
+    with figures off, or without the PDF copies, leaves them to the next run that wants them)."""
+    from beerepro.engine.store import figures as figs  # start-up time: matplotlib is imported only to draw
+
+    asked = figs.formats_of(figures)
+    m = manifest or {}
+    if not asked:
+        return True
+    return m.get("figures_drawn", True) is not False and set(asked) <= set(m.get("figure_formats", figs.FORMATS))
 
 
 def quick_up_to_date(ref, overrides: dict | None = None, inputs: dict | None = None, user_fit: bool = False,
@@ -256,14 +263,18 @@ def load_inputs(resolved: "spec_mod.Resolved") -> dict:
 
 def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, force: bool = False,
             executor: "Executor | None" = None, write: bool = True, outdir: Path | None = None,
-            dependencies: dict | None = None, figures: bool = True) -> RunOutcome:
+            dependencies: dict | None = None, figures=True) -> RunOutcome:
     """Run ``resolved`` and write its results to :func:`outdir_for` (or ``outdir``, for a command such as
     ``identify`` whose results have a fixed home of their own).  ``figures``: draw the figures (off, the
-    tables, values and claims are written alone, as a check that needs no figure does)."""
+    tables, values and claims are written alone, as a check that needs no figure does), or the formats to
+    draw them in (``("png",)``: no PDF copies; engine/store/figures.formats_of)."""
     from beerepro.engine.claims import claims as claims_mod  # start-up time
     from beerepro.engine.spec.locate import locate_param_error
     from beerepro.engine.store.result import Result  # start-up time
 
+    from beerepro.engine.store import figures as figs  # start-up time: matplotlib is imported only to draw
+
+    formats = figs.formats_of(figures)
     executor = executor or sweep.SerialExecutor()
     root = Path(results_root) if results_root is not None else default_results_root()
     outdir = Path(outdir) if outdir is not None else outdir_for(root, resolved.id, resolved.user_fit, resolved.path,
@@ -331,10 +342,11 @@ def execute(resolved: "spec_mod.Resolved", *, results_root: Path | None = None, 
         "value_depends_on": {n: list(d) for n, d in dependency_map(result).items()},
         # each value's numerical resolution where one was estimated: the values guard's tolerance
         "value_resolution": {n: v.resolution for n, v in result.values.items() if v.resolution == v.resolution},
-        "figures_drawn": bool(figures),
+        "figures_drawn": bool(formats),
+        "figure_formats": list(formats),
     }
     writer.write_result(result, outdir, manifest, f"{resolved.id}: {resolved.spec.title}",
-                       figures=resolved.analysis.figures if figures else None,
+                       figures=resolved.analysis.figures if formats else None, formats=formats,
                        build_params=resolved.analysis.build_params)
     return RunOutcome(resolved.id, "ran", outdir, result, resolved, wall)
 

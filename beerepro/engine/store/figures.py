@@ -66,17 +66,39 @@ def panel_label(ax, letter: str) -> None:
     ax.text(0.0, 1.0, letter, transform=trans, fontsize=10, fontweight="bold", ha="left", va="bottom")
 
 
-def save(fig, directory: Path, name: str) -> list[Path]:
+#: the files each figure is saved as: the PNG (what the reports show) and a PDF copy (vector, for print)
+FORMATS = ("png", "pdf")
+
+
+def formats_of(figures) -> tuple[str, ...]:
+    """The formats a request for figures asks for: True every one of :data:`FORMATS`, False or None none, or
+    the formats named (the PNG always among them: the reports show it), in :data:`FORMATS` order."""
+    if figures is True:
+        return FORMATS
+    if not figures:
+        return ()
+    asked = {str(f).lower().lstrip(".") for f in figures}
+    unknown = asked - set(FORMATS)
+    if unknown:
+        raise ValueError(f"unknown figure format(s) {', '.join(sorted(unknown))}; known: {', '.join(FORMATS)}")
+    return tuple(f for f in FORMATS if f in asked | {"png"})
+
+
+def save(fig, directory: Path, name: str, formats: tuple[str, ...] = FORMATS) -> list[Path]:
+    """Save ``fig`` as ``directory/name.png`` and, when ``formats`` holds it, ``name.pdf``; return the files.
+    The PDF is about half the cost of drawing a figure, so a quick iteration may leave it out."""
     directory.mkdir(parents=True, exist_ok=True)
     out = []
     with style():
         png = directory / f"{name}.png"
         fig.savefig(png, metadata={"Software": None})
-        # keep the layout the PNG was drawn with: constrained layout run again at the PDF's 72 dpi collapses
-        # figures with legends expanded above their axes (a warning, and a PDF laid out unlike the PNG)
-        fig.set_layout_engine("none")
-        pdf = directory / f"{name}.pdf"
-        fig.savefig(pdf, metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
-        out += [png, pdf]
+        out.append(png)
+        if "pdf" in formats:
+            # keep the layout the PNG was drawn with: constrained layout run again at the PDF's 72 dpi collapses
+            # figures with legends expanded above their axes (a warning, and a PDF laid out unlike the PNG)
+            fig.set_layout_engine("none")
+            pdf = directory / f"{name}.pdf"
+            fig.savefig(pdf, metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
+            out.append(pdf)
     _plt().close(fig)
     return out

@@ -215,8 +215,9 @@ def recover(outdir: Path) -> None:
             shutil.rmtree(p, ignore_errors=True)
 
 
-def draw_figures(directory: Path, figures: dict, stored) -> list[str]:
-    """Draw every figure function over ``stored`` into ``directory``; return the file names written.
+def draw_figures(directory: Path, figures: dict, stored, formats: tuple[str, ...] = figs.FORMATS) -> list[str]:
+    """Draw every figure function over ``stored`` into ``directory`` (as ``formats``: figures.save); return
+    the file names written.
 
     A figure function returns None when its figure does not apply to these results (a panel of a
     calibration that was not run, say); nothing is written for it then.
@@ -226,7 +227,7 @@ def draw_figures(directory: Path, figures: dict, stored) -> list[str]:
         with figs.style():
             fig = fn(stored)
         if fig is not None:
-            written += [p.name for p in figs.save(fig, directory, name)]
+            written += [p.name for p in figs.save(fig, directory, name, formats)]
     return written
 
 
@@ -266,18 +267,20 @@ def _carry_suboutputs(old: Path, tmp: Path, manifest: dict) -> None:
 
 
 def write_result(result: "Result", outdir: Path, manifest: dict, title: str, *, figures: dict | None = None,
-                 build_params=None) -> list[str]:
+                 build_params=None, formats: tuple[str, ...] = figs.FORMATS) -> list[str]:
     """Write ``result`` to ``outdir`` atomically; return the relative paths written.
 
     The tables and values are written first; ``figures`` (``{name: fn(Stored)}``) are then drawn from
-    what was written, read back, so a figure shows only what the results folder holds.  A folder that cannot
+    what was written, read back, so a figure shows only what the results folder holds (saved as ``formats``).
+    A folder that cannot
     be written is one line (:func:`writing`), and nothing is left behind.
     """
     with writing(outdir):
-        return _write_result(result, outdir, manifest, title, figures=figures, build_params=build_params)
+        return _write_result(result, outdir, manifest, title, figures=figures, build_params=build_params,
+                             formats=formats)
 
 
-def _write_result(result, outdir, manifest, title, *, figures, build_params) -> list[str]:
+def _write_result(result, outdir, manifest, title, *, figures, build_params, formats) -> list[str]:
 
     outdir = check_replaceable(outdir, manifest.get("id"))
     outdir.parent.mkdir(parents=True, exist_ok=True)
@@ -302,7 +305,7 @@ def _write_result(result, outdir, manifest, title, *, figures, build_params) -> 
             from beerepro.engine.store.reader import Stored
 
             stored = Stored.read(tmp, build_params, manifest=manifest)
-            written += [f"figures/{n}" for n in draw_figures(tmp / "figures", figures, stored)]
+            written += [f"figures/{n}" for n in draw_figures(tmp / "figures", figures, stored, formats)]
         manifest = dict(manifest, outputs=sorted(written))
         (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True, default=str) + "\n",
                                            encoding="utf-8")
