@@ -22,6 +22,26 @@ def _param(s, name):
     return s.params[name] if isinstance(s.params, dict) else getattr(s.params, name)
 
 
+def _plot_framed(ax, x, y, xlim, ylim, **kw) -> int:
+    """Plot the points inside the frame ``xlim`` x ``ylim`` as they are, and each point beyond it as a
+    triangle on the frame's edge pointing the way it lies (so that a zoomed panel still shows every point);
+    returns how many lay beyond."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    x, y = x[ok], y[ok]
+    inside = (x >= xlim[0]) & (x <= xlim[1]) & (y >= ylim[0]) & (y <= ylim[1])
+    ax.plot(x[inside], y[inside], ".", **kw)
+    cx, cy = np.clip(x, *xlim), np.clip(y, *ylim)
+    sides = ((y > ylim[1], "^"), (y < ylim[0], "v"), (x < xlim[0], "<"), (x > xlim[1], ">"))
+    taken = inside.copy()
+    for mask, marker in sides:
+        m = mask & ~taken
+        taken |= m
+        if m.any():
+            ax.plot(cx[m], cy[m], marker, clip_on=False, **{**kw, "ms": 3})
+    return int((~inside).sum())
+
+
 @figure("swim-identify")
 def identify_front(s):
     """At 9 Hz: the pitch amplitude against the ascent speed of every search point (grey), each start's best
@@ -34,25 +54,32 @@ def identify_front(s):
     lo = in_unit(_param(s, "target_ascent_speed") - _param(s, "ascent_tolerance"), speed)
     hi = in_unit(_param(s, "target_ascent_speed") + _param(s, "ascent_tolerance"), speed)
     lim = in_unit(_param(s, "pitch_limit"), angle)
+    # a fixed frame around the paper's box; the points beyond it are drawn on its edge and counted
+    xlim, ylim = (-1.5, 4.5), (0.0, max(4 * lim, 1.0))
     for ax, model in zip(axes, MODELS):
         d = t[(t["model"] == model) & (t["stage"] == "search")]
         ax.fill_between([lo, hi], 0, lim, color="C2", alpha=0.15, lw=0)
-        ax.plot(d["ascent_speed_9hz_cm_s"], d["pitch_amplitude_9hz_deg"], ".", color="0.75", ms=2)
+        beyond = _plot_framed(ax, d["ascent_speed_9hz_cm_s"], d["pitch_amplitude_9hz_deg"], xlim, ylim,
+                              color="0.75", ms=2)
         if len(d):
             best = d.loc[d.groupby("start")["objective"].idxmin()]
-            ax.plot(best["ascent_speed_9hz_cm_s"], best["pitch_amplitude_9hz_deg"], ".", color="k", ms=3)
+            _plot_framed(ax, best["ascent_speed_9hz_cm_s"], best["pitch_amplitude_9hz_deg"], xlim, ylim,
+                         color="k", ms=3)
         f = front[front["model"] == model] if len(front) else front
         if len(f):
             fr = f.groupby("target_ascent_speed_cm_s")["pitch_amplitude_deg"].min()
             ax.plot(fr.index, fr.to_numpy(), "-o", color="C3", ms=3, lw=1)
         ax.plot([in_unit(_param(s, "target_ascent_speed"), speed)], [lim], "*", color="C2", ms=9, mec="k", mew=0.5)
         ax.set_xlabel(f"ascent speed at 9 Hz ({s.symbol('front', 'target_ascent_speed_cm_s')})")
-        ax.set_title(f"{model} model", fontsize=7, loc="left")
-        ax.set_xlim(-1.5, 4.5)
+        unsolved = int((~(np.isfinite(d["ascent_speed_9hz_cm_s"]) & np.isfinite(d["pitch_amplitude_9hz_deg"]))).sum())
+        ax.set_title(f"{model} model\n{len(d)} search points, {beyond} beyond the frame"
+                     + (f", {unsolved} unsolved" if unsolved else ""), fontsize=7, loc="left")
+        ax.set_xlim(*xlim)
     axes[0].set_ylabel(f"pitch amplitude at 9 Hz ({s.symbol('front', 'pitch_amplitude_deg')})")
-    axes[0].set_ylim(0, max(4 * lim, 1.0))
-    fg.suptitle("grey: every search point; black: each start's best; red: the front (best sets re-solved across "
-                "the band); green box and star: Fig. S2 (1-3 cm/s, under 5°)", fontsize=6)
+    axes[0].set_ylim(*ylim)
+    fg.suptitle("grey: every search point (unsolved ones, with no 9 Hz run, not drawn); black: each start's best; "
+                "triangles on the frame: points beyond it;\nred: the front (best sets re-solved across the band); "
+                "green box and star: Fig. S2 (1-3 cm/s, under 5°)", fontsize=6)
     for ax, letter in zip(axes, "AB"):
         figs.panel_label(ax, letter)
     return fg
@@ -63,11 +90,18 @@ def identify_extents(s):
     """Each unknown's range (grey), the span of the feasible points the search found (green) and each start's
     best point (dots; black where feasible), in fractions of the range."""
     e, st = s.tables["extent"], s.tables["starts"]
-    fg, axes = figs.new(1, 2, width=figs.DOUBLE, height=4.6, sharey=True)
+    # one row per unknown, the same row in both panels (they share the y axis and its labels), in the order
+    # the table first lists them, whatever order each model's rows come in
+    names = list(dict.fromkeys(e["parameter"]))
+    units = dict(zip(e["parameter"], e["unit"]))
+    row = {name: i for i, name in enumerate(names)}
+    # the labels at the style's tick size (7 pt), the figure tall enough for one per row
+    fg, axes = figs.new(1, 2, width=figs.DOUBLE, height=max(2.4, 0.8 + 0.135 * len(names)), sharey=True)
     for ax, model in zip(axes, MODELS):
         d = e[e["model"] == model].reset_index(drop=True)
         b = st[st["model"] == model] if len(st) else st
-        for i, r in d.iterrows():
+        for _, r in d.iterrows():
+            i = row[r["parameter"]]
             ax.plot([0, 1], [i, i], color="0.85", lw=3, solid_capstyle="butt")
             span = r["range_high"] - r["range_low"]
             if span > 0 and np.isfinite(r["feasible_min"]):
@@ -79,15 +113,17 @@ def identify_extents(s):
                 feas = b["feasible"].astype(bool).to_numpy()
                 ax.plot(x[~feas], np.full((~feas).sum(), i), "|", color="0.5", ms=4)
                 ax.plot(x[feas], np.full(feas.sum(), i), "|", color="k", ms=5)
-        ax.set_yticks(range(len(d)))
-        ax.set_yticklabels([f"{p.replace('_', ' ')} ({_unit_text(u)})" if u != "1" else p.replace("_", " ")
-                            for p, u in zip(d["parameter"], d["unit"])], fontsize=5)
+    axes[0].set_yticks(range(len(names)))
+    axes[0].set_yticklabels([f"{p.replace('_', ' ')} ({_unit_text(units[p])})" if units[p] != "1"
+                             else p.replace("_", " ") for p in names])
+    axes[0].set_ylim(len(names) - 0.5, -0.5)  # the first unknown at the top
+    for ax, model in zip(axes, MODELS):
+        d = e[e["model"] == model]
         ax.set_xlim(-0.03, 1.03)
         ax.set_xlabel("fraction of the range")
         n = int(d["feasible_points"].max()) if len(d) else 0
         ax.set_title(f"{model} model: {n} feasible points" if n else f"{model} model: no feasible point found",
                      fontsize=7, loc="left")
-        ax.invert_yaxis()
     for ax, letter in zip(axes, "AB"):
         figs.panel_label(ax, letter)
     return fg
@@ -117,7 +153,7 @@ def identify_mechanism(s):
         axes[1, m].set_ylabel(f"ascent speed at 9 Hz ({s.symbol('mechanism', 'ascent_speed_cm_s')})")
         axes[1, m].set_xlabel("fraction of the unknown's range")
         if m == 0 and len(d):
-            axes[0, m].legend(fontsize=5)
+            axes[0, m].legend(fontsize=6)
     for ax, letter in zip(axes.flat, "ABCD"):
         figs.panel_label(ax, letter)
     return fg

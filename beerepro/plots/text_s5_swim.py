@@ -36,18 +36,28 @@ def swim_attitude(s):
 
 
 def _sketch_points(q, P: RobotParams):
-    """Side-view (x, z) outlines of the body and both wings at state q (m)."""
+    """Outlines (m) of the robot at state q: the body, drawn as its axis and the bar at pivot height that
+    carries the two stroke pivots, and each wing, drawn as its membrane and its leading-edge spar.
+
+    The model turns each wing about a pivot at (0, ±pivot_offset, pivot_height) in the body frame, and its
+    membrane starts root_offset out along the leading edge. So the spar runs from the pivot, on the body's
+    bar, to the wing tip, and the membrane hangs from it: every wing is joined to the body, as on the robot.
+    Returns (body polylines, [(membrane, spar)] right then left)."""
     fr = Frames(q[None], P)
     Rb, X = fr.Rb[0], fr.X[0]
-    body = np.array([X + Rb @ np.array([0, 0, -8e-3]), X + Rb @ np.array([0, 0, P.pivot_height])])
+    top = X + Rb @ np.array([0, 0, P.pivot_height])
+    axis = np.array([X + Rb @ np.array([0, 0, -8e-3]), top])
+    bar = np.array([fr.o_l[0], top, fr.o_r[0]])
     s = np.array(P.planform.normalized().span)
     c = np.array(P.planform.normalized().chord) * P.mean_chord
     r = P.root_offset + s * P.wing_length
     le = np.stack([np.zeros_like(r), r, np.zeros_like(r)], axis=1)
     te = np.stack([np.zeros_like(r), r, -c], axis=1)
-    outline_local = np.vstack([le, te[::-1], le[:1]])
-    wings = [o + outline_local @ R.T for R, o in ((fr.Rr[0], fr.o_r[0]), (fr.Rl[0], fr.o_l[0]))]
-    return body, wings
+    membrane_local = np.vstack([le, te[::-1], le[:1]])
+    spar_local = np.array([[0.0, 0.0, 0.0], [0.0, r[-1], 0.0]])  # pivot to tip along the leading edge
+    wings = [(o + membrane_local @ R.T, o + spar_local @ R.T)
+             for R, o in ((fr.Rr[0], fr.o_r[0]), (fr.Rl[0], fr.o_l[0]))]
+    return [axis, bar], wings
 
 
 def _project(pts):
@@ -69,11 +79,13 @@ def swim_sketch(s):
         row = tr.iloc[i]
         qq = np.concatenate([[k * gap, 0.0, 0.0], angles[i]])  # each instant drawn about its own COM
         body, wings = _sketch_points(qq, P)
-        for w, c in zip(wings, ("C0", "C1")):
-            hx, hz = _project(w)
+        for (membrane, spar), c in zip(wings, ("C0", "C1")):
+            hx, hz = _project(membrane)
             ax.fill(hx, hz, color=c, alpha=0.45, lw=0.6, ec=c)
-        bx, bz = _project(body)
-        ax.plot(bx, bz, color="k", lw=2.2, solid_capstyle="round")
+            ax.plot(*_project(spar), color=c, lw=0.9, solid_capstyle="round")
+        axis, bar = body
+        ax.plot(*_project(axis), color="k", lw=2.2, solid_capstyle="round")
+        ax.plot(*_project(bar), color="k", lw=1.2, solid_capstyle="round")
         cx, cz = _project(qq[:3])
         ax.plot(cx, cz, "o", color="C3", ms=3, zorder=5)
         ax.annotate(f"t = {row['t_s']:.2f} s\nz = {fmt_q(row['z_m'], LENGTH, '.0f', si='m')}\n"
@@ -83,6 +95,7 @@ def swim_sketch(s):
     ax.set_aspect("equal")
     ax.set_xlabel(f"x ({symbol(LENGTH)}; instants drawn {fmt_q(gap, LENGTH, '.0f')} apart)")
     ax.set_ylabel(f"z − z_COM ({symbol(LENGTH)})")
-    ax.set_title("oblique view: body axis (black), COM (red), right wing (blue), left wing (orange)", pad=4)
+    ax.set_title("oblique view: body axis and pivot bar (black), COM (red), right wing (blue), left wing (orange),"
+                 " each on its spar from the pivot", pad=4, fontsize=7)
     ax.set_ylim(in_unit(-gap, LENGTH), in_unit(18e-3, LENGTH))
     return fig

@@ -50,8 +50,9 @@ def scale_labelled_image(s):
     mean_px = float(np.hypot(t["u_b_px"] - t["u_a_px"], t["v_b_px"] - t["v_a_px"]).mean())
     ua, va = t["u_a_px"].mean(), t["v_a_px"].mean()
     ub, vb = t["u_b_px"].mean(), t["v_b_px"].mean()
+    # the distance is written below the line: the frame may end at row 0 just above it
     ax.annotate(f"{mean_px:.1f} px = {fmt_q(p.known_length, 'cm')}", ((ua + ub) / 2, (va + vb) / 2),
-                textcoords="offset points", xytext=(0, 8), ha="center", fontsize=7)
+                textcoords="offset points", xytext=(0, -4), ha="center", va="top", fontsize=7)
     bar_m = _nice_length(p.known_length)
     bar_px = bar_m / scale
     span_v = max(abs(vb - va), 0.05 * mean_px)
@@ -60,8 +61,17 @@ def scale_labelled_image(s):
     ax.plot([x0, x0 + bar_px], [y_bar, y_bar], "-", color="k", lw=2, solid_capstyle="butt")
     ax.annotate(f"{fmt_q(bar_m, 'cm')} = {bar_px:.0f} px at s = {fmt_q(scale, 'mm', '.4g')}/px", (x0, y_bar),
                 textcoords="offset points", xytext=(0, -10), fontsize=6, va="top")
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.invert_yaxis()                      # image rows grow downwards
+    # Equal scales on u and v (an image plane), the frame fitted to what is drawn (points, bar, its label) and
+    # not past the image's edge at pixel 0 (unless a label lies there): "datalim" stretched the short v range
+    # to the long u range's length, to v = -500 px, rows no image has.
+    u_all = np.concatenate([t["u_a_px"], t["u_b_px"], [x0, x0 + bar_px]])
+    v_all = np.concatenate([t["v_a_px"], t["v_b_px"], [y_bar]])
+    longest = max(np.ptp(u_all), np.ptp(v_all), 1.0)
+    pad = 0.06 * longest
+    below = 0.12 * longest  # room for the bar's label, which hangs below the bar
+    ax.set_xlim(max(u_all.min() - pad, min(u_all.min(), 0.0)), u_all.max() + pad)
+    ax.set_ylim(v_all.max() + below, max(v_all.min() - pad, min(v_all.min(), 0.0)))  # image rows grow down
+    ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel("u (px)")
     ax.set_ylabel("v (px)")
     basis = (s.manifest.get("inputs") or {}).get("labels", {}).get("basis")
