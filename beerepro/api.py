@@ -242,8 +242,8 @@ def require_units(ref: str | Path, params: dict[str, Any] | None) -> None:
 
 
 def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None = None, *,
-        results: str | Path | None = None, force: bool = False, write: bool = True):
-    """Run the fit experiment ``name`` on the user's own data files.
+        results: str | Path | None = None, force: bool = False, write: bool = True, figures=True):
+    """Run the fit experiment ``name`` on the user's own data files (``figures``: as for :func:`run`).
 
     ``inputs`` maps the spec's input names (``data``, ``pressure``...) to files.
     Results go to ``ROOT/user/NAME/`` (ROOT: ``results`` if given, else the default root), never to
@@ -260,11 +260,11 @@ def fit(name: str, inputs: dict[str, str | Path], params: dict[str, Any] | None 
     runner = _engine()
     paths = {k: Path(v) for k, v in inputs.items()}
     if write and not force:
-        quick = runner.quick_up_to_date(name, params, paths, user_fit=True, results_root=results)
+        quick = runner.quick_up_to_date(name, params, paths, user_fit=True, results_root=results, figures=figures)
         if quick is not None:
             return quick
     resolved = runner.prepare(name, params, paths, user_fit=True)
-    return runner.execute(resolved, results_root=results, force=force, write=write)
+    return runner.execute(resolved, results_root=results, force=force, write=write, figures=figures)
 
 
 def report(results: str | Path | None = None, *, strict: bool = False, update_baseline: bool = False):

@@ -209,9 +209,11 @@ class FitCommand(click.Command):
 @set_option
 @results_option
 @force_option
+@click.option("--no-figures", "no_figures", is_flag=True, help="Write tables, values and claims only.")
+@click.option("--no-pdf", "no_pdf", is_flag=True, help="Draw the figures as PNGs alone, without their PDF copies.")
 @click.pass_context
 @user_errors
-def fit(ctx, name, data, sets, results, force):
+def fit(ctx, name, data, sets, results, force, no_figures, no_pdf):
     """Run the fit experiment NAME on your own data instead of the shipped data.
 
     Each input of the spec is its own option (--data FILE, --pressure FILE, ...);
@@ -235,7 +237,8 @@ def fit(ctx, name, data, sets, results, force):
                 flag = f"--{i['name'].replace('_', '-')}"
                 notes.append(f"note: {flag} not given; {name} used the shipped {i['name']} file {i['path']}")
     _RUNNING.append(f"user/{name}")
-    _print_outcome(api.fit(name, inputs, ov, results=results, force=force))
+    _print_outcome(api.fit(name, inputs, ov, results=results, force=force,
+                           figures=False if no_figures else (("png",) if no_pdf else True)))
     for line in notes:  # after the outcome, so that an error stays one line
         click.echo(line, err=True)
 

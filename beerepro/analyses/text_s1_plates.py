@@ -78,10 +78,19 @@ def plate_resistance(ctx) -> Result:
     """Per-plate resistance (ohmic part, onset handled), then r = C(w+g) and r = r0 + C(w+g)."""
     p: pl.PlateParams = ctx.params
     basis = ctx.basis("data")
+    bars = []
+
+    def progress(total):  # a bar (after two seconds, as every sweep's) for a file of thousands of plates
+        bars.append(ctx.progress(total, "fit plates"))
+        return bars[-1].update
+
     try:
-        sol = pl.solve(p, _sweeps(ctx.data["data"]))
+        sol = pl.solve(p, _sweeps(ctx.data["data"]), None if ctx.nudged else progress)
     except pl.PlateDataError as exc:
         raise _data_error(ctx, exc) from None
+    finally:
+        for b in bars:
+            b.close()
     prop, aff, st, small, design = sol.proportional, sol.affine, sol.stated, sol.small, sol.design
     res = Result()
     _tables(res, sol)

@@ -113,7 +113,12 @@ def fit_iv_hinge(voltage, current, *, onset_guess: float | None = None) -> FitRe
         g, v_on, leak = p
         return leak * v + g * np.clip(v - v_on, 0.0, None) - i
 
-    sol = optimize.least_squares(resid, x0=[slope, v0, 0.0], method="lm", x_scale="jac")
+    def jac(p):  # the model's own derivatives (half the cost of a finite-difference Jacobian per plate)
+        g, v_on, leak = p
+        above = v > v_on
+        return np.column_stack([np.where(above, v - v_on, 0.0), np.where(above, -g, 0.0), v])
+
+    sol = optimize.least_squares(resid, x0=[slope, v0, 0.0], jac=jac, method="lm", x_scale="jac")
     g, v_on, leak = sol.x
     r = resid(sol.x)
     rss = float(r @ r)

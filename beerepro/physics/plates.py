@@ -157,11 +157,15 @@ def _rows_by_label(labels) -> list[tuple[object, np.ndarray]]:
     return [(labels[first[k]], groups[k]) for k in np.argsort(first, kind="stable")]
 
 
-def fit_plates(data: Sweeps, method: str, min_voltage: float) -> tuple[PlateFit, ...]:
-    """Fit every plate's sweep; raises :class:`PlateDataError` naming the plate and its first row."""
+def fit_plates(data: Sweeps, method: str, min_voltage: float, progress=None) -> tuple[PlateFit, ...]:
+    """Fit every plate's sweep; raises :class:`PlateDataError` naming the plate and its first row.
+    ``progress(total)``, if given, returns a callable called once per plate fitted (a file of thousands of
+    plates takes seconds)."""
     check_sweeps(data)
     out = []
-    for plate, rows in _rows_by_label(data.plate):
+    groups = _rows_by_label(data.plate)
+    tick = progress(len(groups)) if progress is not None else None
+    for plate, rows in groups:
         w, g = np.unique(data.width[rows]), np.unique(data.gap[rows])
         if len(w) != 1 or len(g) != 1:
             odd = rows[(data.width[rows] != data.width[rows[0]]) | (data.gap[rows] != data.gap[rows[0]])][0]
@@ -176,6 +180,8 @@ def fit_plates(data: Sweeps, method: str, min_voltage: float) -> tuple[PlateFit,
         except ValueError as exc:
             raise PlateDataError(f"plate {plate}: {exc}", "current_a", int(rows[0])) from None
         out.append(PlateFit(plate, float(w[0]), float(g[0]), f, v, i))
+        if tick is not None:
+            tick()
     return tuple(out)
 
 
@@ -247,9 +253,10 @@ def stated_models(p: PlateParams) -> StatedModels:
     return StatedModels(r2 / r1 - 1.0, s2 / s1, c_ls, float(worst), r0, c)
 
 
-def solve(p: PlateParams, data: Sweeps) -> PlateResult:
-    """Per-plate fits, both resistance models, the resistances at the two pitches, and the stated pair."""
-    plates = fit_plates(data, p.onset_method, p.ohmic_min_voltage)
+def solve(p: PlateParams, data: Sweeps, progress=None) -> PlateResult:
+    """Per-plate fits, both resistance models, the resistances at the two pitches, and the stated pair
+    (``progress``: see :func:`fit_plates`)."""
+    plates = fit_plates(data, p.onset_method, p.ohmic_min_voltage, progress)
     if len(plates) < 3:
         raise PlateDataError(f"need at least 3 plates to compare the models, got {len(plates)}", "plate")
     prop, aff, prop_w, aff_w = fit_models(plates)

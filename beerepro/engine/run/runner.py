@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any, Callable, Iterable
 
 from beerepro.engine.run import depends, sweep
 from beerepro.engine.run.depends import RecordingData, recording
-from beerepro.engine.run.progress import labelled
+from beerepro.engine.run.progress import Progress, labelled
 from beerepro.engine.spec.units import si_unit
 from beerepro.engine.store import provenance, writer
 from beerepro.engine.store.layout import (
@@ -106,6 +106,11 @@ class Context:
         self.swept = True  # a map is a sweep: its cost rules out rerunning it for the dependency pass
         with labelled(f"{self.resolved.id}: {stage or fn.__name__.replace('_', ' ')}"):
             return self.executor.map(fn, list(items))
+
+    def progress(self, total: int, stage: str):
+        """A progress display of ``total`` items labelled ``ID: stage`` (engine/run/progress.py: silent for
+        the first seconds); call ``.update()`` per item and ``.close()`` at the end."""
+        return Progress(total, label=f"{self.resolved.id}: {stage}")
 
     def basis(self, input_name: str) -> str:
         return self.resolved.input_basis[input_name]

@@ -94,8 +94,14 @@ def _longer_row(path: Path, n_comments: int, sep: str = ",") -> tuple[int, int, 
     """(line, fields, header fields) of the first row with more fields than the header, or None.
 
     pandas would take such a row's first field as an index and shift every column left (a wrong
-    success), so it is refused instead."""
+    success), so it is refused instead.  A file without quote characters is counted in one vectorised pass
+    (a million rows in milliseconds); one with quotes, where a separator may sit inside a field, by the csv
+    module row by row."""
     import csv
+
+    fast = _longer_row_unquoted(path, n_comments, sep)
+    if fast is not False:
+        return fast
 
     with open(path, encoding="utf-8", newline="") as fh:
         for _ in range(n_comments):
@@ -109,6 +115,35 @@ def _longer_row(path: Path, n_comments: int, sep: str = ",") -> tuple[int, int, 
         except csv.Error:  # a field longer than the csv module reads: pandas reads it and words what is wrong
             return None
     return None
+
+
+def _longer_row_unquoted(path: Path, n_comments: int, sep: str):
+    """:func:`_longer_row` for a file with no quote character (False when it has one, or a separator that is
+    not one byte): each line's fields are its separators plus one."""
+    raw = Path(path).read_bytes()
+    s = sep.encode("utf-8")
+    if b'"' in raw or len(s) != 1:
+        return False
+    data = np.frombuffer(raw, dtype=np.uint8)
+    ends = np.flatnonzero(data == ord("\n"))
+    if not ends.size or ends[-1] != len(data) - 1:
+        ends = np.append(ends, len(data))  # a last line without its newline
+    starts = np.concatenate([[0], ends[:-1] + 1])
+    at = np.flatnonzero(data == s[0])  # every separator's position
+    fields = np.searchsorted(at, ends) - np.searchsorted(at, starts) + 1
+    blank = (ends - starts) == 0
+    if (ends - starts > 0).any():  # "\r\n" ends: a lone "\r" is an empty line as well
+        blank |= (ends - starts == 1) & (data[np.minimum(starts, len(data) - 1)] == ord("\r"))
+    if n_comments >= len(ends):
+        return None
+    width = 0 if blank[n_comments] else int(fields[n_comments])  # the first line after the comments, as csv reads it
+    rows = np.flatnonzero(~blank)
+    rows = rows[rows > n_comments]
+    longer = rows[fields[rows] > width]
+    if not longer.size:
+        return None
+    i = int(longer[0])
+    return i + 1, int(fields[i]), width
 
 
 def header_lines(path: Path) -> list[str]:
