@@ -63,3 +63,66 @@ def caching_in(path: str):
 def cached(path: str, prefix: str) -> bool:
     """True if the cache at ``path`` holds an index of a function whose file.name starts with ``prefix``."""
     return bool(glob.glob(os.path.join(path, "**", prefix + "*.nbi"), recursive=True))
+
+
+@contextlib.contextmanager
+def compile_progress(label: str, modules: tuple, *, every: float = 10.0, stream=None):
+    """While the block compiles the numba kernels of ``modules`` (module objects), say how far along it is.
+
+    One line when it starts, then a line every ``every`` seconds with the package's own functions compiled
+    so far against those the modules define (numba compiles a kernel and everything it calls in one go, so
+    the functions done are the only measure of progress it gives), and one line with the total time.  A block
+    that compiles nothing (numba's cache answered) prints nothing after the first line's caller decided to
+    print it; the caller calls this only when the cache is missing."""
+    import sys
+    import threading
+    import time
+
+    stream = stream if stream is not None else sys.stderr
+    if not _HAVE_NUMBA:  # pragma: no cover
+        yield
+        return
+    from numba.core import event
+    from numba.core.registry import CPUDispatcher
+
+    names = {m.__name__ for m in modules}
+    total = len({id(v) for m in modules for v in vars(m).values()
+                 if isinstance(v, CPUDispatcher) and getattr(v.py_func, "__module__", "") in names})
+    done: set[str] = set()
+
+    class _Count(event.Listener):
+        def on_start(self, ev):
+            pass
+
+        def on_end(self, ev):
+            d = ev.data.get("dispatcher") if isinstance(ev.data, dict) else None
+            f = getattr(d, "py_func", None)
+            if f is not None and getattr(f, "__module__", "") in names:
+                done.add(f"{f.__module__}.{f.__qualname__}")
+
+    start = time.perf_counter()
+    stop = threading.Event()
+
+    def say(text):
+        stream.write(text + "\n")
+        stream.flush()
+
+    def beat():
+        while not stop.wait(every):
+            say(f"{label}: {min(len(done), total)} of the {total} functions compiled, {time.perf_counter() - start:.0f} s")
+
+    say(f"{label}: compiling, {total} functions defined (first use on this machine; numba's cache keeps them for "
+        "later runs)…")
+    listener = _Count()
+    event.register("numba:compile", listener)
+    ticker = threading.Thread(target=beat, daemon=True)
+    ticker.start()
+    try:
+        yield
+    finally:
+        stop.set()
+        ticker.join()
+        event.unregister("numba:compile", listener)
+    say(f"{label}: compiled {len(done)} functions in {time.perf_counter() - start:.0f} s (a function none of the kernels "
+        "calls is compiled when first used)" if len(done) < total else
+        f"{label}: compiled {len(done)} functions in {time.perf_counter() - start:.0f} s")

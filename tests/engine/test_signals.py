@@ -98,7 +98,7 @@ def test_a_signal_during_the_compiled_eq62_kernels_ends_in_one_line(tmp_path, si
                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=ENV, start_new_session=True)
     try:
         first = p.stderr.readline().decode()
-        while first.startswith("compiling"):  # the first use on this machine compiles the kernels
+        while " kernels: " in first:  # the first use on this machine compiles the kernels, and says so
             first = p.stderr.readline().decode()
         assert first.startswith("[1/1] fig-s12"), first
         time.sleep(2.0)  # inside the shooting of eq. 62, which takes a few seconds

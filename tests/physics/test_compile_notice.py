@@ -1,4 +1,4 @@
-"""One line on stderr when numba compiles kernels on first use, none once they are cached."""
+"""stderr says when numba compiles kernels on first use (and how far along it is), nothing once they are cached."""
 from __future__ import annotations
 
 import os
@@ -26,7 +26,8 @@ def test_eq62_kernels_say_once_that_they_compile(tmp_path):
     runs = [subprocess.run([sys.executable, "-c", SNIPPET], env=env, capture_output=True, text=True, timeout=600)
             for _ in range(2)]
     assert all(r.returncode == 0 for r in runs), runs[0].stderr[-2000:]
-    assert runs[0].stderr.count("compiling eq. 62 kernels") == 1
+    assert runs[0].stderr.count("eq. 62 kernels: compiling") == 1
+    assert "eq. 62 kernels: compiled 5 functions in " in runs[0].stderr
     assert "compiling" not in runs[1].stderr  # loaded from the cache this time
     assert runs[0].stdout == runs[1].stdout  # and the compiled copy computes the same bits
 
@@ -37,7 +38,7 @@ def test_text_s5_kernels_say_when_they_compile(monkeypatch, capsys):
     monkeypatch.setattr(kernels, "_WARM", False)
     monkeypatch.setattr(kernels, "_needs_compile", lambda: True)
     kernels.warm()
-    assert "compiling Text S5 kernels" in capsys.readouterr().err
+    assert "Text S5 kernels: compiling" in capsys.readouterr().err
     monkeypatch.setattr(kernels, "_needs_compile", lambda: False)
     monkeypatch.setattr(kernels, "_WARM", False)
     kernels.warm()

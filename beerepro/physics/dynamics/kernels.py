@@ -22,8 +22,6 @@ gives its trailing arguments.  numba is optional: ``available()`` says whether i
 """
 from __future__ import annotations
 
-import sys
-
 import numpy as np
 
 from .. import _numba
@@ -62,9 +60,19 @@ def warm() -> None:
     if _WARM or not available():
         return
     _WARM = True
-    if _needs_compile():
-        print("compiling Text S5 kernels (first use on this machine; cached for later runs)…", file=sys.stderr,
-              flush=True)
+    if not _needs_compile():
+        _compile_all()
+        return
+    from . import kernel_core, kernel_integrate, kernel_loads, kernel_rk45, kernel_rosw
+    from .. import rotations
+
+    with _numba.compile_progress("Text S5 kernels", (rotations, kernel_core, kernel_loads, kernel_rk45,
+                                                     kernel_rosw, kernel_integrate)):
+        _compile_all()
+
+
+def _compile_all() -> None:
+    """Call every kernel once on a small robot: numba compiles it, or loads it from its cache."""
     c, rs, chords, M6 = pack(RobotParams(strips=2))
     y0 = np.zeros(20)
     for name in ("RK45", "ROS34PW2"):  # one compiled driver: the second call finds it compiled

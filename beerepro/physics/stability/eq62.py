@@ -9,6 +9,7 @@ periodic orbit.  SI units: angles in rad, rates in rad/s, torques in N·m.
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 from dataclasses import dataclass
@@ -156,25 +157,22 @@ _STEPS_PER_CALL = 200_000
 
 def compiled_kernels():
     """The numba kernels of eq. 62 (module ``_eq62_rk4``), imported once with numba's cache in a folder named
-    by a hash of their source (``_numba.cache_dir``), so an edit compiles them afresh; one line on stderr
-    when this machine has no compiled copy yet.  Import them through here, not directly."""
+    by a hash of their source (``_numba.cache_dir``), so an edit compiles them afresh; when this machine
+    has no compiled copy yet, stderr says how far along the compilation is (``_numba.compile_progress``).  Import them through here, not directly."""
     if not _KERNELS:
-        import sys
-
         import beerepro.physics._numba as _numba  # start-up time
 
         cache = _numba.cache_dir(__file__, ("_eq62_rk4.py", "_eq62_rhs.py"))  # an edit of either compiles afresh
-        if _numba.available() and not (_numba.cached(cache, "_eq62_rk4.integrate-")
-                                       and _numba.cached(cache, "_eq62_rk4.window-")):
-            print("compiling eq. 62 kernels (first use on this machine; cached for later runs)…", file=sys.stderr,
-                  flush=True)
+        fresh = _numba.available() and not (_numba.cached(cache, "_eq62_rk4.integrate-")
+                                            and _numba.cached(cache, "_eq62_rk4.window-"))
         with _numba.caching_in(cache):
             import beerepro.physics.stability._eq62_rk4 as _eq62_rk4  # start-up time
         if _numba.available():  # compile (or load) both now, in this process, before any worker forks
-            one = np.ones(1)
-            table = shooting.drive_table(20)
-            _eq62_rk4.integrate(one * 0, one * 0, one, one, one, one, one, one, one, one, table, 1, True, True)
-            _eq62_rk4.window(one, one, one, one, one, one, one, one, table, np.ones(1, dtype=np.int64), one)
+            with (_numba.compile_progress("eq. 62 kernels", (_eq62_rk4, _eq62_rhs)) if fresh else contextlib.nullcontext()):
+                one = np.ones(1)
+                table = shooting.drive_table(20)
+                _eq62_rk4.integrate(one * 0, one * 0, one, one, one, one, one, one, one, one, table, 1, True, True)
+                _eq62_rk4.window(one, one, one, one, one, one, one, one, table, np.ones(1, dtype=np.int64), one)
         _KERNELS.append(_eq62_rk4)
     return _KERNELS[0]
 
