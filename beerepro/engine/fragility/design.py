@@ -48,18 +48,26 @@ SAMPLE_COLUMNS = ["sample", "claim_id", "verdict", "computed_value"]
 
 @dataclass
 class Plan:
-    """What a fragility run samples: the default resolved spec, its ranges and the design (SI)."""
+    """What a fragility run samples: the default resolved spec, its ranges and the design (SI).  The design
+    is drawn when first asked for (scipy.stats is most of the cost of a fragility run found up to date)."""
 
     resolved: Any
     ranges: list[sampling.Range]
     method: str
     samples: int
     seed: int
-    design: np.ndarray = field(default=None)  # (evaluations, len(ranges)), SI
+    drawn: np.ndarray | None = field(default=None)  # (evaluations, len(ranges)), SI; None: not drawn yet
 
     @property
     def id(self) -> str:
         return self.resolved.id
+
+    @property
+    def design(self) -> np.ndarray:
+        if self.drawn is None:
+            draw = sampling.latin_hypercube if self.method == "lhs" else sampling.saltelli
+            self.drawn = draw(self.ranges, self.samples, self.seed)
+        return self.drawn
 
 
 def ranges_of(resolved) -> list[sampling.Range]:
@@ -109,8 +117,7 @@ def plan(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs") -> Plan:
         raise SpecError(f"the Saltelli design over {len(ranges)} assumptions would be {samples} x "
                         f"{len(ranges) + 2} = {rows} runs, more than {MAX_EVALUATIONS}; use fewer samples",
                         param="samples", origin="option")
-    draw = sampling.latin_hypercube if method == "lhs" else sampling.saltelli
-    return Plan(resolved, ranges, method, samples, seed, draw(ranges, samples, seed))
+    return Plan(resolved, ranges, method, samples, seed)
 
 
 def samplable(resolved) -> bool:

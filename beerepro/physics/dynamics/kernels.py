@@ -38,6 +38,15 @@ with _numba.caching_in(_CACHE):  # numba's cache keyed by all kernel sources (it
     from .kernel_loads import (body_fluid, cop_fraction, force_coefficients, generalized_forces,  # noqa: E402,F401
                                joint_torques, loads_along, rhs, rhs_and_rate, wing_loads)
     from .kernel_integrate import TIP_PITCH, TIP_ROLL, integrate, method_tables  # noqa: E402,F401
+    # the modules themselves, by their full names ("from . import" would name the package, whose __init__
+    # imports simulate, which imports this module): what _numba.compile_progress counts the functions of
+    import beerepro.physics.dynamics.kernel_core as _kernel_core  # noqa: E402
+    import beerepro.physics.dynamics.kernel_integrate as _kernel_integrate  # noqa: E402
+    import beerepro.physics.dynamics.kernel_loads as _kernel_loads  # noqa: E402
+    import beerepro.physics.dynamics.kernel_rk45 as _kernel_rk45  # noqa: E402
+    import beerepro.physics.dynamics.kernel_rosw as _kernel_rosw  # noqa: E402
+
+_KERNEL_MODULES = (_kernel_core, _kernel_loads, _kernel_rk45, _kernel_rosw, _kernel_integrate)
 
 
 # ----------------------------------------------------------------------------- compile once
@@ -63,11 +72,7 @@ def warm() -> None:
     if not _needs_compile():
         _compile_all()
         return
-    from . import kernel_core, kernel_integrate, kernel_loads, kernel_rk45, kernel_rosw
-    from .. import rotations
-
-    with _numba.compile_progress("Text S5 kernels", (rotations, kernel_core, kernel_loads, kernel_rk45,
-                                                     kernel_rosw, kernel_integrate)):
+    with _numba.compile_progress("Text S5 kernels", _KERNEL_MODULES):
         _compile_all()
 
 
