@@ -141,7 +141,12 @@ FITS = {  # experiment -> (the fuzzed input, its shipped file, the other inputs 
     "takeoff-speed": ("data", "takeoff_fig_s6_synthetic.csv", {}),
     "pose": ("labels", "pose_labels_synthetic.csv", {"geometry": DATA / "pose_geometry.csv"}),
     "pose-geometry": ("geometry", "pose_geometry.csv", {"labels": DATA / "pose_labels_synthetic.csv"}),
+    "pressure": ("data", "pressure_fig_s7_openings.csv", {}),
+    "pressure-reference": ("reference", "pressure_fig_s7_sealed.csv", {"data": DATA / "pressure_fig_s7_openings.csv"}),
+    "water-momentum": ("pressure", "pressure_fig_s7_openings.csv", {}),
 }
+#: the experiment each fuzzed case runs (a key names one input of it)
+EXPERIMENT_OF = {"pose-geometry": "pose", "pressure-reference": "pressure"}
 CELLS = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True, width=64).map(lambda x: f"{x:.6g}"),
     st.integers(-10**25, 10**25).map(str), st.sampled_from(["", " ", "nan", "inf", "-inf", "NA", "1e400", "0",
@@ -161,7 +166,7 @@ def _shipped_rows(file: str) -> tuple[list[str], list[dict]]:
 def csv_files(draw):
     """A slice of a shipped input, its header sometimes shuffled, cut or doubled, and a few cells replaced."""
     experiment = draw(st.sampled_from(sorted(FITS)))
-    name = "pose" if experiment == "pose-geometry" else experiment
+    name = EXPERIMENT_OF.get(experiment, experiment)
     fuzzed, file, others = FITS[experiment]
     cols, shipped = _shipped_rows(file)
     header = list(cols)
@@ -200,6 +205,48 @@ def test_fuzzed_csv_files_are_accepted_or_refused_in_one_line(case):
         except beerepro.SpecError as exc:
             line = exc.one_line()
             event(f"{name}: refused: " + " ".join(exc.message.split()[:2]))
+            assert "\n" not in line and len(line) <= MAX_LINE, line[:300]
+        assert snapshot(Path(d)) == before
+
+
+IDENTIFY_INPUTS = {"identified": "swim_identified.csv", "samples": "swim_identified_samples.csv",
+                   "starts": "swim_identified_starts.csv", "front": "swim_identified_front.csv"}
+
+
+@st.composite
+def identified_files(draw):
+    """swim-identify's committed identification with a few cells of its identified set (or its header)
+    replaced; the samples, starts and front as shipped."""
+    cols, shipped = _shipped_rows(IDENTIFY_INPUTS["identified"])
+    header = list(cols)
+    if draw(st.integers(0, 3)) == 0:
+        header[draw(st.integers(0, len(header) - 1))] = draw(st.sampled_from(["", "extra", " value", cols[0]]))
+    rows = [[r.get(c, "1") for c in cols] for r in shipped]
+    for _ in range(draw(st.integers(1, 3))):
+        rows[draw(st.integers(0, len(rows) - 1))][draw(st.integers(0, len(cols) - 1))] = draw(CELLS)
+    if draw(st.integers(0, 3)) == 0:
+        rows = rows[:draw(st.integers(0, len(rows)))]
+    return ("\n".join([",".join(header)] + [",".join(r) for r in rows]) + "\n").encode("utf-8")
+
+
+@pytest.mark.slow
+@settings(FUZZ, max_examples=12)
+@given(raw=identified_files())
+def test_a_fuzzed_identification_is_accepted_or_refused_in_one_line(raw):
+    """swim-identify reads the committed search back and reruns its sets: a set that does not read as one is
+    refused in one line, one that does is simulated (each accepted case costs a few seconds)."""
+    with tempfile.TemporaryDirectory(prefix="beerepro-fuzz-") as d:
+        p = Path(d) / "identified.csv"
+        p.write_bytes(raw)
+        ins = {k: DATA / f for k, f in IDENTIFY_INPUTS.items()}
+        ins["identified"] = p
+        before = snapshot(Path(d))
+        try:
+            beerepro.fit("swim-identify", ins, results=Path(d) / "res", write=False)
+            event("swim-identify: accepted")
+        except beerepro.SpecError as exc:
+            line = exc.one_line()
+            event("swim-identify: refused: " + " ".join(exc.message.split()[:2]))
             assert "\n" not in line and len(line) <= MAX_LINE, line[:300]
         assert snapshot(Path(d)) == before
 
