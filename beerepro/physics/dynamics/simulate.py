@@ -14,7 +14,6 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 import beerepro.physics.dynamics.kernels as kernels
 from beerepro.physics.held_signals import HeldSignals
@@ -173,6 +172,8 @@ def simulate(P: RobotParams, duration: float, *, q0=None, qd0=None, method: str 
                        1: "A termination event occurred.", -1: "Required step size is less than spacing between "
                        "numbers."}[int(status_code)]
         else:
+            from scipy.integrate import solve_ivp  # start-up time: scipy.integrate (0.5 s) only for scipy's solvers
+
             sol = solve_ivp(model.rhs, (0.0, duration), y0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
                             events=events, **kw)
             status_code, message = sol.status, sol.message
