@@ -114,16 +114,28 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
     if ref is None:
         if commit:
             raise SpecError("commit samples one experiment at a time", param="commit", origin="option")
-        refs = [e.id for e in experiments() if frag.samplable(_engine().prepare(e.id))]
+        from beerepro.engine.store.layout import _spec_id, all_spec_paths  # start-up time
+
+        refs = [_spec_id(p) for p in all_spec_paths()]  # read off the files: no spec is resolved for a listing
+        if not all(refs):
+            refs = [e.id for e in experiments()]
     else:
         refs = [ref]
     ex = _executor(executor, workers, scheduler)
     out = []
     for r in refs:
         use = committed if committed is not None else (ref is None and has_committed(str(r)))
+        if not (force or commit):  # up to date: answered without resolving the spec or importing its analysis
+            stored = frag_run.quick(r, samples=samples, seed=seed, method=method, results_root=results,
+                                    committed=bool(use), figures=True)
+            if stored is not None:
+                out.append(stored)
+                continue
         if ref is None and not use and str(r) in FRAGILITY_COMMITTED:
             if on_start is not None:
                 on_start(str(r), "skipped: too slow to sample here, and no samples of it are committed")
+            continue
+        if ref is None and not (frag.may_sample(r) and frag.samplable(_engine().prepare(r))):
             continue
         how = "committed" if use else "sampling"
         started = None if on_start is None else (lambda r=r, how=how: on_start(str(r), how))

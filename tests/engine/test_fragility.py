@@ -307,7 +307,7 @@ def test_an_unchanged_experiment_is_not_sampled_again(results, monkeypatch):
     real = runner.execute
     monkeypatch.setattr(runner, "execute", lambda *a, **k: calls.append(k) or real(*a, **k))
     again = api.fragility("fig-s4", samples=4, seed=2, results=results)[0]
-    assert again.status == "up-to-date" and len(calls) == 1  # the default run's check, no sample
+    assert again.status == "up-to-date" and not calls  # the quick check of the default run, no run, no sample
     assert again.manifest["flips"] == first.manifest["flips"] and len(again.table) == len(first.table)
     assert {p: (p.read_bytes(), p.stat().st_mtime_ns) for p in d.rglob("*") if p.is_file()} == before
     assert (results / "fig-s4" / "claims.csv").read_bytes() == claims  # its robustness column kept
@@ -322,3 +322,12 @@ def test_an_unchanged_experiment_is_not_sampled_again(results, monkeypatch):
     assert api.fragility("fig-s4", samples=4, seed=3, results=results)[0].status == "up-to-date"
     spec.write_text(text.replace("n_points: 200", "n_points: 201", 1))  # another spec: the default run reruns
     assert api.fragility("fig-s4", samples=4, seed=3, results=results)[0].status == "ran"
+
+
+def test_the_cheap_sampling_check_never_rules_out_a_samplable_spec(experiments):
+    """fragility --all reads a spec's claims and ranged assumptions off the file (no analysis imported) before
+    it resolves it: that reading may say "maybe" for a spec that is not samplable, never "no" for one that is."""
+    ids = [p.stem for p in sorted(experiments.glob("*.yaml"))]
+    answers = {i: (frag.may_sample(i), frag.samplable(runner.prepare(i))) for i in ids}
+    assert not [i for i, (cheap, full) in answers.items() if full and not cheap]
+    assert any(not cheap for cheap, _ in answers.values())  # it does rule some out (stability-map: no claims)

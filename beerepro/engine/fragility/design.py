@@ -90,9 +90,8 @@ def ranges_of(resolved) -> list[sampling.Range]:
 MAX_EVALUATIONS = 100_000
 
 
-def plan(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs") -> Plan:
-    """Resolve ``ref`` at its own values and draw the design.  Bad options are :class:`SpecError`."""
-
+def check_options(samples, seed, method) -> None:
+    """The design options alone (no spec needed): bad ones are :class:`SpecError`."""
     if method not in sampling.METHODS:
         raise SpecError(f"unknown method {method!r}; choose one of {', '.join(sampling.METHODS)}",
                         param="method", origin="option")
@@ -106,6 +105,11 @@ def plan(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs") -> Plan:
                         origin="option")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise SpecError(f"seed must be a whole number >= 0, got {seed!r}", param="seed", origin="option")
+
+
+def plan(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs") -> Plan:
+    """Resolve ``ref`` at its own values and draw the design.  Bad options are :class:`SpecError`."""
+    check_options(samples, seed, method)
     resolved = runner.prepare(ref)
     ranges = ranges_of(resolved)
     if not ranges:
@@ -118,6 +122,13 @@ def plan(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs") -> Plan:
                         f"{len(ranges) + 2} = {rows} runs, more than {MAX_EVALUATIONS}; use fewer samples",
                         param="samples", origin="option")
     return Plan(resolved, ranges, method, samples, seed)
+
+
+def may_sample(ref) -> bool:
+    """False when the spec ``ref`` has no claim or no assumption with a range, read off the spec without
+    resolving it (no analysis imported): such a spec is not :func:`samplable`.  True says only "maybe"."""
+    spec, _, _ = spec_mod.load(ref)
+    return bool(spec.claims) and any(getattr(a, "range", None) for a in spec.assumptions.values())
 
 
 def samplable(resolved) -> bool:

@@ -12,6 +12,7 @@ import pandas as pd
 
 from beerepro.engine.fragility import io as fio
 from beerepro.engine.fragility.design import (
+    check_options,
     design_frame,
     plan,
     ranges_frame,
@@ -20,7 +21,7 @@ from beerepro.engine.fragility.design import (
 )
 from beerepro.engine.run import runner
 from beerepro.engine.run.sweep import SerialExecutor
-from beerepro.engine.store.committed import committed_paths
+from beerepro.engine.store.committed import committed_paths, has_committed
 from beerepro.engine.store.manifest import read_json, read_manifest
 from beerepro.engine.store.provenance import file_digest
 from beerepro.engine.store.writer import add_robustness
@@ -68,6 +69,24 @@ def _stored(outdir: Path, key: str, t0: float, eid: str, figures: bool) -> Fragi
     except (OSError, ValueError, UnicodeDecodeError):
         return None
     return FragilityOutcome(eid, outdir, table, m, time.perf_counter() - t0, status="up-to-date")
+
+
+def quick(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs", results_root: Path | None = None,
+          committed: bool = False, figures: bool = True) -> FragilityOutcome | None:
+    """The stored fragility run of ``ref`` if it is up to date, found without resolving the spec (no analysis
+    module imported, no pint): the default run answers the quick up-to-date check and the stored run's key
+    is that of this request.  None whenever anything is not so; :func:`run` then decides in full."""
+    t0 = time.perf_counter()
+    check_options(samples, seed, method)
+    default = runner.quick_up_to_date(ref, results_root=results_root, figures=True)
+    if default is None:
+        return None
+    eid = str(default.id)
+    if committed and not has_committed(eid):
+        return None
+    key = run_key(read_manifest(default.outdir) or {}, samples=samples, seed=seed, method=method,
+                  committed_files=committed_paths(eid) if committed else None, figures=figures)
+    return _stored(fio.outdir_of(default.outdir), key, t0, eid, figures)
 
 
 def run(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs", executor=None,
