@@ -123,7 +123,7 @@ assumptions:
     value: 1.0
     range: [0.5, 2.0]
     symbol: C_T
-    source: "chosen so that 1/2 C_T ρ r S_w^2 = 4.9e-8 kg·m^2 matches A_2 = 5e-8 of eq. 62 (with r = 3 mm)"
+    source: "eq. 29 (Text S5) names C_T the body torque coefficient and states no value. Value: chosen so that 1/2 C_T ρ r S_w^2 = 4.9e-8 kg·m^2 matches A_2 = 5e-8 of eq. 62 (with r = 3 mm). Range: a factor of two either side, of the order of a bluff body's drag coefficient, which the robobee-parameters sheet (D) advises for a rotational-drag coefficient (C_d 1.0-2.0 for a flat plate broadside at Re 100-200; its C_T of 0.05-0.2 is tangential skin friction, another coefficient)"
   moment_arm: {value: 3 mm, range: [2 mm, 6 mm], symbol: r, source: "estimate, with C_T above"}
   added_mass_length: {value: 5 mm, range: [5 mm, 8 mm], symbol: l, source: "Text S5.3.1 sets l to the robot width: 5 mm for the airframe (estimate) to 8 mm for the gas chamber (an 8 x 8 x 5 mm box, robobee-parameters sheet E)"}
   pivot_offset: {value: 1 mm, range: [0 mm, 3 mm], source: "lateral stroke-axis offset, estimate (public RoboBee models: 3 mm)"}
