@@ -101,8 +101,10 @@ def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, metho
     sample, except under ``ref=None`` where experiments with committed samples use them and those of
     :data:`FRAGILITY_COMMITTED` without any are skipped).  ``commit``: also write the samples there.
     ``on_start(id, how)`` is called before each experiment that is sampled or read (``how``: ``sampling``,
-    ``committed``), not for one found up to date, and for each one skipped (``skipped: ...``).  An experiment whose default run is up to date and whose stored fragility run is of
-    that run and the same design is not sampled again unless ``force``.  Returns one :class:`~beerepro.engine.fragility.run.FragilityOutcome` per experiment run.
+    ``committed``), not for one found up to date, and for each one skipped (``skipped: ...``).  An
+    experiment whose default run is up to date and whose stored fragility run is of that run and the same
+    design is not sampled again unless ``force``.  Returns one
+    :class:`~beerepro.engine.fragility.run.FragilityOutcome` per experiment run.
     """
     _engine()
     from beerepro.engine.fragility import design as frag  # start-up time

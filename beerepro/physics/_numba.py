@@ -71,9 +71,8 @@ def compile_progress(label: str, modules: tuple, *, every: float = 10.0, stream=
 
     One line when it starts, then a line every ``every`` seconds with the package's own functions compiled
     so far against those the modules define (numba compiles a kernel and everything it calls in one go, so
-    the functions done are the only measure of progress it gives), and one line with the total time.  A block
-    that compiles nothing (numba's cache answered) prints nothing after the first line's caller decided to
-    print it; the caller calls this only when the cache is missing."""
+    the functions done are the only measure of progress it gives), and one line with the total time.  Enter
+    it only when numba's cache is missing (it prints its first line either way)."""
     import sys
     import threading
     import time
@@ -123,6 +122,5 @@ def compile_progress(label: str, modules: tuple, *, every: float = 10.0, stream=
         stop.set()
         ticker.join()
         event.unregister("numba:compile", listener)
-    say(f"{label}: compiled {len(done)} functions in {time.perf_counter() - start:.0f} s (a function none of the kernels "
-        "calls is compiled when first used)" if len(done) < total else
-        f"{label}: compiled {len(done)} functions in {time.perf_counter() - start:.0f} s")
+    rest = " (a function none of the kernels calls is compiled when first used)" if len(done) < total else ""
+    say(f"{label}: compiled {len(done)} functions in {time.perf_counter() - start:.0f} s{rest}")

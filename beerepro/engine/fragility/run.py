@@ -55,6 +55,13 @@ def run_key(default_manifest: dict, *, samples: int, seed: int, method: str, com
     return hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()
 
 
+def _key_of(default_outdir: Path, eid: str, *, samples: int, seed: int, method: str, committed: bool,
+            figures: bool) -> str:
+    """:func:`run_key` of a request, from the default run stored in ``default_outdir``."""
+    return run_key(read_manifest(default_outdir) or {}, samples=samples, seed=seed, method=method,
+                   committed_files=committed_paths(eid) if committed else None, figures=figures)
+
+
 def _stored(outdir: Path, key: str, t0: float, eid: str, figures: bool) -> FragilityOutcome | None:
     """The stored fragility run in ``outdir`` if its key is ``key`` and its files are all there, else None."""
     m = read_json(outdir / "manifest.json")
@@ -84,8 +91,8 @@ def quick(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs", results
     eid = str(default.id)
     if committed and not has_committed(eid):
         return None
-    key = run_key(read_manifest(default.outdir) or {}, samples=samples, seed=seed, method=method,
-                  committed_files=committed_paths(eid) if committed else None, figures=figures)
+    key = _key_of(default.outdir, eid, samples=samples, seed=seed, method=method, committed=committed,
+                  figures=figures)
     return _stored(fio.outdir_of(default.outdir), key, t0, eid, figures)
 
 
@@ -106,8 +113,8 @@ def run(ref, *, samples: int = 64, seed: int = 0, method: str = "lhs", executor=
         p = plan(ref, samples=samples, seed=seed, method=method)
     default = runner.execute(p.resolved, results_root=results_root, executor=executor)
     outdir = fio.outdir_of(default.outdir)
-    key = run_key(read_manifest(default.outdir) or {}, samples=p.samples, seed=p.seed, method=p.method,
-                  committed_files=committed_paths(p.id) if committed else None, figures=draw is not None)
+    key = _key_of(default.outdir, p.id, samples=p.samples, seed=p.seed, method=p.method, committed=committed,
+                  figures=draw is not None)
     if default.status == "up-to-date" and not (force or commit):  # a rerun default lost its robustness column
         stored = _stored(outdir, key, t0, p.id, draw is not None)
         if stored is not None:

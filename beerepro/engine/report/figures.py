@@ -1,7 +1,6 @@
 """``beerepro figures ID``: redraw an experiment's figures from its stored results."""
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import uuid
@@ -54,12 +53,10 @@ def redraw(outdir: Path, ref: str, formats: tuple[str, ...] = figs.FORMATS) -> l
             stale = (outdir / "figures" / n).with_suffix(".pdf")
             if "pdf" not in formats and n.endswith(".png") and stale.is_file():
                 stale.unlink()
-        if list(manifest.get("figure_formats", figs.FORMATS)) != list(formats) or not manifest.get("figures_drawn", True):
-            # the manifest says which formats are there: a later run that asks for PDF copies draws them
-            new = dict(manifest, figures_drawn=True, figure_formats=list(formats))
-            part = outdir / f".manifest.json.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
-            part.write_text(json.dumps(new, indent=2, sort_keys=True, default=str) + "\n", encoding="utf-8")
-            os.replace(part, outdir / "manifest.json")
+        # the manifest says which formats are there, so that a later run that asks for the PDFs draws them
+        recorded = (manifest.get("figures_drawn", True), list(manifest.get("figure_formats", figs.FORMATS)))
+        if recorded != (True, list(formats)):
+            writer.update_manifest(outdir, {"figures_drawn": True, "figure_formats": list(formats)})
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return [outdir / "figures" / n for n in names]

@@ -307,8 +307,7 @@ def _write_result(result, outdir, manifest, title, *, figures, build_params, for
             stored = Stored.read(tmp, build_params, manifest=manifest)
             written += [f"figures/{n}" for n in draw_figures(tmp / "figures", figures, stored, formats)]
         manifest = dict(manifest, outputs=sorted(written))
-        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True, default=str) + "\n",
-                                           encoding="utf-8")
+        (tmp / "manifest.json").write_text(manifest_text(manifest), encoding="utf-8")
         with lock(outdir):
             recover(outdir)
             check_replaceable(outdir, manifest.get("id"))
@@ -371,6 +370,22 @@ def load_result(outdir: Path) -> "Result":
     if cl.is_file():
         res.claims = pd.read_csv(cl, keep_default_na=False)
     return res
+
+
+def manifest_text(manifest: dict) -> str:
+    """A run's manifest.json as written (sorted keys, two-space indent, one newline at the end)."""
+    return json.dumps(manifest, indent=2, sort_keys=True, default=str) + "\n"
+
+
+def update_manifest(experiment_outdir: Path, changes: dict) -> None:
+    """Rewrite ``manifest.json`` of a stored run with ``changes`` applied, atomically (``figures --no-pdf``
+    records which formats are there)."""
+    path = Path(experiment_outdir) / "manifest.json"
+    with lock(Path(experiment_outdir)):
+        m = read_manifest(Path(experiment_outdir)) or {}
+        tmp = path.with_name(f".manifest.json.tmp-{os.getpid()}")
+        tmp.write_text(manifest_text({**m, **changes}), encoding="utf-8")
+        os.replace(tmp, path)
 
 
 def add_robustness(experiment_outdir: Path, robustness: dict[str, float]) -> None:

@@ -22,6 +22,8 @@ gives its trailing arguments.  numba is optional: ``available()`` says whether i
 """
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 
 from .. import _numba
@@ -69,10 +71,8 @@ def warm() -> None:
     if _WARM or not available():
         return
     _WARM = True
-    if not _needs_compile():
-        _compile_all()
-        return
-    with _numba.compile_progress("Text S5 kernels", _KERNEL_MODULES):
+    with (_numba.compile_progress("Text S5 kernels", _KERNEL_MODULES) if _needs_compile()
+          else contextlib.nullcontext()):
         _compile_all()
 
 
