@@ -6,6 +6,8 @@ every kernel source file).
 """
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from .._numba import njit
@@ -15,13 +17,46 @@ ERROR_ORDER = 4   # order of the embedded solution whose difference is the error
 FAC_MAX = 10.0    # the largest step growth (scipy's MAX_FACTOR)
 
 
-def tableau():
-    """scipy's RK45 (Dormand-Prince 5(4)) coefficients: A, B, C, E, P (dense output)."""
-    from scipy.integrate._ivp.rk import RK45  # function-local: scipy.integrate only when a run starts (start-up time)
+def _scipy_tableau():
+    from scipy.integrate._ivp.rk import RK45  # function-local: importing scipy.integrate costs ~0.4 s
 
-    return (np.ascontiguousarray(RK45.A, float), np.ascontiguousarray(RK45.B, float),
-            np.ascontiguousarray(RK45.C, float), np.ascontiguousarray(RK45.E, float),
-            np.ascontiguousarray(RK45.P, float))
+    return tuple(np.ascontiguousarray(m, float) for m in (RK45.A, RK45.B, RK45.C, RK45.E, RK45.P))
+
+
+def _stored_tableau_path() -> str:
+    """Where scipy's tableau is kept between processes: beside numba's cache (NUMBA_CACHE_DIR, else the
+    package's ``__pycache__``), named by the installed scipy's version, whose tableau it is."""
+    from importlib.metadata import version
+
+    root = os.environ.get("NUMBA_CACHE_DIR") or os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                             "__pycache__")
+    return os.path.join(root, f"rk45-tableau-scipy-{version('scipy')}.npz")
+
+
+def tableau():
+    """scipy's RK45 (Dormand-Prince 5(4)) coefficients: A, B, C, E, P (dense output).
+
+    They are read from scipy (so the compiled step is scipy's to the bit) once per scipy version, and then
+    from a copy kept beside numba's cache: importing scipy.integrate for five small arrays was a third of
+    a short run's start-up. A copy that cannot be written or read is no error: scipy is asked again."""
+    path = _stored_tableau_path()
+    try:
+        with np.load(path) as z:
+            return tuple(np.ascontiguousarray(z[k], float) for k in _TABLEAU_KEYS)
+    except (OSError, KeyError, ValueError):
+        pass
+    arrays = _scipy_tableau()
+    try:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        tmp = f"{path}.tmp-{os.getpid()}.npz"
+        np.savez(tmp, **dict(zip(_TABLEAU_KEYS, arrays)))
+        os.replace(tmp, path)  # whole or not at all, for a process reading it at the same time
+    except OSError:
+        pass
+    return arrays
+
+
+_TABLEAU_KEYS = ("A", "B", "C", "E", "P")
 
 
 @njit(cache=True)

@@ -18,7 +18,6 @@ from dataclasses import dataclass, replace
 from typing import Callable
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ...params import choice, integer, quantity
 from .. import stability as st
@@ -176,6 +175,8 @@ def calibrate_amplitude(P: RobotParams, s: RunSettings, target: float, *, max_fa
             if abs(v - target) <= rel_tol * abs(target):
                 raise _CloseEnough(a)
         return (v if np.isfinite(v) else -1.0 - abs(target)) - target
+
+    from scipy.optimize import brentq  # here, not at the top: scipy.optimize costs ~0.4 s to import
 
     try:
         x = brentq(f, np.log(lo), np.log(hi), xtol=1e-12, maxiter=maxiter, disp=False)
