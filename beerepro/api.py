@@ -372,4 +372,5 @@ def figures(ref: str, *, results: str | Path | None = None, pdf: bool = True) ->
 
 
 # the searches (identify, fragility) live in their own module; re-exported here
-from .api_search import FRAGILITY_COMMITTED, IDENTIFY, fragility, fragility_summary, identify  # noqa: E402,F401,I001
+from .api_search import FRAGILITY_COMMITTED, IDENTIFY, fragility, fragility_summary, identify, identify_experiment  # noqa: E402,F401,I001
+from .api_search import READINGS as IDENTIFY_READINGS  # noqa: E402,F401

@@ -11,11 +11,24 @@ from .api_base import _engine, _executor, experiments
 from .errors import SpecError
 
 IDENTIFY = {"swim": "swim-identify"}  # model -> the experiment that identifies it
+#: the readings of an identification: ``all`` is IDENTIFY's experiment (every observation, both models);
+#: each other is its own experiment ID-<reading> (its spec says what differs), whose files carry the reading
+#: in their names: ``fig-s2`` and ``movies`` fit a subset and predict the rest (observations.FITS);
+#: ``body-added-mass`` searches the shipped model with the body's rotational added inertia, a model variant;
+#: ``actuator-cap`` holds the drive to the quoted actuator's torque
+READINGS = ("all", "fig-s2", "movies", "body-added-mass", "actuator-cap")
+
+
+def identify_experiment(model: str, reading: str = "all") -> str:
+    """The experiment of ``reading`` of ``model``'s identification: swim-identify, swim-identify-fig-s2, ..."""
+    base = IDENTIFY.get(model, model)
+    return base if reading == "all" else f"{base}-{reading}"
 
 
 def identify(model: str, *, starts: int | None = None, seed: int | None = None, results: str | Path | None = None,
              executor: str = "serial", workers: int | None = None, scheduler: str | None = None,
-             data_dir: str | Path | None = None, params: dict[str, Any] | None = None, commit: bool = False):
+             data_dir: str | Path | None = None, params: dict[str, Any] | None = None, commit: bool = False,
+             reading: str = "all"):
     """Search ``model``'s unstated constants (experiment ``swim-identify`` with ``search`` on).
 
     Writes ROOT/swim-identify/ and the identified sets to ``data_dir``: swim_identified.csv,
@@ -23,7 +36,9 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
     versions).  ``data_dir`` defaults to ROOT/identified/, beside the results; with ``commit`` it is
     experiments/data/, where `run swim-identify` reads the committed identification (replaced only when
     asked).  ``params`` overrides other parameters of the spec (e.g. a shorter ``duration`` for a quick
-    test).  Returns the run's outcome, the files written and what they replaced (``{file: its former
+    test).  ``reading`` (:data:`READINGS`) picks the experiment: swim-identify, or swim-identify-<reading>
+    (files swim_identified_<reading>*), e.g. a fit to Fig. S2 alone whose held-out observations that
+    experiment checks as predictions.  Returns the run's outcome, the files written and what they replaced (``{file: its former
     manifest's seed and starts}``, empty when nothing was there).
     """
     import json
@@ -34,14 +49,18 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
     if model not in IDENTIFY:
         raise SpecError(f"nothing to identify called {model!r}; known: {', '.join(IDENTIFY)}", param="model",
                         origin="option")
+    if reading not in READINGS:
+        raise SpecError(f"no reading {reading!r} of an identification; known: {', '.join(READINGS)}",
+                        param="reading", origin="option")
     ov: dict[str, Any] = {**(params or {}), "search": True}
     ov.update({k: v for k, v in (("starts", starts), ("seed", seed)) if v is not None})
     runner = _engine()
-    resolved = runner.prepare(IDENTIFY[model], ov)
+    experiment = identify_experiment(model, reading)
+    resolved = runner.prepare(experiment, ov, reads_inputs=False)  # the search writes the files its check reads
     root = Path(results) if results is not None else runner.default_results_root()
     where = Path(data_dir) if data_dir is not None else resolved.path.parent / "data" if commit else \
         root / "identified"
-    stem = f"{model}_identified"
+    stem = f"{model}_identified" + ("" if reading == "all" else f"_{reading}")
     files = {"best": f"{stem}.csv", "samples": f"{stem}_samples.csv", "stops": f"{stem}_starts.csv",
              "front": f"{stem}_front.csv", "sensitivity": f"{stem}_pilot.csv"}
     from beerepro.engine.store.writer import check_writable  # start-up time
@@ -59,7 +78,7 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
             replaced = {str(old): "an unreadable manifest"}
     # the search has its own home, ROOT/swim-identify/ (a later `run swim-identify` replaces it with the check)
     out = runner.execute(resolved, results_root=root, force=True, executor=_executor(executor, workers, scheduler),
-                         outdir=root / IDENTIFY[model])
+                         outdir=root / experiment)
     where.mkdir(parents=True, exist_ok=True)
     for table, name in files.items():
         write_csv(out.tables[table] if table != "stops" else out.tables["starts"][
@@ -76,8 +95,8 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
             "refine_starts", "refine_sigma", "refine_evaluations", "drive_target_speed",
             "feasible_margin", "speed_tolerance", "drive_cap", "duration", "flight_duration", "screen_rtol",
             "screen_paper_solver", "rtol", "solver", "paper_solver", "paper_rtol", "confirm_samples", "flight_solver",
-            "flight_rtol")
-    meta = {"experiment": resolved.id, "seed": resolved.seed, **{k: p[k] for k in keys},
+            "flight_rtol", "fit_on", "models", "body_added_inertia", "body_length")
+    meta = {"experiment": resolved.id, "seed": resolved.seed, **{k: p[k] for k in keys if k in p},
             "files": sorted(files.values()), "versions": {k: ver(k) for k in ("beerepro", "numpy", "scipy", "SALib",
                                                                                "numba", "cma")}}
     (where / f"{stem}.json").write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n", encoding="utf-8")
@@ -87,7 +106,8 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
 # experiments too slow to sample on every run (the Text S5 simulators, and freefall: its 64 samples took over
 # a quarter of an hour of CPU): `fragility --all` reads their committed samples (experiments/data/fragility_ID.*,
 # written by `fragility ID --commit`) and skips them when there are none
-FRAGILITY_COMMITTED = ("swim", "swim-sweep", "hover", "freefall", "swim-identify", "swim-sweep-identified")
+FRAGILITY_COMMITTED = ("swim", "swim-sweep", "hover", "freefall", "swim-identify", "swim-sweep-identified",
+                       *(f"swim-identify-{r}" for r in READINGS[1:]))
 
 
 def fragility(ref: str | Path | None, *, samples: int = 64, seed: int = 0, method: str = "lhs",

@@ -26,7 +26,8 @@ def identify():
 
 
 @identify.command("swim", epilog="\b\nExamples:\n  beerepro identify swim --starts 4 --seed 3 --results /tmp/out\n"
-                                 "  beerepro identify swim --starts 50 --executor process --commit")
+                                 "  beerepro identify swim --starts 50 --executor process --commit\n"
+                                 "  beerepro identify swim --reading fig-s2 --starts 4 --seed 3 --results /tmp/out")
 @click.option("--starts", type=click.IntRange(min=1), default=None,
               help="CMA-ES starts per model (default: the spec's `starts`).")
 @click.option("--samples", "old_samples", type=click.IntRange(min=1), default=None, hidden=True,
@@ -34,10 +35,15 @@ def identify():
 @click.option("--seed", type=click.IntRange(min=0), default=None, help="Seed of the starts and of CMA-ES.")
 @click.option("--commit", is_flag=True, help="Write the identified sets into experiments/data/, replacing the "
               "committed identification that `run swim-identify` checks (else they go to RESULTS/identified/).")
+@click.option("--reading", type=click.Choice(list(api.IDENTIFY_READINGS)), default="all", show_default=True,
+              help="Which search: every observation, both models (swim-identify); or the experiment "
+              "swim-identify-READING: fitted to Fig. S2 alone or to Movies S1, S5, S6 alone (the rest are then "
+              "predictions), the body's rotational added inertia (a model variant), or the drive capped at the "
+              "quoted actuator's torque.")
 @results_option
 @with_executor
 @user_errors
-def identify_swim(starts, old_samples, seed, commit, results, executor, workers, scheduler):
+def identify_swim(starts, old_samples, seed, commit, reading, results, executor, workers, scheduler):
     """Identify the Text S5 model (both models) against Fig. S2, Movies S1, S5, S6.
 
     CMA-ES from many starts, the drive solved at every point for the 9 Hz ascent target.  Writes
@@ -49,9 +55,9 @@ def identify_swim(starts, old_samples, seed, commit, results, executor, workers,
         click.echo("note: --samples is the old name of --starts (CMA-ES starts per model)", err=True)
         starts = old_samples
     _FLAGS.update(starts="--starts", seed="--seed")
-    _RUNNING.append("swim-identify")
+    _RUNNING.append(api.identify_experiment("swim", reading))
     out, written, replaced = api.identify("swim", starts=starts, seed=seed, results=results, executor=executor,
-                                          workers=workers, scheduler=scheduler, commit=commit)
+                                          workers=workers, scheduler=scheduler, commit=commit, reading=reading)
     _print_outcome(out)
     click.echo("identified set -> " + ", ".join(str(p) for p in written))
     for path, what in replaced.items():

@@ -17,6 +17,10 @@ description: >
   observation and checks the claims.
 params:
   search: {value: false, description: "false: check the committed identified set; `beerepro identify swim` sets true"}
+  fit_on: {value: all, description: "the observations the search fits: all of the new design (the previous design's 5 Hz plunge judged beside); swim-identify-fig-s2 and swim-identify-movies fit a subset and predict the rest"}
+  models: {value: both, description: "the models searched and checked: both (the paper's as printed and the shipped one), or one of them"}
+  body_added_inertia: {value: 0, description: "the body's rotational added inertia in water, a model variant (0: none, as in the paper's model and the shipped one); swim-identify-body-added-mass sets 1"}
+  body_length: {value: 20 mm, description: "height of the body along z_b for the flat-plate estimate of that added inertia: the airframe with the gas chamber below it, about 2 cm (an estimate; issue 23's flat-plate estimate takes a 2 cm body)"}
   starts: {value: 50, description: "CMA-ES starts per model (beerepro identify swim --starts N)"}
   start_evaluations: {value: 32, description: "model evaluations allowed per start (4 generations of 8)"}
   popsize: {value: 8, description: "CMA-ES population per generation"}

@@ -86,7 +86,9 @@ CONCRETE = {
     "beerepro fit ID --help": ["beerepro fit scale --help"],
     "beerepro generate [NAME] [--seed N] [--out FILE]": ["beerepro generate",
                                                          "beerepro generate pose --seed 3 --out /tmp/plates.csv"],
-    "beerepro identify swim [--starts N] [--seed S] [--commit]": ["beerepro identify swim --starts 2 --seed 3 --commit"],
+    "beerepro identify swim --reading NAME": ["beerepro identify swim --reading body-added-mass"],
+    "beerepro identify swim [--starts N] [--seed S] [--commit] [--reading NAME]": [
+        "beerepro identify swim --starts 2 --seed 3 --commit", "beerepro identify swim --reading movies --starts 2"],
     "beerepro fragility ID": ["beerepro fragility freefall"],
     "beerepro diff DIR_A DIR_B [--rtol R] [--atol A] [--all]": [
         "beerepro diff results/fig-s4 /tmp/other-results/fig-s4 --rtol 1e-6 --atol 0 --all"],
@@ -325,8 +327,8 @@ def parse(argv: list[str]) -> None:
         cli._fit_extra(p["name"], list(sub.args), inputs, ov)
         missing = [str(f) for f in inputs.values() if not Path(f).is_file()]
         assert not missing, f"no such file: {missing}"
-    elif words[-1] == "swim":       # identify swim
-        refs = ["swim-identify"]
+    elif words[-1] == "swim":       # identify swim: the experiment of the reading asked for
+        refs = [api.identify_experiment("swim", p.get("reading") or "all")]
     elif words[-1] == "generate":   # NAME is a generator
         names = [g[0] for g in api.generators()]
         assert not refs or refs[0] in names, f"no generator {refs[0]!r}; there are {names}"
@@ -348,7 +350,9 @@ def test_example_parses(ex, in_project):
 
 # ---- run: every example that takes seconds ---------------------------------------------------------------
 
-_MINUTES = {"fig-s12", "stability-map", "swim-sweep", "swim-sweep-identified", "freefall", "swim-identify"}
+_MINUTES = {"fig-s12", "stability-map", "swim-sweep", "swim-sweep-identified", "freefall", "swim-identify",
+            "swim-identify-fig-s2", "swim-identify-movies", "swim-identify-body-added-mass",
+            "swim-identify-actuator-cap"}
 
 
 def parse_only_reason(argv: tuple) -> str | None:

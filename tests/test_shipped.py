@@ -58,7 +58,8 @@ def test_every_generator_has_its_shipped_file():
 #: the Text S5 experiments that simulate the same robot: their assumptions (value, range, source) and
 #: the stated model constants they share must be one and the same, or the identified set, the sweep and
 #: the hover check would each describe a different robot
-TEXT_S5 = ("swim", "swim-sweep", "hover", "swim-identify", "swim-sweep-identified")
+TEXT_S5 = ("swim", "swim-sweep", "hover", "swim-identify", "swim-sweep-identified", "swim-identify-fig-s2",
+           "swim-identify-movies", "swim-identify-body-added-mass", "swim-identify-actuator-cap")
 #: params that legitimately differ between those experiments (what is run, not what is simulated)
 RUN_PARAMS = {"frequency", "duration", "fluid_density", "steady_periods", "samples_per_period", "solver", "rtol",
               "initial_roll", "initial_pitch", "initial_yaw", "backend"}

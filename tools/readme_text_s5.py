@@ -120,11 +120,51 @@ def render(data_dir: Path = REPO / "experiments" / "data", values: Path = REPO /
                   f"{q['budget']} of the {q['starts']} starts stopped on their budget, so this shows nothing about "
                   f"whether one exists.")
         lines.append(s_)
+    lines += _held_out(data_dir, values)
     lines += ["", "The identified sets are in `experiments/data/swim_identified.csv`, the drive included (pass a row "
               "back with `beerepro run swim --set NAME=VALUE ...`); `results/swim-identify/` holds every point, the "
               "starts, the feasible sets and their extent per unknown, the front and the figures, and "
               "`swim-sweep-identified` runs the frequency sweep of Fig. S12 F under a model's set.", "", END]
     return "\n".join(lines)
+
+
+READINGS = (("fig-s2", "Fig. S2 at 9 Hz alone"), ("movies", "Movies S1, S5 and S6 alone"),
+            ("body-added-mass", "every observation; the body's rotational added inertia added (a model variant)"),
+            ("actuator-cap", "every observation; the drive at most the quoted actuator's torque"))
+
+
+def _held_out(data_dir: Path, values: Path) -> list[str]:
+    """The other readings of the search (issue 23, items 4 and 6): each fitted to a subset, or of a model
+    variant, its best set judged on every observation, from experiments/data/swim_identified_<reading>* and
+    the check runs' rows of values-baseline.csv and claims-baseline.csv; a reading not committed is left out."""
+    have = [r for r in READINGS if (data_dir / f"swim_identified_{r[0]}.json").is_file()]
+    if not have:
+        return []
+    claims = pd.read_csv(values.with_name("claims-baseline.csv"))
+    out = ["", "**Other readings.** The same search fitted to a subset of the observations, its best set then run "
+           "at the others (`swim-identify-fig-s2`, `swim-identify-movies`), the same search of a model variant "
+           "(`swim-identify-body-added-mass`) and with the drive capped (`swim-identify-actuator-cap`); `beerepro identify swim --reading NAME` runs one. An observation "
+           "the search fits is a round trip (met, or a discrepancy); one it leaves out is a prediction with an "
+           "ordinary verdict:", ""]
+    out.append("| fitted to | model | points (starts) | sets meeting the fit, confirmed | smallest 9 Hz pitch of the "
+               "reruns | predictions (held-out observation: verdict) |")
+    out.append("|---|---|---|---|---|---|")
+    for reading, label in have:
+        meta = json.loads((data_dir / f"swim_identified_{reading}.json").read_text(encoding="utf-8"))
+        samples = pd.read_csv(data_dir / f"swim_identified_{reading}_samples.csv")
+        cc = claims[claims["experiment"] == f"swim-identify-{reading}"].set_index("claim_id")["verdict"]
+        for key, mlabel in MODELS:
+            d = samples[samples["model"] == key]
+            if d.empty:
+                continue
+            srch, ref = d[d["stage"] == "search"], d[d["stage"] == "reference"]
+            pred = [(c.split("-predicts-", 1)[1].rsplit(f"-{key}", 1)[0], v) for c, v in cc.items()
+                    if "-predicts-" in c and c.endswith(f"-{key}")]
+            out.append(f"| {label} ({meta['starts']} starts, seed {meta['seed']}) | {mlabel.split(' (')[0]} | "
+                       f"{len(srch)} ({srch['start'].nunique()}) | {int(ref['feasible'].astype(bool).sum())} of "
+                       f"{len(ref)} | {_f(ref['pitch_amplitude_9hz_deg'].min())}° | "
+                       + ("; ".join(f"{o}: {v}" for o, v in pred) or "—") + " |")
+    return out
 
 
 def splice(readme: str, block: str) -> str:

@@ -25,8 +25,9 @@ from beerepro.engine.spec.registry import Input, analysis
 from beerepro.engine.store.result import Result
 from beerepro.engine.spec.units import to_si
 from beerepro.engine.store.quantities import factor_from_si, fmt_q, in_unit, si_of
-from ..params import choice, flag
+from ..params import choice, flag, quantity
 from ..physics.dynamics.kinematics import ITHETA
+from ..physics.dynamics.params import body_added_inertia
 from ..physics.identify import constrained as cs, observations as obs_mod, workflow as wf
 from ..physics.identify.observations import ObservationSettings
 from ..physics.identify.workflow import SearchSettings, conclusion, model_settings
@@ -49,7 +50,7 @@ INPUTS = {
                     ranges={"start": (0, 1e6, "(start number)"), "generations": (0, 1e9, "(generations)"),
                             "refines": (-1, 1e6, "(start number)")}),
     "front": Input(("model", "target_ascent_speed_cm_s", "pitch_amplitude_deg"), doc="the 9 Hz front of that "
-                   "search", numeric=(), optional=True),
+                   "search (a header alone where the search drew none)", numeric=(), optional=True, may_be_empty=True),
     "pilot": Input(("model", "parameter", "S1_pitch_9hz"), doc="the pilot's sensitivity of the 9 Hz pitch",
                    numeric=(), optional=True),
 }
@@ -58,6 +59,34 @@ INPUTS = {
 @dataclass(frozen=True, kw_only=True)
 class IdentifyParams(SwimParams, ObservationSettings, SearchSettings):
     search: bool = flag("run the search (beerepro identify swim); false: check the committed identified set")
+    models: str = choice("both", *(m for m, _ in MODELS), doc="the models searched and checked: both, or one",
+                         default="both")
+    body_added_inertia: float = quantity("1", "factor on the body's rotational added inertia in the fluid "
+                                         "(physics.dynamics.params.body_added_inertia; 0: none, as in the paper's "
+                                         "model)", min=0.0, max=10.0, default=0.0)
+    body_length: float = quantity("mm", "height of the body along z_b, the flat plates of that estimate",
+                                  positive=True, default=20e-3)
+
+    def robot_params(self, planform=None):
+        """The model's constants, the body's pitch and roll inertia raised by its rotational added inertia in
+        the fluid when the variant is on (``body_added_inertia`` > 0; it scales with the fluid's density, so in
+        air it all but vanishes)."""
+        P = super().robot_params(planform)
+        if self.body_added_inertia <= 0:
+            return P
+        ixx, iyy = body_added_inertia(self.fluid_density, self.body_length, self.body_area_x, self.body_area_y)
+        f = self.body_added_inertia
+        return replace(P, body_inertia=(P.body_inertia[0] + f * ixx, P.body_inertia[1] + f * iyy, P.body_inertia[2]))
+
+
+def models_of(p) -> tuple[tuple[str, float], ...]:
+    """The (model, wing_added_mass) pairs a run searches and checks (``models``)."""
+    return tuple((m, w) for m, w in MODELS if p.models in ("both", m))
+
+
+def _present(samples: pd.DataFrame) -> list[str]:
+    """The models a samples frame holds, in MODELS order."""
+    return [m for m, _ in MODELS if (samples["model"] == m).any()]
 
 
 def slug(unit: str) -> str:
@@ -77,10 +106,18 @@ def unknowns(ctx) -> dict[str, tuple[float, float, str]]:
 
 
 
-def _merits(df: pd.DataFrame) -> np.ndarray:
-    """The search's merit (:func:`~..physics.identify.constrained.merit`) of every row of a samples frame."""
-    V = np.nan_to_num(df[["violation_" + o for o in obs_mod.SEARCH_CONSTRAINTS]].to_numpy(float), nan=0.0)
-    return np.array([cs.merit(f, v) for f, v in zip(df["objective"].to_numpy(float), V)], float)
+def _fit_objective(df: pd.DataFrame, fit: str) -> np.ndarray:
+    """The merit's objective of every row under ``fit``: the 9 Hz pitch over its bound where the fit holds it,
+    else 0 (workflow.Point.fit_objective)."""
+    f = df["objective"].to_numpy(float)
+    return f if obs_mod.OBJECTIVE in obs_mod.FITS[fit] else np.zeros_like(f)
+
+
+def _merits(df: pd.DataFrame, fit: str = "all") -> np.ndarray:
+    """The search's merit (:func:`~..physics.identify.constrained.merit`) of every row of a samples frame,
+    under the observations ``fit`` holds (observations.FITS)."""
+    V = np.nan_to_num(df[["violation_" + o for o in obs_mod.fit_constraints(fit)]].to_numpy(float), nan=0.0)
+    return np.array([cs.merit(f, v) for f, v in zip(_fit_objective(df, fit), V)], float)
 
 
 #: the written units of the columns of tables/samples.csv that are not an unknown's (:func:`sample_units`)
@@ -125,7 +162,7 @@ def _search_tables(ms: wf.ModelSearch, unk) -> dict[str, pd.DataFrame]:
     front = pd.DataFrame([{"model": r["model"], "set_of_sample": r["set_of_sample"],
                            "target_ascent_speed_cm_s": r["target_ascent_speed"], "ascent_speed_cm_s": r["ascent_speed"],
                            "actuator_amplitude" + slug("uN*m"): r["drive"], "pitch_amplitude_deg": r["pitch_amplitude"],
-                           "drive_converged": r["drive_converged"]} for r in ms.front])
+                           "drive_converged": r["drive_converged"]} for r in ms.front], columns=FRONT_COLUMNS)
     pilot = pd.DataFrame({"model": ms.model, "parameter": ms.free, "S1_pitch_9hz": ms.pilot.first_order,
                           "corner_start": [j in ms.corner for j in range(len(ms.free))]})
     return {"samples": df.assign(sample=np.arange(len(df)), of_sample=-1), "reference": ref, "front": front,
@@ -145,7 +182,7 @@ def _search(ctx, p, names, unk) -> list[tuple[wf.ModelSearch, dict[str, pd.DataF
         return smp.rbd_fast_indices(ranges(free), U, y, ctx.seed)["S1"]
 
     out = []
-    for model, w in MODELS:
+    for model, w in models_of(p):
         ms = wf.search_model(ctx.map, p, model, w, names, unk, ctx.seed, design=design, first_order=first_order)
         out.append((ms, _search_tables(ms, unk)))
     return out
@@ -218,7 +255,7 @@ def accuracy(written: pd.DataFrame) -> pd.DataFrame:
     """
     rows = []
     cols = (("pitch_amplitude_9hz_deg", "deg"), ("ascent_speed_9hz_cm_s", "cm/s"), ("objective", "1"))
-    for model, _ in MODELS:
+    for model in _present(written):
         d = written[written["model"] == model]
         ref = d[d["stage"] == "reference"]
         scr = d.set_index("sample").loc[ref["of_sample"]] if len(ref) else d.iloc[:0]
@@ -233,7 +270,7 @@ def accuracy(written: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _best_rows(samples, names, unk):
+def _best_rows(samples, names, unk, fit: str = "all"):
     """The identified set of each model (SI, written in each row's unit: :data:`BEST_UNITS`): the reference
     rerun that is feasible with the largest margin (else the smallest merit), with the drive it was solved for,
     each value rounded to the digits written (:func:`written_digits`)."""
@@ -242,7 +279,7 @@ def _best_rows(samples, names, unk):
         d = samples[(samples["model"] == model) & (samples["stage"] == "reference")]
         if d.empty:
             continue
-        k = int(np.lexsort((_merits(d), ~d["feasible"].to_numpy(bool)))[0])
+        k = int(np.lexsort((_merits(d, fit), ~d["feasible"].to_numpy(bool)))[0])
         r = d.iloc[k]
         for n in ["actuator_amplitude"] + [n for n in names if n != "actuator_amplitude"]:
             rows.append((model, n, written_digits(r[n + slug(unk[n][2])], unk[n][2]), unk[n][2], unk[n][0], unk[n][1]))
@@ -254,7 +291,7 @@ def distinct_feasible(samples: pd.DataFrame, names, unk, min_distance: float = 0
     """The feasible reference reruns (SI, as ``samples``), one per distinct set: a set closer than
     ``min_distance`` (RMS over the unknowns of the unit cube) to one already listed is the same set."""
     out = []
-    for model, _ in MODELS:
+    for model in _present(samples):
         d = samples[(samples["model"] == model) & (samples["stage"] == "reference") & samples["feasible"].astype(bool)]
         d = d.iloc[np.argsort(d["objective"].to_numpy(float), kind="stable")]
         kept: list[np.ndarray] = []
@@ -279,7 +316,7 @@ def extent(samples: pd.DataFrame, names, unk, pinned_fraction: float) -> pd.Data
     when that span is under ``pinned_fraction`` of the range while other unknowns span more (the fraction of
     the numbers as written, in the row's unit)."""
     rows = []
-    for model, _ in MODELS:
+    for model in _present(samples):
         d = samples[(samples["model"] == model) & (samples["stage"] == "search") & samples["feasible"].astype(bool)]
         for n in names:
             if n == "actuator_amplitude":
@@ -297,16 +334,17 @@ def extent(samples: pd.DataFrame, names, unk, pinned_fraction: float) -> pd.Data
     return pd.DataFrame(rows)
 
 
-def starts_table(samples: pd.DataFrame, stops: pd.DataFrame | None) -> pd.DataFrame:
+def starts_table(samples: pd.DataFrame, stops: pd.DataFrame | None, fit: str = "all") -> pd.DataFrame:
     """One row per start and model: its best point (every unknown, as ``samples`` holds it), the converged
     objective, every constraint's violation there, feasible, and how the start stopped (from the committed
     stops)."""
     d = samples[samples["stage"] == "search"]
     rows = []
     for (model, start), g in d.groupby(["model", "start"], sort=True):
-        k = int(np.lexsort((_merits(g), ~g["feasible"].to_numpy(bool)))[0])
+        merits = _merits(g, fit)
+        k = int(np.lexsort((merits, ~g["feasible"].to_numpy(bool)))[0])
         r = g.iloc[k].to_dict()
-        r.update({"evaluations": int(len(g)), "merit": float(_merits(g)[k])})
+        r.update({"evaluations": int(len(g)), "merit": float(merits[k])})
         rows.append(r)
     t = pd.DataFrame(rows)
     if stops is not None and len(t):
@@ -336,7 +374,7 @@ def swim_identify(ctx) -> Result:
             for _, q in parts], ignore_index=True)
         n = 0
         fixed = []  # sample numbers unique over both models
-        for model, _ in MODELS:
+        for model in _present(samples):
             d = samples[samples["model"] == model]
             fixed.append(d.assign(sample=d["sample"] + n, of_sample=np.where(d["of_sample"] >= 0, d["of_sample"] + n, -1)))
             n += len(d)
@@ -348,7 +386,7 @@ def swim_identify(ctx) -> Result:
         sens = pd.concat([q["pilot"] for _, q in parts], ignore_index=True)
         shown = samples.assign(**{c: in_unit(samples[c].to_numpy(float), u)
                                   for c, u in declared(samples, sample_units(names, unk)).items()})
-        best = _best_rows(samples, names, unk)
+        best = _best_rows(samples, names, unk, p.fit_on)
         written = as_written(best, BEST_UNITS)  # the set as swim_identified.csv will hold it
     else:
         written, samples = _committed(ctx)
@@ -362,7 +400,7 @@ def swim_identify(ctx) -> Result:
         stops = ctx.data.get("starts")
         front = in_si(ctx.data.get("front", pd.DataFrame(columns=FRONT_COLUMNS)), FRONT_UNITS)
         sens = ctx.data.get("pilot", pd.DataFrame())
-    sets = [(model, w, identified_values(written, model)) for model, w in MODELS if (written["model"] == model).any()]
+    sets = [(model, w, identified_values(written, model)) for model, w in models_of(p) if (written["model"] == model).any()]
     fixed_point = obs_mod.SolvedPoint(p.target_ascent_speed, p.speed_tolerance, 0.0, np.inf, lazy_bound=np.inf,
                                       solve=False)
     again = ctx.map(obs_mod.measure_solved, [(model_settings(p, w), v, p, fixed_point, True) for _, w, v in sets],
@@ -373,7 +411,7 @@ def swim_identify(ctx) -> Result:
     units = sample_units(names, unk)
     res.add_table("samples", samples, units=declared(samples, units))
     res.add_table("best", best, row_units=BEST_UNITS)
-    starts = starts_table(samples, stops)
+    starts = starts_table(samples, stops, p.fit_on)
     res.add_table("starts", starts, units=declared(starts, units))
     feasible = distinct_feasible(samples, names, unk)
     res.add_table("feasible", feasible, units=declared(feasible, units))
@@ -383,7 +421,7 @@ def swim_identify(ctx) -> Result:
     res.add_table("accuracy", accuracy(shown), row_units=ACCURACY_UNITS)
     res.add_table("mechanism", mechanism(ctx, p, sets, unk), units=MECHANISM_UNITS, row_units={"value": "unit"})
     _report(res, p, samples, sets, again, spread, front)
-    return _calibrated(res)
+    return _calibrated(res, p.fit_on)
 
 
 def mechanism(ctx, p, sets, unk) -> pd.DataFrame:
@@ -404,11 +442,27 @@ MECHANISM_UNITS = {"pitch_amplitude_deg": "deg", "ascent_speed_cm_s": "cm/s"}
 
 
 
+def _held_out(res: Result, p, ref: pd.DataFrame, key: str) -> None:
+    """What a fit on a subset predicts over all it found: for every observation the fit left out, the share of
+    the reference reruns feasible under the fit that meet it (NaN when there are none), and how many there are."""
+    ok = ref[ref["feasible"].astype(bool)]
+    res.add_value(f"fit_feasible_sets_{key}", float(len(ok)), description="reference reruns meeting every "
+                  "observation the fit holds")
+    for o in obs_mod.observation_ids():
+        if o in obs_mod.FITS[p.fit_on]:
+            continue
+        v = (np.maximum(0.0, ok["objective"].to_numpy(float) - 1.0) if o == obs_mod.OBJECTIVE
+             else ok["violation_" + o].to_numpy(float))  # the pitch bound's shortfall is the objective's excess
+        res.add_value(f"share_meeting_{o.replace('-', '_')}_{key}", float(np.mean(v == 0)) if v.size else float("nan"),
+                      description=f"share of the sets fitted to {p.fit_on} (confirmed at the reference settings) that "
+                      f"meet {o}, which the fit did not use")
+
+
 def _report(res: Result, p, samples, sets, again, spread, front) -> None:
     rows, traj = [], []
     have = {model: (m, ls) for (model, _, _), m, ls in zip(sets, again, spread)}
     none = {"median": np.nan, "p05": np.nan, "p95": np.nan, "runs": 0}
-    for model, _ in MODELS:
+    for model, _ in models_of(p):
         m, ls = have.get(model, ({"status": "no set"}, none))
         key = model.replace("-", "_")
         m = dict(m)
@@ -438,7 +492,12 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         st = st[st["model"] == model]
         conv = int(st["stop"].map(cs.converged_stop).sum()) if "stop" in st else 0
         min_obj = float(st["objective"].min()) if len(st) else float("nan")
-        decided = conclusion(n_feas, nstarts, conv, min_obj)
+        if obs_mod.OBJECTIVE in obs_mod.FITS[p.fit_on]:
+            excess = min_obj
+        else:  # no pitch objective: infeasible only if every start's best still violates a fitted observation
+            viol = st[["violation_" + o for o in obs_mod.fit_constraints(p.fit_on)]].to_numpy(float)
+            excess = 1.0 + float(np.nan_to_num(viol, nan=1.0).sum(axis=1).min()) if len(st) else float("nan")
+        decided = conclusion(n_feas, nstarts, conv, excess)
         decided_prev = 1.0 if n_prev else (0.0 if decided == 0.0 else float("nan"))
         res.add_value(f"feasible_{key}", decided, basis="calibrated",
                       description="1: a set meeting every observation of the new design (Fig. S2, Movie S6, Movie "
@@ -455,6 +514,8 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         drive = m.get("drive", np.nan)
         res.add_value(f"drive_over_rated_{key}", drive / p.rated_torque if p.rated_torque > 0 else float("nan"),
                       description="the identified set's drive as a multiple of the quoted actuator's torque")
+        if p.fit_on != "all":
+            _held_out(res, p, ref, key)
         ff = front[front["model"] == model] if len(front) else front
         if len(ff):
             fr = ff.groupby("target_ascent_speed_cm_s")["pitch_amplitude_deg"].min()
@@ -469,10 +530,16 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
             verdict = (f"no set found; every one of the {nstarts} starts converged, the smallest 9 Hz pitch amplitude "
                        f"over its bound is {min_obj:.3g}")
         else:
-            verdict = (f"no set found, and {nstarts - conv} of {nstarts} starts stopped on their budget, so this "
-                       f"shows nothing about whether one exists")
-        evidence = (f"{nstarts} starts of CMA-ES ({len(search_rows)} points, the drive solved for "
-                    f"{fmt_q(p.drive_target_speed, 'cm/s', '.3g')} at each): {verdict}. Identified set: 9 Hz pitch "
+            budget = int((st["stop"] == "budget").sum()) if "stop" in st else nstarts - conv
+            unconfirmed = int((st["stop"] == "feasible").sum()) if "stop" in st else 0
+            verdict = (f"no set found, and {budget} of {nstarts} starts stopped on their budget"
+                       + (f" ({unconfirmed} more stopped on a screened point the reference reruns did not confirm)"
+                          if unconfirmed else "") + ", so this shows nothing about whether one exists")
+        how = (f"the drive solved for {fmt_q(p.drive_target_speed, 'cm/s', '.3g')} at each"
+               if obs_mod.solves_drive(p.fit_on) else "the drive searched as an unknown")
+        fitted = "" if p.fit_on == "all" else f", fitted to {', '.join(obs_mod.FITS[p.fit_on])} alone"
+        evidence = (f"{nstarts} starts of CMA-ES ({len(search_rows)} points, {how}{fitted}): {verdict}. "
+                    f"Identified set: 9 Hz pitch "
                     f"amplitude {fmt_q(m.get('pitch_amplitude_swim', np.nan), 'deg', '.3g', bare=True)} deg at "
                     f"{fmt_q(m.get('ascent_speed_swim', np.nan), 'cm/s', '.3g')} with a drive "
                     f"{drive / p.rated_torque:.2g} times the quoted actuator torque; lift/weight in air "
@@ -507,14 +574,15 @@ class _Under:
         return getattr(self._ctx, name)
 
 
-def _calibrated(res: Result) -> Result:
+def _calibrated(res: Result, fit: str = "all") -> Result:
     """Every value here rests on a parameter set fitted to the paper's observations: basis ``calibrated``
     (the engine adds what it records on top: a user's data would still win), fitted to every observation
-    the identification fits, so a claim of one of them is a round trip."""
+    the identification fits (observations.FITS[fit]), so a claim of one of them is a round trip, and a claim
+    of an observation the fit left out is a prediction with an ordinary verdict."""
     for v in res.values.values():
         if v.basis in ("paper", "assumed"):
             v.basis = "calibrated"
-    res.fitted(obs_mod.FITTED)
+    res.fitted(obs_mod.FITS[fit])
     return res
 
 

@@ -22,6 +22,22 @@ def _param(s, name):
     return s.params[name] if isinstance(s.params, dict) else getattr(s.params, name)
 
 
+def _models(s) -> list[str]:
+    """The models the results hold (a reading may search one), in MODELS order: one panel column each."""
+    t = s.tables["samples"]
+    have = [m for m in MODELS if len(t) and (t["model"] == m).any()]
+    return have or list(MODELS)
+
+
+def _label(s, model: str) -> str:
+    """A model's name on a panel, with the body's added inertia when the run's variant has it."""
+    try:
+        body = float(_param(s, "body_added_inertia")) > 0
+    except (KeyError, AttributeError):
+        body = False
+    return f"{model} model" + (" + body added inertia" if body else "")
+
+
 def _plot_framed(ax, x, y, xlim, ylim, **kw) -> int:
     """Plot the points inside the frame ``xlim`` x ``ylim`` as they are, and each point beyond it as a
     triangle on the frame's edge pointing the way it lies (so that a zoomed panel still shows every point);
@@ -48,7 +64,9 @@ def identify_front(s):
     (black), the front of the best sets re-solved across the Fig. S2 A band (red), and the paper's
     observation (the shaded box: 1-3 cm/s, under 5°)."""
     t, front = s.tables["samples"], s.tables["front"]
-    fg, axes = figs.new(1, 2, width=figs.DOUBLE, height=2.8, sharey=True)
+    models = _models(s)
+    fg, axes = figs.new(1, len(models), width=figs.DOUBLE * len(models) / 2, height=2.8, sharey=True, squeeze=False)
+    axes = axes[0]
     # the samples' 9 Hz columns are written in the front's units (the front declares them)
     speed, angle = s.unit("front", "target_ascent_speed_cm_s"), s.unit("front", "pitch_amplitude_deg")
     lo = in_unit(_param(s, "target_ascent_speed") - _param(s, "ascent_tolerance"), speed)
@@ -56,7 +74,7 @@ def identify_front(s):
     lim = in_unit(_param(s, "pitch_limit"), angle)
     # a fixed frame around the paper's box; the points beyond it are drawn on its edge and counted
     xlim, ylim = (-1.5, 4.5), (0.0, max(4 * lim, 1.0))
-    for ax, model in zip(axes, MODELS):
+    for ax, model in zip(axes, models):
         d = t[(t["model"] == model) & (t["stage"] == "search")]
         ax.fill_between([lo, hi], 0, lim, color="C2", alpha=0.15, lw=0)
         beyond = _plot_framed(ax, d["ascent_speed_9hz_cm_s"], d["pitch_amplitude_9hz_deg"], xlim, ylim,
@@ -72,7 +90,7 @@ def identify_front(s):
         ax.plot([in_unit(_param(s, "target_ascent_speed"), speed)], [lim], "*", color="C2", ms=9, mec="k", mew=0.5)
         ax.set_xlabel(f"ascent speed at 9 Hz ({s.symbol('front', 'target_ascent_speed_cm_s')})")
         unsolved = int((~(np.isfinite(d["ascent_speed_9hz_cm_s"]) & np.isfinite(d["pitch_amplitude_9hz_deg"]))).sum())
-        ax.set_title(f"{model} model\n{len(d)} search points, {beyond} beyond the frame"
+        ax.set_title(f"{_label(s, model)}\n{len(d)} search points, {beyond} beyond the frame"
                      + (f", {unsolved} unsolved" if unsolved else ""), fontsize=7, loc="left")
         ax.set_xlim(*xlim)
     axes[0].set_ylabel(f"pitch amplitude at 9 Hz ({s.symbol('front', 'pitch_amplitude_deg')})")
@@ -96,8 +114,11 @@ def identify_extents(s):
     units = dict(zip(e["parameter"], e["unit"]))
     row = {name: i for i, name in enumerate(names)}
     # the labels at the style's tick size (7 pt), the figure tall enough for one per row
-    fg, axes = figs.new(1, 2, width=figs.DOUBLE, height=max(2.4, 0.8 + 0.135 * len(names)), sharey=True)
-    for ax, model in zip(axes, MODELS):
+    models = _models(s)
+    fg, axes = figs.new(1, len(models), width=figs.DOUBLE * (1 + len(models)) / 3,
+                        height=max(2.4, 0.8 + 0.135 * len(names)), sharey=True, squeeze=False)
+    axes = axes[0]
+    for ax, model in zip(axes, models):
         d = e[e["model"] == model].reset_index(drop=True)
         b = st[st["model"] == model] if len(st) else st
         for _, r in d.iterrows():
@@ -117,12 +138,12 @@ def identify_extents(s):
     axes[0].set_yticklabels([f"{p.replace('_', ' ')} ({_unit_text(units[p])})" if units[p] != "1"
                              else p.replace("_", " ") for p in names])
     axes[0].set_ylim(len(names) - 0.5, -0.5)  # the first unknown at the top
-    for ax, model in zip(axes, MODELS):
+    for ax, model in zip(axes, models):
         d = e[e["model"] == model]
         ax.set_xlim(-0.03, 1.03)
         ax.set_xlabel("fraction of the range")
         n = int(d["feasible_points"].max()) if len(d) else 0
-        ax.set_title(f"{model} model: {n} feasible points" if n else f"{model} model: no feasible point found",
+        ax.set_title(f"{_label(s, model)}: {n} feasible points" if n else f"{_label(s, model)}: no feasible point found",
                      fontsize=7, loc="left")
     for ax, letter in zip(axes, "AB"):
         figs.panel_label(ax, letter)
@@ -134,10 +155,13 @@ def identify_mechanism(s):
     """The identified set of each model with one unknown moved across its range, the others held: the 9 Hz
     pitch amplitude (top) and ascent speed (bottom) against the fraction of the range."""
     t = s.tables["mechanism"]
-    fg, axes = figs.new(2, 2, width=figs.DOUBLE, height=3.6, sharex=True)
+    if not len(t):
+        return None  # mechanism_points 0: no table, so no figure
+    models = _models(s)
+    fg, axes = figs.new(2, len(models), width=figs.DOUBLE * len(models) / 2, height=3.6, sharex=True, squeeze=False)
     angle, speed = s.unit("mechanism", "pitch_amplitude_deg"), s.unit("mechanism", "ascent_speed_cm_s")
     lim = in_unit(_param(s, "pitch_limit"), angle)
-    for m, model in enumerate(MODELS):
+    for m, model in enumerate(models):
         d = t[t["model"] == model] if len(t) else t
         for k, (name, g) in enumerate(d.groupby("parameter", sort=False) if len(d) else []):
             g = g.sort_values("level")
@@ -148,7 +172,7 @@ def identify_mechanism(s):
         lo = in_unit(_param(s, "target_ascent_speed") - _param(s, "ascent_tolerance"), speed)
         hi = in_unit(_param(s, "target_ascent_speed") + _param(s, "ascent_tolerance"), speed)
         axes[1, m].axhspan(lo, hi, color="C2", alpha=0.15, lw=0)
-        axes[0, m].set_title(f"{model} model, identified set, one unknown moved", fontsize=7, loc="left")
+        axes[0, m].set_title(f"{_label(s, model)}, identified set, one unknown moved", fontsize=7, loc="left")
         axes[0, m].set_ylabel(f"pitch amplitude at 9 Hz ({s.symbol('mechanism', 'pitch_amplitude_deg')})")
         axes[1, m].set_ylabel(f"ascent speed at 9 Hz ({s.symbol('mechanism', 'ascent_speed_cm_s')})")
         axes[1, m].set_xlabel("fraction of the unknown's range")
@@ -163,14 +187,15 @@ def identify_mechanism(s):
 def identify_trajectories(s):
     """Height and body pitch of each model's identified set at the low, swimming and high frequency, from rest."""
     t = s.tables["trajectories"]
-    fg, axes = figs.new(2, 2, width=figs.DOUBLE, height=3.4, sharex=True)
-    for m, model in enumerate(MODELS):
+    models = _models(s)
+    fg, axes = figs.new(2, len(models), width=figs.DOUBLE * len(models) / 2, height=3.4, sharex=True, squeeze=False)
+    for m, model in enumerate(models):
         d = t[t["model"] == model]
         for f, style in zip(sorted(d["frequency_hz"].unique()), (":", "-", "--")):
             dd = d[d["frequency_hz"] == f]
             axes[0, m].plot(dd["t_s"], dd["z_mm"], style, color="k", lw=0.8, label=f"{f:g} Hz")
             axes[1, m].plot(dd["t_s"], dd["pitch_deg"], style, color="C3", lw=0.8, label=f"{f:g} Hz")
-        axes[0, m].set_title(f"{model} model, identified set", fontsize=7)
+        axes[0, m].set_title(f"{_label(s, model)}, identified set", fontsize=7)
         axes[0, m].set_ylabel(f"height ({s.symbol('trajectories', 'z_mm')})")
         axes[1, m].set_ylabel(f"body pitch ({s.symbol('trajectories', 'pitch_deg')})")
         axes[1, m].set_xlabel("time (s)")

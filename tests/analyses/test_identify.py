@@ -255,3 +255,97 @@ def test_the_lift_in_air_is_read_over_tiny_changes_of_the_drive():
     assert same["p05"] == same["median"] == same["p95"] and same["failed"] == 0
     spread = ob.lift_spread(job + (tuple(1e-9 * np.linspace(-1, 1, 5)),))
     assert spread["p05"] <= spread["median"] <= spread["p95"] and spread["runs"] == 5
+
+
+@pytest.mark.slow
+def test_a_fit_on_the_movies_searches_the_drive_and_predicts_fig_s2(tmp_path):
+    """Issue 23, item 6: fitted to Movies S1, S5 and S6 alone, the drive is an unknown of the search (never
+    solved), there is no 9 Hz front, the files carry the fit in their names, and the claims of Fig. S2, which
+    the fit did not use, are predictions (fitted to nothing), while the fitted ones are round trips."""
+    from beerepro.physics.identify.observations import FITS
+
+    out, files, _ = api.identify("swim", starts=2, seed=5, results=tmp_path, params={**RUN, **OBS, **SEARCH},
+                                 reading="movies")
+    assert [f.name for f in files] == [f.replace("swim_identified", "swim_identified_movies") for f in FILES] + [
+        "swim_identified_movies.json"]
+    assert json.loads(files[-1].read_text())["fit_on"] == "movies"
+    s = out.tables["samples"]
+    search = s[s["stage"] == "search"]
+    assert (search["drive_runs"] == 0).all()                     # never solved
+    assert search["actuator_amplitude_unm"].nunique() > 1        # but searched
+    assert out.tables["front"].empty
+    for r in out.claims.itertuples():
+        fitted = set(filter(None, str(r.fitted_to).replace("nan", "").split(";")))
+        if "-predicts-" in r.claim_id:
+            assert not fitted, r.claim_id
+            assert r.verdict in ("reproduced", "discrepancy", "not-checkable")
+        elif "-fits-" in r.claim_id:      # one observation the fit holds: a round trip on that one
+            observed = r.claim_id.split("-fits-", 1)[1].rsplit("-paper", 1)[0].rsplit("-added-mass", 1)[0]
+            assert fitted == {observed} and observed in FITS["movies"], r.claim_id
+            assert r.verdict != "reproduced"
+        else:                             # feasible: every observation the fit holds
+            assert fitted == set(FITS["movies"]), r.claim_id
+            assert r.verdict != "reproduced"
+
+
+def test_a_search_does_not_need_the_files_it_writes(tmp_path):
+    """The search of a reading that was never committed starts without its files; a check of it is refused
+    in one line naming the missing file."""
+    from beerepro.engine.store.layout import EXPERIMENTS_DIR_ENV
+
+    exp = _copy_of_experiments(tmp_path)
+    for f in (exp / "data").glob("swim_identified_movies*"):
+        f.unlink()
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(EXPERIMENTS_DIR_ENV, str(exp))
+        resolved = runner.prepare("swim-identify-movies", {"search": True}, reads_inputs=False)
+        assert "identified" not in resolved.inputs
+        with pytest.raises(SpecError, match="data file not found.*swim_identified_movies.csv"):
+            runner.prepare("swim-identify-movies")
+
+
+def test_the_readings_specs_are_what_their_generator_writes(tmp_path):
+    """swim-identify-<reading>.yaml are written from swim-identify.yaml (tools/identify_holdout_specs.py): the
+    committed ones must be what it writes now, so an edit of the box or the settings reaches every reading."""
+    import shutil
+    import subprocess
+    import sys
+
+    from ..conftest import REPO
+
+    (tmp_path / "experiments").mkdir()
+    shutil.copy(EXPERIMENTS / "swim-identify.yaml", tmp_path / "experiments")
+    subprocess.run([sys.executable, str(REPO / "tools" / "identify_holdout_specs.py"), str(tmp_path)], check=True,
+                   capture_output=True)
+    written = sorted(p.name for p in (tmp_path / "experiments").glob("swim-identify-*.yaml"))
+    assert written == sorted(p.name for p in EXPERIMENTS.glob("swim-identify-*.yaml"))
+    for name in written:
+        assert (tmp_path / "experiments" / name).read_bytes() == (EXPERIMENTS / name).read_bytes(), name
+
+
+def test_the_body_variant_adds_flat_plate_inertia_in_water_only():
+    """physics.dynamics.params.body_added_inertia by hand, and IdentifyParams.robot_params adding it to the
+    pitch and roll inertia in proportion to the fluid's density (0 when the variant is off)."""
+    import math
+    from dataclasses import replace
+
+    from beerepro.analyses.text_s5_identify import IdentifyParams
+    from beerepro.physics.dynamics.params import body_added_inertia
+
+    # a 20 mm body, 120 mm^2 sides, in water: pi * 1000 * 0.02^3 * 120e-6 / 128 = 2.356e-8 kg m^2, about 3x the
+    # dry pitch inertia of 8e-9
+    ixx, iyy = body_added_inertia(1000.0, 0.02, 120e-6, 150e-6)
+    assert iyy == pytest.approx(math.pi * 1000 * 0.02 ** 3 * 120e-6 / 128, rel=1e-12)
+    assert ixx == pytest.approx(iyy * 150 / 120, rel=1e-12)  # roll moves the side normal to y_b
+    assert body_added_inertia(0.0, 0.02, 120e-6, 120e-6) == (0.0, 0.0)
+    assert body_added_inertia(1000.0, 0.04, 120e-6, 120e-6)[1] == pytest.approx(8 * iyy * 120 / 120)  # L^3
+    p = api.show("swim-identify").params
+    base = IdentifyParams(**{k: v for k, v in p.items() if k in IdentifyParams.__dataclass_fields__})
+    off = base.robot_params()
+    on = replace(base, body_added_inertia=1.0).robot_params()
+    add = body_added_inertia(base.fluid_density, base.body_length, base.body_area_x, base.body_area_y)
+    assert on.body_inertia[1] == pytest.approx(off.body_inertia[1] + add[1], rel=1e-12)
+    assert on.body_inertia[0] == pytest.approx(off.body_inertia[0] + add[0], rel=1e-12)
+    assert on.body_inertia[2] == off.body_inertia[2]
+    air = replace(base, body_added_inertia=1.0, fluid_density=1.2).robot_params()
+    assert air.body_inertia[1] - off.body_inertia[1] == pytest.approx(add[1] * 1.2 / base.fluid_density, rel=1e-9)

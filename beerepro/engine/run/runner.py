@@ -451,13 +451,13 @@ def provenance_unit(resolved: "spec_mod.Resolved", name: str) -> str:
 
 
 def prepare(ref: str | Path, overrides: dict[str, Any] | None = None, inputs: dict[str, Path] | None = None,
-            user_fit: bool = False) -> "spec_mod.Resolved":
+            user_fit: bool = False, reads_inputs: bool = True) -> "spec_mod.Resolved":
     from beerepro.engine.spec import spec as spec_mod  # start-up time
 
     spec, path, lines = spec_mod.load(ref)
     if user_fit and not spec.inputs and not inputs:
         raise SpecError(f"experiment {spec.id!r} takes no data; run it without data instead", where=str(path))
-    resolved = spec_mod.resolve(spec, path, lines, overrides, inputs, user_fit)
+    resolved = spec_mod.resolve(spec, path, lines, overrides, inputs, user_fit, reads_inputs)
     spec_mod.precheck(resolved)
     resolved.quick_key = quick_key(path, overrides, inputs, user_fit)
     return resolved

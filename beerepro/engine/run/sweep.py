@@ -124,6 +124,11 @@ def _stop(pool: ProcessPoolExecutor) -> None:
             pass
     for p in procs:
         p.join(timeout=5)
+    # the pool's manager thread closes its wake-up pipe as it ends; the interpreter's exit hook writes to that
+    # pipe, and when the two race the exit prints "Exception ignored ... Bad file descriptor". Let it end first.
+    manager = getattr(pool, "_executor_manager_thread", None)
+    if manager is not None and manager is not threading.current_thread():
+        manager.join(timeout=5)
 
 
 class DaskExecutor:

@@ -217,6 +217,8 @@ def read_table(path: Path, decl: Input, *, label: str | None = None) -> pd.DataF
         raise SpecError(f"missing column(s) {', '.join(missing)}; the file has: {_columns_text(df.columns)}",
                         where=f"{where}:{n_comments + 1}", key=missing[0])
     if df.empty:
+        if decl.may_be_empty:
+            return df
         raise SpecError("data file has a header but no rows", where=where)
     numeric = decl.numeric_columns()
     first_data_line = n_comments + 2  # 1-based line of first data row

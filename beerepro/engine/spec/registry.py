@@ -44,6 +44,7 @@ class Input:
     # {column: (low, high, unit)}; a value outside it is refused at its line (a typo, or a file of other units)
     ranges: dict[str, tuple[float, float, str]] = field(default_factory=dict)
     integer: tuple[str, ...] = ()  # numeric columns that hold whole numbers (a frame, a count)
+    may_be_empty: bool = False  # a header without rows is a valid file (a table a search left empty)
 
     def __post_init__(self):
         numeric = self.numeric_columns()

@@ -235,8 +235,11 @@ def _shipped_file(p: Path) -> bool:
 
 
 def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str, Any] | None = None,
-            inputs: dict[str, Path] | None = None, user_fit: bool = False) -> Resolved:
+            inputs: dict[str, Path] | None = None, user_fit: bool = False, reads_inputs: bool = True) -> Resolved:
     """Check ``spec`` against its analysis and convert everything to SI.
+
+    ``reads_inputs=False``: the run will not read its optional inputs (a search that writes the files a
+    later check reads), so an optional input whose file does not exist yet is left out, not refused.
 
     ``overrides`` maps a param/assumption name (or ``sweep.NAME``, or ``seed``)
     to a raw value (number, unit string, or for sweeps a list).
@@ -349,8 +352,12 @@ def resolve(spec: Spec, path: Path, lines: dict[tuple, int], overrides: dict[str
         if name not in adef.inputs:
             raise SpecError(f"analysis {adef.name!r} takes no input {name!r}", where=_where(path, lines, ("inputs", name)),
                             key=f"inputs.{name}")
-    for name, p in ipaths.items():
+    for name, p in list(ipaths.items()):
         if not p.is_file():
+            if not reads_inputs and name not in given and adef.inputs[name].optional:
+                del ipaths[name]
+                basis.pop(name, None)
+                continue
             if name in given:
                 raise SpecError(f"data file not found: {p}", param=name, origin="input")
             raise SpecError(f"data file not found: {p}", where=_where(path, lines, ("inputs", name, "path")),

@@ -18,7 +18,7 @@ FAC_MAX = 10.0    # the largest step growth (scipy's MAX_FACTOR)
 
 
 def _scipy_tableau():
-    from scipy.integrate._ivp.rk import RK45  # function-local: importing scipy.integrate costs ~0.4 s
+    from scipy.integrate._ivp.rk import RK45  # function-local for start-up time: scipy.integrate costs ~0.4 s
 
     return tuple(np.ascontiguousarray(m, float) for m in (RK45.A, RK45.B, RK45.C, RK45.E, RK45.P))
 
@@ -26,7 +26,7 @@ def _scipy_tableau():
 def _stored_tableau_path() -> str:
     """Where scipy's tableau is kept between processes: beside numba's cache (NUMBA_CACHE_DIR, else the
     package's ``__pycache__``), named by the installed scipy's version, whose tableau it is."""
-    from importlib.metadata import version
+    from importlib.metadata import version  # function-local for start-up time
 
     root = os.environ.get("NUMBA_CACHE_DIR") or os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                                              "__pycache__")

@@ -15,6 +15,8 @@ Frames (a convention of this implementation; Fig. S11A is only drawn):
 """
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
@@ -198,6 +200,20 @@ class RobotParams(ModelConstants):
     @classmethod
     def field_names(cls) -> tuple[str, ...]:
         return tuple(f.name for f in fields(cls))
+
+
+def body_added_inertia(fluid_density: float, body_length: float, area_x: float, area_y: float) -> tuple[float, float]:
+    """The body's rotational added inertia in a fluid (kg m^2) about x_b (roll) and y_b (pitch): a model variant,
+    not the paper's model, which has none (Text S5.3.1 gives the body translational added mass only).
+
+    Each side of the body is taken as a flat plate of height ``body_length`` along z_b turning about its
+    middle. In potential flow an ellipse of semi-axes a, b turning in its plane of motion carries an added
+    moment of inertia (π/8) ρ (a² − b²)² per unit span (Newman, Marine Hydrodynamics, 1977: the ellipse's added-mass coefficients); a plate
+    (b → 0) of chord L carries π ρ L⁴ / 128, so a plate of area S = L w carries π ρ L³ S / 128. Pitch (about
+    y_b) moves the side normal to x_b (area S_x) broadside, roll moves the side normal to y_b (S_y).
+    """
+    k = math.pi * fluid_density * body_length ** 3 / 128.0
+    return k * area_y, k * area_x
 
 
 @dataclass(frozen=True)

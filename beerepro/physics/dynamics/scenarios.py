@@ -176,7 +176,7 @@ def calibrate_amplitude(P: RobotParams, s: RunSettings, target: float, *, max_fa
                 raise _CloseEnough(a)
         return (v if np.isfinite(v) else -1.0 - abs(target)) - target
 
-    from scipy.optimize import brentq  # here, not at the top: scipy.optimize costs ~0.4 s to import
+    from scipy.optimize import brentq  # here for start-up time: scipy.optimize costs ~0.4 s to import
 
     try:
         x = brentq(f, np.log(lo), np.log(hi), xtol=1e-12, maxiter=maxiter, disp=False)

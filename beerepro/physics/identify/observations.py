@@ -138,6 +138,45 @@ SEARCH_CONSTRAINTS = ("fig-s2a-ascent-2cm-s", "movie-s6-high-frequency-upright",
 PREVIOUS_DESIGN = ("movie-s5-low-frequency-plunges",)
 #: what the search fits (its merit): the constraints and the 9 Hz pitch bound, not the previous design's plunge
 FITTED = SEARCH_CONSTRAINTS + ("fig-s2b-pitch-under-5deg",)
+#: the observation whose shortfall is the merit's objective when a fit holds it (else the objective is 0)
+OBJECTIVE = "fig-s2b-pitch-under-5deg"
+#: what each reading of the identification fits; the observations it leaves out it predicts (issue 23, item 6):
+#: ``all`` fits every observation of the new design (the previous design's 5 Hz plunge is judged beside);
+#: ``fig-s2`` fits Fig. S2 at 9 Hz alone (ascent and pitch) and predicts Movies S1, S5 and S6; ``movies`` fits
+#: Movies S1, S5 and S6 (5 Hz, 11 Hz and air) with the drive a free unknown, and predicts Fig. S2
+FITS = {
+    "all": FITTED,
+    "fig-s2": (ASCENT, OBJECTIVE),
+    "movies": ("movie-s5-low-frequency-plunges", "movie-s6-high-frequency-upright",
+               "movie-s6-high-frequency-ascends", "movie-s1-lift-carries-weight"),
+}
+#: the observations that need the runs at 5 Hz, 11 Hz and in air (the rest are read from the 9 Hz run)
+OTHER_RUNS = ("movie-s5-low-frequency-plunges", "movie-s6-high-frequency-upright", "movie-s6-high-frequency-ascends",
+              "movie-s1-lift-carries-weight")
+
+
+def fit_constraints(fit: str) -> tuple[str, ...]:
+    """The observations a fit holds as constraints: all it fits but the objective, in the order of
+    SEARCH_CONSTRAINTS + PREVIOUS_DESIGN."""
+    held = set(FITS[fit]) - {OBJECTIVE}
+    return tuple(o for o in SEARCH_CONSTRAINTS + PREVIOUS_DESIGN if o in held)
+
+
+def solves_drive(fit: str) -> bool:
+    """A fit that holds Fig. S2 A's ascent solves the drive for it at every point; one that does not (``movies``)
+    leaves the drive a free unknown, since the ascent target is what it predicts."""
+    return ASCENT in FITS[fit]
+
+
+def lazy_bound(fit: str) -> float:
+    """Where a search point runs 5 Hz, 11 Hz and air (pitch amplitude at most this many times its limit): a fit
+    with the pitch objective and one of those observations runs them near the bound (2); a fit that holds none
+    of them never runs them while searching (0: the reference reruns still do, as predictions); a fit without
+    the pitch objective runs them everywhere."""
+    others = any(o in FITS[fit] for o in OTHER_RUNS)
+    if OBJECTIVE not in FITS[fit]:
+        return float("inf")
+    return 2.0 if others else 0.0
 
 
 def measure_solved(job: tuple) -> dict:
@@ -189,7 +228,8 @@ def measure_solved(job: tuple) -> dict:
     out.update({"ascent_speed_low": nan, "max_tilt_low": nan, "final_rise_low": nan, "ascent_speed_high": nan,
                 "max_tilt_high": nan, "lift_to_weight_air": nan, "others_run": False})
     pitch = m["pitch_amplitude"]
-    if np.isfinite(pitch) and pitch <= sp.lazy_bound * o.pitch_limit:
+    # lazy_bound inf (a fit without the pitch objective) runs them everywhere, a failed 9 Hz run included
+    if sp.lazy_bound == np.inf or (np.isfinite(pitch) and pitch <= sp.lazy_bound * o.pitch_limit):
         Pa = replace(P, actuator_amplitude=a)
         for tag, f in (("low", o.low_frequency), ("high", o.high_frequency)):
             mm, sim = _swim(Pa, s, f, True)

@@ -26,6 +26,7 @@ import numpy as np
 from ...params import choice, integer, quantity
 from ..dynamics import scenarios
 from . import constrained as cs
+from . import observations as obs
 from .observations import PREVIOUS_DESIGN, SEARCH_CONSTRAINTS, SolvedPoint, measure_solved, search_judgement
 
 #: ``run_map(function, jobs, stage=label) -> results``, in the order of ``jobs``
@@ -78,6 +79,9 @@ class SearchSettings:
                                     max=1000, default=5)
     pinned_fraction: float = quantity("1", "an unknown is pinned when the feasible points span less than this "
                                       "fraction of its range", positive=True, max=1.0, default=0.1)
+    fit_on: str = choice(*obs.FITS, doc="which observations the search fits (observations.FITS): all of the new "
+                         "design, Fig. S2 at 9 Hz alone, or Movies S1, S5 and S6 alone; the others are predicted",
+                         default="all")
 
     @property
     def front_speeds(self):
@@ -161,11 +165,31 @@ class Point:
     measured: dict
     objective: float
     violations: dict
+    fit: str = "all"  # which observations feasibility is judged on (observations.FITS)
+
+    @property
+    def fit_objective(self) -> float:
+        """The merit's objective under the fit: the 9 Hz pitch over its bound when the fit holds it, else 0."""
+        return self.objective if obs.OBJECTIVE in obs.FITS[self.fit] else 0.0
+
+    @property
+    def fit_violations(self) -> np.ndarray:
+        """The violations of the fit's constraints (observations.fit_constraints), in that order."""
+        return np.array([self.violations[o] for o in obs.fit_constraints(self.fit)], float)
+
+    @property
+    def search_violations(self) -> np.ndarray:
+        """The fit's violations as CMA-ES ranks them. A NaN (a run the point skipped) counts 0 under a fit with
+        the pitch objective, whose value then ranks the point (skipped runs are those of points far above the
+        pitch bound); under a fit without it, it counts a whole tolerance, since nothing else would tell a
+        skipped or failed run from a met observation."""
+        return np.nan_to_num(self.fit_violations, nan=0.0 if obs.OBJECTIVE in obs.FITS[self.fit] else 1.0)
 
     @property
     def feasible(self) -> bool:
-        new = [self.violations[o] for o in SEARCH_CONSTRAINTS]
-        return bool(np.all(np.isfinite(new)) and cs.feasible(self.objective, np.nan_to_num(new, nan=1.0)))
+        """Meets every observation the fit holds (NaN, a run skipped, is not met)."""
+        new = self.fit_violations
+        return bool(np.all(np.isfinite(new)) and cs.feasible(self.fit_objective, np.nan_to_num(new, nan=1.0)))
 
 
 def point_row(model: str, stage: str, start: int, values: dict[str, float], pt: Point) -> dict:
@@ -223,9 +247,13 @@ def search_model(run_map: RunMap, p, model: str, w: float, names, unk: Box, seed
     and ``first_order(free, design, y)``), CMA-ES from every start with the drive solved per point, the
     reference reruns of each start's best point, and the front at 9 Hz."""
     drive = unk[DRIVE]
-    free = [n for n in names if n != DRIVE]
+    solve = obs.solves_drive(p.fit_on)
+    free = [n for n in names if n != DRIVE or not solve]  # a fit that does not solve the drive searches it
     cap = min(drive[1], p.drive_cap) if p.drive_cap > 0 else drive[1]
-    sp = SolvedPoint(p.drive_target_speed, p.speed_tolerance, drive[0], cap)
+    if not solve and p.drive_cap > 0:
+        unk = {**unk, DRIVE: (drive[0], max(drive[0], cap), drive[2])}
+    sp = SolvedPoint(p.drive_target_speed, p.speed_tolerance, drive[0], cap, solve=solve,
+                     lazy_bound=obs.lazy_bound(p.fit_on))
     spec = model_settings(p, w, screen=True)
     pl = pilot(run_map, p, free, unk, w, design(free), lambda U, y: first_order(free, U, y))
     corner = [int(j) for j in np.argsort(-pl.first_order, kind="stable")[:p.corner_dimensions]]
@@ -236,10 +264,10 @@ def search_model(run_map: RunMap, p, model: str, w: float, names, unk: Box, seed
         jobs = [(spec, physical_values(u, free, unk, p.wing_mass), p, replace(sp, guess=h)) for u, h in zip(us, hints)]
         out = []
         for u, m in zip(us, run_map(measure_solved, jobs, stage="identify search")):
-            pt = Point(u, m, *judge(p, m))
+            pt = Point(u, m, *judge(p, m), fit=p.fit_on)
             log.append(pt)
-            v = np.array([0.0 if not np.isfinite(pt.violations[o]) else pt.violations[o] for o in SEARCH_CONSTRAINTS])
-            out.append((pt.objective, v, None if m.get("status", "").startswith("invalid") else m.get("drive_used")))
+            v = pt.search_violations
+            out.append((pt.fit_objective, v, None if m.get("status", "").startswith("invalid") else m.get("drive_used")))
         return out
 
     first, second = cs.multistart(evaluate, starts, sigma0=p.sigma0, popsize=p.popsize,
@@ -253,7 +281,7 @@ def search_model(run_map: RunMap, p, model: str, w: float, names, unk: Box, seed
     merit = {k: r.best_merit if r.best_at >= 0 else math.inf for k, r in zip(best_of_start, outcome.runs) if k >= 0}
     order = sorted(merit, key=lambda k: (merit[k], k))
     reference = _reference(run_map, p, model, w, free, unk, sp, log, outcome, order[:p.confirm_samples])
-    front = _front(run_map, p, model, spec, free, unk, sp, log, order[:p.front_sets])
+    front = _front(run_map, p, model, spec, free, unk, sp, log, order[:p.front_sets]) if solve else []
     return ModelSearch(model, free, sp, outcome, samples, reference, front, pl, corner, best_of_start)
 
 
@@ -271,7 +299,7 @@ def _reference(run_map, p, model, w, free, unk, sp, log, outcome, picks) -> list
     measured = run_map(measure_solved, jobs, stage="identify reference") if jobs else []
     rows = []
     for k, m in zip(kept, measured):
-        pt = Point(log[k].u, m, *judge(p, m))
+        pt = Point(log[k].u, m, *judge(p, m), fit=p.fit_on)
         row = point_row(model, "reference", int(outcome.start_of[k]), physical_values(pt.u, free, unk, p.wing_mass), pt)
         rows.append(dict(row, of_sample=k))
     return rows
