@@ -190,3 +190,40 @@ def test_each_start_knows_where_its_best_point_is():
         merits = [cs.merit(*out.values[k]) for k in own]
         assert r.best_at == own[int(np.argmin(merits))]  # the first of its smallest merits
         assert np.array_equal(out.points[r.best_at], r.best) and cs.merit(*out.values[r.best_at]) == r.best_merit
+
+
+# ----------------------------------------------------------------------------- the movies' reading: no objective
+
+def _feasibility_evaluator(limit, upright):
+    """The toy as the movies' reading searches (observations.FITS["movies"]): the drive is the last unknown,
+    not solved; no objective (0); the pitch bound and the upright threshold are constraints, graded by
+    their shortfall; nothing holds the speed (Fig. S2 A is what that reading predicts)."""
+    def evaluate(us, hints=None):
+        out = []
+        for u in us:
+            x, a = np.asarray(u[:tm.D]), 2.0 * u[tm.D]
+            p = tm.pitch(x, a)
+            out.append((0.0, np.array([max(0.0, p / limit - 1.0) / 0.1, max(0.0, upright - x[5]) / 0.1]), None))
+        return out
+    return evaluate
+
+
+@pytest.mark.slow
+def test_a_search_without_an_objective_recovers_planted_sets_its_restarts_need():
+    """Planted sets in the thin valley, the drive free: the fifty starts find a feasible set for every one,
+    and one start from the centre with the same budget misses some (the mutation this test must catch)."""
+    missed_by_one = 0
+    for k in range(4):
+        rng = np.random.default_rng([7, k])
+        x, target, limit, upright = tm.plant(rng, near_bound=k == 0)
+        ev = _feasibility_evaluator(limit, upright)
+        out = cs.search(ev, cs.corner_starts(50, tm.D + 1, [0, 4, 5], seed=k), sigma0=0.15, popsize=8,
+                        max_evaluations=200, seed=k, stop_when_feasible=1.0)
+        found = [r for r in out.runs if r.feasible]
+        assert found, k
+        f, v, _ = ev([found[0].best])[0]
+        assert cs.feasible(f, v)
+        one = cs.search(ev, np.full((1, tm.D + 1), 0.5), sigma0=0.15, popsize=8, max_evaluations=200 * 50, seed=k,
+                        stop_when_feasible=1.0)
+        missed_by_one += not one.runs[0].feasible
+    assert missed_by_one >= 1
