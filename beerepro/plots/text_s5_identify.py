@@ -29,6 +29,12 @@ def _models(s) -> list[str]:
     return have or list(MODELS)
 
 
+def _width(models) -> float:
+    """A figure's width for one panel column per model: the page's width for two, and room for the axis
+    labels (about two thirds of it) for one."""
+    return figs.DOUBLE * max(len(models), 1.3) / 2
+
+
 def _label(s, model: str) -> str:
     """A model's name on a panel, with the body's added inertia when the run's variant has it."""
     try:
@@ -65,7 +71,7 @@ def identify_front(s):
     observation (the shaded box: 1-3 cm/s, under 5°)."""
     t, front = s.tables["samples"], s.tables["front"]
     models = _models(s)
-    fg, axes = figs.new(1, len(models), width=figs.DOUBLE * len(models) / 2, height=2.8, sharey=True, squeeze=False)
+    fg, axes = figs.new(1, len(models), width=_width(models), height=2.8, sharey=True, squeeze=False)
     axes = axes[0]
     # the samples' 9 Hz columns are written in the front's units (the front declares them)
     speed, angle = s.unit("front", "target_ascent_speed_cm_s"), s.unit("front", "pitch_amplitude_deg")
@@ -158,7 +164,7 @@ def identify_mechanism(s):
     if not len(t):
         return None  # mechanism_points 0: no table, so no figure
     models = _models(s)
-    fg, axes = figs.new(2, len(models), width=figs.DOUBLE * len(models) / 2, height=3.6, sharex=True, squeeze=False)
+    fg, axes = figs.new(2, len(models), width=_width(models), height=3.6, sharex=True, squeeze=False)
     angle, speed = s.unit("mechanism", "pitch_amplitude_deg"), s.unit("mechanism", "ascent_speed_cm_s")
     lim = in_unit(_param(s, "pitch_limit"), angle)
     for m, model in enumerate(models):
@@ -188,7 +194,7 @@ def identify_trajectories(s):
     """Height and body pitch of each model's identified set at the low, swimming and high frequency, from rest."""
     t = s.tables["trajectories"]
     models = _models(s)
-    fg, axes = figs.new(2, len(models), width=figs.DOUBLE * len(models) / 2, height=3.4, sharex=True, squeeze=False)
+    fg, axes = figs.new(2, len(models), width=_width(models), height=3.4, sharex=True, squeeze=False)
     for m, model in enumerate(models):
         d = t[t["model"] == model]
         for f, style in zip(sorted(d["frequency_hz"].unique()), (":", "-", "--")):
