@@ -33,6 +33,8 @@ from ..physics.identify.observations import ObservationSettings
 from ..physics.identify.workflow import SearchSettings, conclusion, model_settings
 from ..plots import text_s5_identify as _figures  # noqa: F401  (registers the figures)
 from .text_s5_sweep import SweepParams, swim_sweep
+from . import resolution
+from ..physics.dynamics import scenarios
 from .text_s5_swim import PLANFORM_INPUT, SwimParams
 from .text_s7_sweep import rounded_in
 
@@ -408,6 +410,7 @@ def swim_identify(ctx) -> Result:
     spread = ctx.map(obs_mod.lift_spread, [(model_settings(p, w), v, p,
                                             tuple(p.lift_perturbation * np.linspace(-1, 1, p.lift_runs)))
                                            for _, w, v in sets], stage="lift spread")
+    _own_numbers(ctx, res, p, sets)
     units = sample_units(names, unk)
     res.add_table("samples", samples, units=declared(samples, units))
     res.add_table("best", best, row_units=BEST_UNITS)
@@ -422,6 +425,30 @@ def swim_identify(ctx) -> Result:
     res.add_table("mechanism", mechanism(ctx, p, sets, unk), units=MECHANISM_UNITS, row_units={"value": "unit"})
     _report(res, p, samples, sets, again, spread, front)
     return _calibrated(res, p.fit_on)
+
+
+def _own_numbers(ctx, res: Result, p, sets) -> None:
+    """Each identified set's 9 Hz pitch amplitude and ascent speed as values, each with its resolution (a rerun at
+    rtol/10 with denser output, and one with the drive 1e-9 larger: analyses.resolution). The claims read only
+    yes/no verdicts, which a small change of the physics under a reading (the body's added inertia, say) does
+    not flip; these numbers it moves, so the values guard holds the check to them."""
+    jobs = []
+    for _, w, v in sets:
+        s = replace(model_settings(p, w), **v, frequency=p.swim_frequency)
+        P, fine = s.robot_params(), resolution.fine_settings(s)
+        jobs += [(P, s), (fine.robot_params(), fine), (resolution.perturbed(P), s)]
+    if not jobs:
+        return
+    with resolution.timed(ctx):
+        rows = ctx.map(scenarios.run_point, jobs, stage="identified sets at 9 Hz, resolution")
+    for i, (model, w, _) in enumerate(sets):
+        coarse, fine, nearby = rows[3 * i: 3 * i + 3]
+        r = resolution.row_resolution(coarse, fine, resolution.fine_settings(model_settings(p, w)).rtol, nearby)
+        key = model.replace("-", "_")
+        res.add_value(f"pitch_amplitude_9hz_{key}", coarse["pitch_amplitude"], "rad", basis="calibrated",
+                      resolution=r.get("pitch_amplitude"), description="the identified set's 9 Hz pitch amplitude")
+        res.add_value(f"ascent_speed_9hz_{key}", coarse["mean_ascent_speed_mps"], "m/s", basis="calibrated",
+                      resolution=r.get("mean_ascent_speed_mps"), description="the identified set's 9 Hz ascent speed")
 
 
 def mechanism(ctx, p, sets, unk) -> pd.DataFrame:
