@@ -49,7 +49,8 @@ def identify_swim(starts, old_samples, seed, commit, reading, results, executor,
     CMA-ES from many starts, the drive solved at every point for the 9 Hz ascent target.  Writes
     results/swim-identify/ and the identified sets, every point, the starts, the front and their manifest
     (swim_identified*) to results/identified/; with --commit to experiments/data/ instead, which
-    `beerepro run swim-identify` checks, saying what they replace.
+    `beerepro run swim-identify` checks, saying what they replace.  With --reading NAME the experiment is
+    swim-identify-NAME and its files swim_identified_NAME*.
     """
     if starts is None and old_samples is not None:
         click.echo("note: --samples is the old name of --starts (CMA-ES starts per model)", err=True)
