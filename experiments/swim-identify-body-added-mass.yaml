@@ -14,7 +14,7 @@ description: >
   with an ordinary verdict.
 params:
   search: {value: false, description: "false: check the committed search (experiments/data/swim_identified_body-added-mass*); `beerepro identify swim --reading body-added-mass` sets true"}
-  fit_on: {value: all, description: "the observations fitted: fig-s2a-ascent-2cm-s, fig-s2b-pitch-under-5deg, movie-s6-high-frequency-upright, movie-s6-high-frequency-ascends, movie-s1-lift-carries-weight; the rest are predictions"}
+  fit_on: {value: all, description: "the observations fitted: fig-s2a-ascent-2cm-s, movie-s6-high-frequency-upright, movie-s6-high-frequency-ascends, movie-s1-lift-carries-weight, fig-s2b-pitch-under-5deg; the rest are predictions"}
   models: {value: added-mass, description: "the models searched and checked: both (the paper's as printed and the shipped one), or one of them"}
   body_added_inertia: {value: 1, description: "the body's rotational added inertia in water, a model variant (0: none, as in the paper's model and the shipped one); swim-identify-body-added-mass sets 1"}
   body_length: {value: 20 mm, description: "height of the body along z_b for the flat-plate estimate of that added inertia: the airframe with the gas chamber below it, about 2 cm (an estimate; issue 23's flat-plate estimate takes a 2 cm body)"}
@@ -196,7 +196,7 @@ inputs:
 seed: 12
 claims:
   - id: body-added-mass-feasible-added-mass
-    observes: [fig-s2a-ascent-2cm-s, fig-s2b-pitch-under-5deg, movie-s6-high-frequency-upright, movie-s6-high-frequency-ascends, movie-s1-lift-carries-weight]
+    observes: [fig-s2a-ascent-2cm-s, movie-s6-high-frequency-upright, movie-s6-high-frequency-ascends, movie-s1-lift-carries-weight, fig-s2b-pitch-under-5deg]
     claim: "Within the ranges of the assumptions, the shipped model with the body's rotational added inertia has a parameter set meeting every observation of the new design (Fig. S2, Movies S1 and S6)."
     where: "Fig. S2 A legend; Fig. S2 B legend; Movie S1 legend; Fig. S8; Movies S5, S6 legends"
     paper_value: true

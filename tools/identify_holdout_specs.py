@@ -1,14 +1,17 @@
 """Write the specs of the readings of the Text S5 identification from experiments/swim-identify.yaml.
 
-    python tools/identify_holdout_specs.py .
+    .venv/bin/python tools/identify_holdout_specs.py .   (the project's interpreter: it reads observations.FITS)
 
 Each reading is swim-identify's search with the same box, models and settings, and one difference its spec
 states: fitted to a subset of the observations (swim-identify-fig-s2, swim-identify-movies: issue 23,
 item 6), or a model variant (swim-identify-body-added-mass: item 4). tests/analyses/test_identify.py holds
 the committed specs to what this writes, so an edit of swim-identify.yaml reaches them.
 """
-import re, sys
+import re
+import sys
 from pathlib import Path
+
+from beerepro.physics.identify import observations
 
 root = Path(sys.argv[1])
 base = (root / "experiments/swim-identify.yaml").read_text(encoding="utf-8")
@@ -24,13 +27,8 @@ OBS = {
     "movie-s6-high-frequency-ascends": ("ascends at 11 Hz", "Movies S5, S6 legends"),
     "movie-s1-lift-carries-weight": ("makes lift at least its weight in air at 265 Hz (median over tiny changes of the drive)", "Movie S1 legend; Fig. S8"),
 }
-FITS = {
-    "all": ("fig-s2a-ascent-2cm-s", "fig-s2b-pitch-under-5deg", "movie-s6-high-frequency-upright",
-            "movie-s6-high-frequency-ascends", "movie-s1-lift-carries-weight"),
-    "fig-s2": ("fig-s2a-ascent-2cm-s", "fig-s2b-pitch-under-5deg"),
-    "movies": ("movie-s5-low-frequency-plunges", "movie-s6-high-frequency-upright", "movie-s6-high-frequency-ascends",
-               "movie-s1-lift-carries-weight"),
-}
+FITS = observations.FITS  # what each fit holds: one source, the search's own
+assert set(OBS) == set(observations.observation_ids()), "OBS must phrase every observation the search judges"
 WHAT = {"fig-s2": "Fig. S2 at 9 Hz alone (its ascent band and pitch bound)",
         "movies": "Movies S1, S5 and S6 alone (5 Hz, 11 Hz and air)",
         "all": "every observation of the new design (Fig. S2, Movies S1 and S6)"}
