@@ -489,7 +489,10 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
     rows, traj = [], []
     have = {model: (m, ls) for (model, _, _), m, ls in zip(sets, again, spread)}
     none = {"median": np.nan, "p05": np.nan, "p95": np.nan, "runs": 0}
-    for model, _ in models_of(p):
+    searched = {m for m, _ in models_of(p)}
+    # every model's values, NaN for one this run did not search (``models``), so that a claim of it is
+    # undecided rather than a run that fails after its search
+    for model, _ in MODELS:
         m, ls = have.get(model, ({"status": "no set"}, none))
         key = model.replace("-", "_")
         m = dict(m)
@@ -500,7 +503,9 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         for o, (q, unit) in SHOWN.items():
             rows.append({"model": model, "observation": o, "value": m.get(q, np.nan),
                          "unit": unit, "violation": v[o], "satisfied": bool(v[o] == 0)})
-            res.add_value(f"best_meets_{o.replace('-', '_')}_{key}", float(v[o] == 0), basis="calibrated")
+            # NaN (undecided) for a model with no identified set: there is nothing to judge
+            res.add_value(f"best_meets_{o.replace('-', '_')}_{key}", float(v[o] == 0) if model in have else np.nan,
+                          basis="calibrated")
         res.add_value(f"lift_median_{key}", ls["median"], description="lift/weight in air, median over tiny drive changes")
         res.add_value(f"lift_p05_{key}", ls["p05"])
         res.add_value(f"lift_p95_{key}", ls["p95"])
@@ -517,7 +522,7 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         n_prev = int(ref["feasible_with_previous_design"].astype(bool).sum())
         st = res.tables["starts"]
         st = st[st["model"] == model]
-        conv = int(st["stop"].map(cs.converged_stop).sum()) if "stop" in st else 0
+        conv = int(st["stop"].map(cs.converged_stop).astype(bool).sum()) if len(st) and "stop" in st else 0
         min_obj = float(st["objective"].min()) if len(st) else float("nan")
         if obs_mod.OBJECTIVE in obs_mod.FITS[p.fit_on]:
             excess = min_obj
@@ -572,8 +577,11 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
                     f"{drive / p.rated_torque:.2g} times the quoted actuator torque; lift/weight in air "
                     f"{ls['median']:.3g} (5-95 % {ls['p05']:.3g}-{ls['p95']:.3g} over {ls['runs']} drives within "
                     f"{p.lift_perturbation:.0e} of it).")
+        if model not in searched:
+            evidence = f"not searched in this run (models: {p.models})"
         res.explain(f"feasible_{key}", evidence)
-        res.notes.append(f"Model {model}: {evidence}")
+        if model in searched:
+            res.notes.append(f"Model {model}: {evidence}")
     res.add_table("observations", pd.DataFrame(rows), row_units={"value": "unit"})
     res.add_table("trajectories", pd.concat(traj, ignore_index=True) if traj else pd.DataFrame(
         columns=["model", "frequency_hz", "t_s", "z_mm", "pitch_deg"]), units=TRAJECTORY_UNITS)

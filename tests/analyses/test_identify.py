@@ -349,3 +349,15 @@ def test_the_body_variant_adds_flat_plate_inertia_in_water_only():
     assert on.body_inertia[2] == off.body_inertia[2]
     air = replace(base, body_added_inertia=1.0, fluid_density=1.2).robot_params()
     assert air.body_inertia[1] - off.body_inertia[1] == pytest.approx(add[1] * 1.2 / base.fluid_density, rel=1e-9)
+
+
+@pytest.mark.slow
+def test_a_search_of_one_model_leaves_the_other_models_claims_undecided(tmp_path):
+    """models: paper on a spec whose claims name both models: the run completes after its search (it used to
+    fail on the missing values then, losing the search), and the shipped model's claims are undecided."""
+    out, _, _ = api.identify("swim", starts=2, seed=5, results=tmp_path, params={**RUN, **OBS, **SEARCH,
+                                                                                 "models": "paper"})
+    assert set(out.tables["samples"]["model"]) == {"paper"}
+    c = out.claims.set_index("claim_id")
+    assert (c.loc[[i for i in c.index if "added-mass" in i], "verdict"] == "not-checkable").all()
+    assert np.isnan(out.values["feasible_added_mass"])

@@ -129,6 +129,14 @@ def _stop(pool: ProcessPoolExecutor) -> None:
     manager = getattr(pool, "_executor_manager_thread", None)
     if manager is not None and manager is not threading.current_thread():
         manager.join(timeout=5)
+    # and keep that hook (concurrent.futures.process._python_exit) from writing to this pool's pipe at all: the
+    # join alone left the race in about one full suite run of two (a private table of the module, looked up
+    # defensively: without it the hook runs as before)
+    from concurrent.futures import process as cf_process  # function-local: only a stopped pool needs it
+
+    wakeups = getattr(cf_process, "_threads_wakeups", None)
+    if manager is not None and wakeups is not None:
+        wakeups.pop(manager, None)
 
 
 class DaskExecutor:
