@@ -32,9 +32,9 @@ from ..physics.identify import constrained as cs, observations as obs_mod, workf
 from ..physics.identify.observations import ObservationSettings
 from ..physics.identify.workflow import SearchSettings, conclusion, model_settings
 from ..plots import text_s5_identify as _figures  # noqa: F401  (registers the figures)
-from .text_s5_sweep import SweepParams, swim_sweep
-from . import resolution
 from ..physics.dynamics import scenarios
+from . import resolution
+from .text_s5_sweep import SweepParams, swim_sweep
 from .text_s5_swim import PLANFORM_INPUT, SwimParams
 from .text_s7_sweep import rounded_in
 
@@ -112,7 +112,7 @@ def _fit_objective(df: pd.DataFrame, fit: str) -> np.ndarray:
     """The merit's objective of every row under ``fit``: the 9 Hz pitch over its bound where the fit holds it,
     else 0 (workflow.Point.fit_objective)."""
     f = df["objective"].to_numpy(float)
-    return f if obs_mod.OBJECTIVE in obs_mod.FITS[fit] else np.zeros_like(f)
+    return f if obs_mod.holds_objective(fit) else np.zeros_like(f)
 
 
 def _merits(df: pd.DataFrame, fit: str = "all") -> np.ndarray:
@@ -432,18 +432,19 @@ def _own_numbers(ctx, res: Result, p, sets) -> None:
     rtol/10 with denser output, and one with the drive 1e-9 larger: analyses.resolution). The claims read only
     yes/no verdicts, which a small change of the physics under a reading (the body's added inertia, say) does
     not flip; these numbers it moves, so the values guard holds the check to them."""
-    jobs = []
+    jobs, fine_rtol = [], []
     for _, w, v in sets:
         s = replace(model_settings(p, w), **v, frequency=p.swim_frequency)
         P, fine = s.robot_params(), resolution.fine_settings(s)
         jobs += [(P, s), (fine.robot_params(), fine), (resolution.perturbed(P), s)]
+        fine_rtol.append(fine.rtol)
     if not jobs:
         return
     with resolution.timed(ctx):
         rows = ctx.map(scenarios.run_point, jobs, stage="identified sets at 9 Hz, resolution")
-    for i, (model, w, _) in enumerate(sets):
+    for i, (model, _, _) in enumerate(sets):
         coarse, fine, nearby = rows[3 * i: 3 * i + 3]
-        r = resolution.row_resolution(coarse, fine, resolution.fine_settings(model_settings(p, w)).rtol, nearby)
+        r = resolution.row_resolution(coarse, fine, fine_rtol[i], nearby)
         key = model.replace("-", "_")
         res.add_value(f"pitch_amplitude_9hz_{key}", coarse["pitch_amplitude"], "rad", basis="calibrated",
                       resolution=r.get("pitch_amplitude"), description="the identified set's 9 Hz pitch amplitude")
@@ -524,7 +525,7 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         st = st[st["model"] == model]
         conv = int(st["stop"].map(cs.converged_stop).astype(bool).sum()) if len(st) and "stop" in st else 0
         min_obj = float(st["objective"].min()) if len(st) else float("nan")
-        if obs_mod.OBJECTIVE in obs_mod.FITS[p.fit_on]:
+        if obs_mod.holds_objective(p.fit_on):
             excess = min_obj
         else:  # no pitch objective: infeasible only if every start's best still violates a fitted observation
             viol = st[["violation_" + o for o in obs_mod.fit_constraints(p.fit_on)]].to_numpy(float)

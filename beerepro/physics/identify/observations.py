@@ -162,6 +162,12 @@ def fit_constraints(fit: str) -> tuple[str, ...]:
     return tuple(o for o in SEARCH_CONSTRAINTS + PREVIOUS_DESIGN if o in held)
 
 
+def holds_objective(fit: str) -> bool:
+    """Whether the fit's merit has the 9 Hz pitch objective (else its objective is 0 and it is constraints
+    alone)."""
+    return OBJECTIVE in FITS[fit]
+
+
 def solves_drive(fit: str) -> bool:
     """A fit that holds Fig. S2 A's ascent solves the drive for it at every point; one that does not (``movies``)
     leaves the drive a free unknown, since the ascent target is what it predicts."""
@@ -174,7 +180,7 @@ def lazy_bound(fit: str) -> float:
     of them never runs them while searching (0: the reference reruns still do, as predictions); a fit without
     the pitch objective runs them everywhere."""
     others = any(o in FITS[fit] for o in OTHER_RUNS)
-    if OBJECTIVE not in FITS[fit]:
+    if not holds_objective(fit):
         return float("inf")
     return 2.0 if others else 0.0
 

@@ -170,7 +170,7 @@ class Point:
     @property
     def fit_objective(self) -> float:
         """The merit's objective under the fit: the 9 Hz pitch over its bound when the fit holds it, else 0."""
-        return self.objective if obs.OBJECTIVE in obs.FITS[self.fit] else 0.0
+        return self.objective if obs.holds_objective(self.fit) else 0.0
 
     @property
     def fit_violations(self) -> np.ndarray:
@@ -183,7 +183,7 @@ class Point:
         the pitch objective, whose value then ranks the point (skipped runs are those of points far above the
         pitch bound); under a fit without it, it counts a whole tolerance, since nothing else would tell a
         skipped or failed run from a met observation."""
-        return np.nan_to_num(self.fit_violations, nan=0.0 if obs.OBJECTIVE in obs.FITS[self.fit] else 1.0)
+        return np.nan_to_num(self.fit_violations, nan=0.0 if obs.holds_objective(self.fit) else 1.0)
 
     @property
     def feasible(self) -> bool:
