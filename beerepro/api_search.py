@@ -15,8 +15,10 @@ IDENTIFY = {"swim": "swim-identify"}  # model -> the experiment that identifies 
 #: each other is its own experiment ID-<reading> (its spec says what differs), whose files carry the reading
 #: in their names: ``fig-s2`` and ``movies`` fit a subset and predict the rest (observations.FITS);
 #: ``body-added-mass`` searches the shipped model with the body's rotational added inertia, a model variant;
-#: ``actuator-cap`` holds the drive to the quoted actuator's torque
-READINGS = ("all", "fig-s2", "movies", "body-added-mass", "actuator-cap")
+#: ``actuator-cap`` holds the drive to the quoted actuator's torque; ``pitch-bound`` is the relaxation (Fig. S2
+#: alone, the drive solved below the band's edge, every start run to convergence) whose converged minimum can
+#: decide swim-identify's conclusion
+READINGS = ("all", "fig-s2", "movies", "body-added-mass", "actuator-cap", "pitch-bound")
 
 
 def identify_experiment(model: str, reading: str = "all") -> str:

@@ -38,8 +38,9 @@ def identify():
 @click.option("--reading", type=click.Choice(list(api.IDENTIFY_READINGS)), default="all", show_default=True,
               help="Which search: every observation, both models (swim-identify); or the experiment "
               "swim-identify-READING: fitted to Fig. S2 alone or to Movies S1, S5, S6 alone (the rest are then "
-              "predictions), the body's rotational added inertia (a model variant), or the drive capped at the "
-              "quoted actuator's torque.")
+              "predictions), the body's rotational added inertia (a model variant), the drive capped at the "
+              "quoted actuator's torque, or the lower bound on the 9 Hz pitch amplitude that decides whether any "
+              "set can meet Fig. S2 (every start run to convergence).")
 @results_option
 @with_executor
 @user_errors

@@ -28,6 +28,10 @@ params:
   refine_sigma: {value: 0.05}
   refine_evaluations: {value: 48}
   pilot_samples: {value: 96, description: "Latin-hypercube runs at 9 Hz that rank the unknowns"}
+  tolfun: {value: 1e-3, description: "a start has converged when its population's merits and its recent best merits each span less than this (cma's tolfun); it must not be below the screening error of the objective (tables/accuracy.csv), or noise keeps it from ever stopping"}
+  tolx: {value: 1e-4, description: "or when its step is below this fraction of every range (cma's tolx)"}
+  plateau_generations: {value: 0, description: "or when its best merit improved by less than plateau_tolerance over this many generations (0: off): the criterion a merit with noise in every evaluation can meet"}
+  plateau_tolerance: {value: 0, description: "that improvement, in merit (the 9 Hz pitch amplitude over its bound)"}
   feasible_margin: {value: 0.9, description: "a start stops once it meets every observation with the 9 Hz pitch amplitude at most 0.9 of its bound"}
   drive_target_speed: {value: 1.25 cm/s, description: "the 9 Hz ascent speed the drive is solved for at every point: the pitch amplitude grows with the drive, so the low end of the Fig. S2 A band (1-3 cm/s) is where the pitch bound is easiest to meet; a quarter of the tolerance above the edge leaves room for the screening error. The front covers the whole band"}
   speed_tolerance: {value: 0.05 cm/s, description: "how close the drive solve brings the 9 Hz ascent speed to its target"}

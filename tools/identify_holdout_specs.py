@@ -31,10 +31,15 @@ FITS = observations.FITS  # what each fit holds: one source, the search's own
 assert set(OBS) == set(observations.observation_ids()), "OBS must phrase every observation the search judges"
 WHAT = {"fig-s2": "Fig. S2 at 9 Hz alone (its ascent band and pitch bound)",
         "movies": "Movies S1, S5 and S6 alone (5 Hz, 11 Hz and air)",
-        "all": "every observation of the new design (Fig. S2, Movies S1 and S6)"}
+        "all": "every observation of the new design (Fig. S2, Movies S1 and S6)",
+        "pitch-bound": "Fig. S2 at 9 Hz (a pitch amplitude under its bound with the robot rising at the band's lower "
+                       "edge or faster)"}
 MODEL = {"paper": "the paper's model as printed", "added-mass": "the shipped model"}
 # reading -> (fit, models, params set, budget, title, description)
 HOLDOUT_BUDGET = {"starts": 24, "refine_starts": 4, "confirm_samples": 8, "front_sets": 0, "mechanism_points": 0}
+# the bound runs every start to convergence: fewer starts, each with a budget an order of magnitude larger
+BOUND_BUDGET = {"starts": 24, "start_evaluations": 640, "refine_starts": 0, "confirm_samples": 8, "front_sets": 6,
+                "mechanism_points": 0}
 READINGS = {
     "fig-s2": ("fig-s2", "both", {}, HOLDOUT_BUDGET,
                "Held-out check of the 10-DOF model: fitted to Fig. S2 at 9 Hz alone, predicting Movies S1, S5, S6",
@@ -56,7 +61,35 @@ READINGS = {
                      "  (rated_torque: blocked force over transmission ratio). This is swim-identify's search with\n"
                      "  the drive solve capped there (drive_cap), every observation of the new design fitted, on a\n"
                      "  smaller budget.\n"),
+    "pitch-bound": ("pitch-bound", "both", {"drive_target_speed": "0.85 cm/s", "plateau_generations": "20", "plateau_tolerance": "0.02"},
+                    BOUND_BUDGET,
+                    "Lower bound on the 9 Hz pitch amplitude in the Fig. S2 A band: the relaxation of the identification",
+                    "  Issue 23, item 3: the evidence for infeasibility. Every feasible set of swim-identify meets Fig. S2\n"
+                    "  at 9 Hz, so the smallest 9 Hz pitch amplitude with the robot rising at the band's lower edge is a\n"
+                    "  lower bound for all of them (the pitch amplitude grows with the drive: this experiment's front\n"
+                    "  tests that premise at its sets). The drive is solved for a speed below the edge by more than the\n"
+                    "  drive solve's tolerance and the screening error of the ascent speed, and every start runs until\n"
+                    "  CMA-ES converges (tolfun at the screening error of the objective) or its budget ends: only a\n"
+                    "  bound from starts that all converged above 1 decides anything.\n"),
 }
+#: reading -> {param: its description there}, where a reading's value makes the base spec's wrong
+DESCRIBE_PARAM = {
+    "pitch-bound": {
+        "start_evaluations": "model evaluations allowed per start: enough for a start to reach its plateau "
+                             "(plateau_generations); one that does not stops on its budget and decides nothing",
+        "drive_target_speed": "the 9 Hz ascent speed the drive is solved for: the band's lower edge (1 cm/s) less "
+                              "the drive solve's tolerance (speed_tolerance) and the largest screening error of the "
+                              "ascent speed (tables/accuracy.csv), so that every point rises no faster than the edge "
+                              "allows; the conclusion checks this of every start's best point",
+        "plateau_generations": "a start has converged when its best merit improved by less than plateau_tolerance "
+                               "over this many generations: the merit carries the screening noise, so cma's tolfun "
+                               "(the spread of a whole population) is not reached",
+        "plateau_tolerance": "that improvement: 0.02 of the pitch bound (0.1 deg), about what the drive solve's "
+                             "tolerance alone moves the pitch amplitude by",
+    },
+}
+#: reading -> which claims its spec states: the feasible one alone (a bound has no best set to predict from)
+FEASIBLE_ONLY = {"pitch-bound"}
 DESCRIBE_FIT = {
     "fig-s2": "Issue 23, item 6: the observations a search fits are no evidence that the model is right;\n"
               "  the observations it leaves out are. This experiment is swim-identify's search (same box, same\n"
@@ -67,7 +100,8 @@ DESCRIBE_FIT = {
 }
 
 for reading, (fit, models, sets, budget, title, describe) in READINGS.items():
-    fitted = FITS[fit]
+    # a bound holds the pitch objective alone, yet what it can refute is Fig. S2's pair
+    fitted = ("fig-s2a-ascent-2cm-s", "fig-s2b-pitch-under-5deg") if fit in observations.BOUNDS else FITS[fit]
     held = [o for o in OBS if o not in fitted]
     stem = f"swim_identified_{reading}"
     h = head.replace("id: swim-identify\n", f"id: swim-identify-{reading}\n")
@@ -76,7 +110,7 @@ for reading, (fit, models, sets, budget, title, describe) in READINGS.items():
                   "from swim-identify.yaml: edit that, then rerun this).")
     h = re.sub(r"title: .*\n", f"title: \"{title}\"\n", h)
     h = re.sub(r"description: >\n(  .*\n)+", "", h + "\n").rstrip("\n") + "\n"
-    h += ("description: >\n" + ("  " + DESCRIBE_FIT[fit] if fit in DESCRIBE_FIT else "") + describe
+    h += ("description: >\n" + ("  " + DESCRIBE_FIT[reading] if reading in DESCRIBE_FIT else "") + describe
           + f"  `beerepro identify swim --reading {reading}` runs the search and, with --commit, writes\n"
           f"  experiments/data/{stem}*; `run` reads them back and reruns each model's best set at every\n"
           f"  observation. An observation the fit holds is a round trip; one it leaves out is a prediction\n"
@@ -86,9 +120,11 @@ for reading, (fit, models, sets, budget, title, describe) in READINGS.items():
                    f"  search: {{value: false, description: \"false: check the committed search (experiments/data/{stem}*); "
                    f"`beerepro identify swim --reading {reading}` sets true\"}}", p)
     assert n == 1, "search"
+    fit_text = (f"the observations fitted: {', '.join(fitted)}; the rest are predictions" if fit not in
+                observations.BOUNDS else "a bound: the 9 Hz pitch amplitude minimised with the drive solved for "
+                "drive_target_speed, the one constraint that the solve reached it (observations.BOUNDS)")
     p, n = re.subn(r"  fit_on: \{value: all, description: \"[^\"]*\"\}",
-                   f"  fit_on: {{value: {fit}, description: \"the observations fitted: {', '.join(fitted)}; "
-                   f"the rest are predictions\"}}", p)
+                   f"  fit_on: {{value: {fit}, description: \"{fit_text}\"}}", p)
     assert n == 1, "fit_on"
     p, n = re.subn(r"  models: \{value: both,", f"  models: {{value: {models},", p)
     assert n == 1, "models"
@@ -96,6 +132,9 @@ for reading, (fit, models, sets, budget, title, describe) in READINGS.items():
         p, n = re.subn(rf"  {k}: \{{value: [^,}}]+", f"  {k}: {{value: {v}", p)
         assert n == 1, k
     p = p.replace("when no start found a feasible set: the 5 best starts", "when no start found a feasible set: the best starts")
+    for k, text in DESCRIBE_PARAM.get(reading, {}).items():
+        p, n = re.subn(rf"(  {k}: \{{value: [^,}}]+), description: \"[^\"]*\"", rf'\1, description: "{text}"', p)
+        assert n == 1, k
     for k, v in budget.items():
         p, n = re.subn(rf"  {k}: \{{value: [^,}}]+", f"  {k}: {{value: {v}", p)
         assert n == 1, k
@@ -117,7 +156,7 @@ for reading, (fit, models, sets, budget, title, describe) in READINGS.items():
             f"    paper_value: true\n    computed: feasible_{key}\n"
             f"    note: \"{{starts_{key}:.0f}} starts ({{starts_converged_{key}:.0f}} converged), {{search_points_{key}:.0f}} points; "
             f"{{feasible_sets_{key}:.0f}} sets meeting the fitted observations confirmed at the reference settings.\"\n")
-        for o in OBS:
+        for o in ([] if reading in FEASIBLE_ONLY else OBS):
             kind = "a prediction the fit did not use" if o in held else "an observation the search fits (a round trip)"
             claims.append(
                 f"  - id: {reading}-{'predicts' if o in held else 'fits'}-{o}-{model}\n"

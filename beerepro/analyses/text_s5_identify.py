@@ -56,6 +56,14 @@ INPUTS = {
     "pilot": Input(("model", "parameter", "S1_pitch_9hz"), doc="the pilot's sensitivity of the 9 Hz pitch",
                    numeric=(), optional=True),
 }
+# the relaxation's search (swim-identify-pitch-bound), which can decide swim-identify's conclusion: its box (the
+# ranges of its best-set rows), every point, and how each start stopped
+INPUTS.update({
+    "bound_identified": replace(INPUTS["identified"], doc="the best sets of the bound (swim-identify-pitch-bound), "
+                                "whose range columns record the box it searched"),
+    "bound_samples": replace(INPUTS["samples"], doc="every point of the bound's search and its reference reruns"),
+    "bound_starts": replace(INPUTS["starts"], doc="how each start of the bound's search stopped"),
+})
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -118,7 +126,9 @@ def _fit_objective(df: pd.DataFrame, fit: str) -> np.ndarray:
 def _merits(df: pd.DataFrame, fit: str = "all") -> np.ndarray:
     """The search's merit (:func:`~..physics.identify.constrained.merit`) of every row of a samples frame,
     under the observations ``fit`` holds (observations.FITS)."""
-    V = np.nan_to_num(df[["violation_" + o for o in obs_mod.fit_constraints(fit)]].to_numpy(float), nan=0.0)
+    cols = ["violation_" + o for o in obs_mod.fit_constraints(fit)] + (["drive_shortfall"] if fit in obs_mod.BOUNDS
+                                                                        else [])
+    V = np.nan_to_num(df[cols].to_numpy(float), nan=0.0)
     return np.array([cs.merit(f, v) for f, v in zip(_fit_objective(df, fit), V)], float)
 
 
@@ -149,6 +159,8 @@ def _shown(row: dict, names, unk) -> dict:
     out.update({k: row[k] for k in ("drive_solved", "drive_runs", "objective")})
     out["pitch_amplitude_9hz_deg"] = row["pitch_amplitude_swim"]
     out["ascent_speed_9hz_cm_s"] = row["ascent_speed_swim"]
+    if "drive_shortfall" in row:  # a bound's constraint (observations.drive_shortfall)
+        out["drive_shortfall"] = row["drive_shortfall"]
     out.update({k: row[k] for k in ["violation_" + o for o in VIOLATIONS] + ["feasible", "feasible_with_previous_design",
                                                                               "status"]})
     return out
@@ -423,7 +435,7 @@ def swim_identify(ctx) -> Result:
     res.add_table("sensitivity", sens)
     res.add_table("accuracy", accuracy(shown), row_units=ACCURACY_UNITS)
     res.add_table("mechanism", mechanism(ctx, p, sets, unk), units=MECHANISM_UNITS, row_units={"value": "unit"})
-    _report(res, p, samples, sets, again, spread, front)
+    _report(ctx, res, p, samples, sets, again, spread, front, names, unk)
     return _calibrated(res, p.fit_on)
 
 
@@ -486,7 +498,81 @@ def _held_out(res: Result, p, ref: pd.DataFrame, key: str) -> None:
                       f"meet {o}, which the fit did not use")
 
 
-def _report(res: Result, p, samples, sets, again, spread, front) -> None:
+#: the parameters a search's budget and bookkeeping are made of: overriding them leaves the physics and the box
+#: as the spec states them, so the committed bound still bounds this spec's search
+SEARCH_ONLY = frozenset({"search", "models", "seed", "starts", "start_evaluations", "popsize", "sigma0",
+                         "corner_dimensions", "pilot_samples", "refine_starts", "refine_sigma", "refine_evaluations",
+                         "feasible_margin", "tolfun", "tolx", "plateau_generations", "plateau_tolerance",
+                         "confirm_samples", "front_low", "front_high", "front_points", "front_sets", "lift_runs",
+                         "mechanism_points", "pinned_fraction"})
+
+
+def bound_premise(st: pd.DataFrame, acc: pd.DataFrame, model: str, p) -> tuple[bool, float]:
+    """Whether every start's best point of a bound (rows of its starts table, SI) rises no faster than Fig. S2
+    A's band allows at its lower edge, by more than the largest screening error of the ascent speed; and the
+    fastest such speed plus that error.  Only then is the bound's pitch amplitude at most that of any set in the
+    band (the pitch grows with the drive)."""
+    row = acc[(acc["model"] == model) & (acc["quantity"] == "ascent_speed_9hz_cm_s")]
+    err = float(row["max_abs_error"].iloc[0]) if len(row) else float("nan")
+    fastest = float(st["ascent_speed_9hz_cm_s"].max()) + err if len(st) else float("nan")
+    return bool(fastest <= p.target_ascent_speed - p.ascent_tolerance), fastest
+
+
+def bound_decision(ctx, p, names, unk, model: str) -> tuple[float, str]:
+    """swim-identify's conclusion for ``model`` from its relaxation, the committed search of
+    swim-identify-pitch-bound (inputs ``bound_*``): 0 when that bound excludes Fig. S2 (every start converged,
+    its smallest merit above 1 by more than its screening error), else NaN; and a sentence saying why.
+
+    Every set meeting every observation meets Fig. S2 at 9 Hz, and the bound's smallest pitch amplitude at a
+    speed below the band's edge is at most any such set's (the pitch grows with the drive), so the bound's
+    infeasibility is this search's.  It applies only to the box it searched (its range columns must be this
+    spec's ranges) and to the spec's physics as stated (no override but of the search's budget)."""
+    d = ctx.data
+    if p.fit_on != "all" or not all(k in d for k in ("bound_identified", "bound_samples", "bound_starts")):
+        return float("nan"), ""
+    changed = sorted(set(ctx.resolved.overrides) - SEARCH_ONLY)
+    if changed:
+        return float("nan"), f"the committed bound does not apply: {', '.join(changed)} changed from the spec"
+    box = rows_in_si(d["bound_identified"], BEST_UNITS)
+    box = box[box["model"] == model]
+    for n in names:
+        r = box[box["parameter"] == n]
+        lo, hi = (float(r["range_low"].iloc[0]), float(r["range_high"].iloc[0])) if len(r) else (np.nan, np.nan)
+        if not (np.isclose(lo, unk[n][0], rtol=1e-9, atol=0) and np.isclose(hi, unk[n][1], rtol=1e-9, atol=0)):
+            return float("nan"), f"the committed bound does not apply: it searched another range of {n}"
+    written = d["bound_samples"]
+    samples = in_si(written, sample_units(names, unk))
+    fit = obs_mod.BOUNDS[0]
+    st = starts_table(samples, d["bound_starts"], fit)
+    st = st[st["model"] == model] if len(st) else st
+    acc = accuracy(written)
+    row = acc[(acc["model"] == model) & (acc["quantity"] == "objective")]
+    margin = float(row["max_abs_error"].iloc[0]) if len(row) else float("nan")
+    ref = samples[(samples["model"] == model) & (samples["stage"] == "reference")]
+    n, conv = int(len(st)), int(st["stop"].map(cs.converged_stop).sum()) if len(st) else 0
+    low = float(st["merit"].min()) if len(st) else float("nan")
+    decided = conclusion(int(ref["feasible"].astype(bool).sum()), n, conv, low, margin=margin, confirms=False)
+    premise, fastest = bound_premise(st, acc, model, p)
+    if not premise:
+        return float("nan"), (f"the committed bound does not apply: a start's best point rises at up to "
+                               f"{fmt_q(fastest, 'cm/s', '.3g')} with its screening error, inside Fig. S2 A's band")
+    said = (f"the bound (swim-identify-pitch-bound: Fig. S2 alone, the drive solved below the band's edge) "
+            f"{'excludes' if decided == 0.0 else 'does not exclude'} it: {conv} of {n} starts converged, smallest "
+            f"merit {low:.3g} times the pitch bound, largest screening error of the objective {margin:.2g}")
+    return decided, said
+
+
+def _objective_error(res: Result, model: str) -> float:
+    """The largest screening error of the objective the reference reruns of ``model`` measured
+    (tables/accuracy.csv), NaN where there were none: the margin a converged minimum must clear the bound by."""
+    acc = res.tables.get("accuracy")
+    if acc is None or not len(acc):
+        return float("nan")
+    row = acc[(acc["model"] == model) & (acc["quantity"] == "objective")]
+    return float(row["max_abs_error"].iloc[0]) if len(row) else float("nan")
+
+
+def _report(ctx, res: Result, p, samples, sets, again, spread, front, names, unk) -> None:
     rows, traj = [], []
     have = {model: (m, ls) for (model, _, _), m, ls in zip(sets, again, spread)}
     none = {"median": np.nan, "p05": np.nan, "p95": np.nan, "runs": 0}
@@ -525,12 +611,21 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
         st = st[st["model"] == model]
         conv = int(st["stop"].map(cs.converged_stop).astype(bool).sum()) if len(st) and "stop" in st else 0
         min_obj = float(st["objective"].min()) if len(st) else float("nan")
-        if obs_mod.holds_objective(p.fit_on):
+        if p.fit_on in obs_mod.BOUNDS:  # the smallest merit bounds the objective of every point meeting the constraint
+            excess = float(st["merit"].min()) if len(st) else float("nan")
+        elif obs_mod.holds_objective(p.fit_on):
             excess = min_obj
         else:  # no pitch objective: infeasible only if every start's best still violates a fitted observation
             viol = st[["violation_" + o for o in obs_mod.fit_constraints(p.fit_on)]].to_numpy(float)
             excess = 1.0 + float(np.nan_to_num(viol, nan=1.0).sum(axis=1).min()) if len(st) else float("nan")
-        decided = conclusion(n_feas, nstarts, conv, excess)
+        decided = conclusion(n_feas, nstarts, conv, excess, margin=_objective_error(res, model),
+                             confirms=p.fit_on not in obs_mod.BOUNDS)
+        if p.fit_on in obs_mod.BOUNDS and len(st) and not bound_premise(st, res.tables["accuracy"], model, p)[0]:
+            decided = float("nan")  # a start's best point rises inside the band: no bound on the band's pitch
+        by_bound, bound_said = (bound_decision(ctx, p, names, unk, model) if not n_feas and np.isnan(decided)
+                                and model in searched else (float("nan"), ""))
+        if by_bound == 0.0:
+            decided = 0.0
         decided_prev = 1.0 if n_prev else (0.0 if decided == 0.0 else float("nan"))
         res.add_value(f"feasible_{key}", decided, basis="calibrated",
                       description="1: a set meeting every observation of the new design (Fig. S2, Movie S6, Movie "
@@ -556,18 +651,30 @@ def _report(res: Result, p, samples, sets, again, spread, front) -> None:
             res.add_value(f"front_pitch_at_target_{key}", float(in_unit(at, "deg")), "deg",
                           description="smallest 9 Hz pitch amplitude of the front's sets at the drive solved for the "
                           "target ascent speed")
-        if n_feas:
+        margin = _objective_error(res, model)
+        if n_feas and p.fit_on in obs_mod.BOUNDS:
+            verdict = (f"{n_feas} of {len(ref)} sets rerun at the reference settings pitch within the bound at "
+                       f"{fmt_q(p.drive_target_speed, 'cm/s', '.3g')}, so the bound excludes nothing")
+        elif n_feas:
             verdict = (f"{n_feas} of {len(ref)} sets rerun at the reference settings meet every observation of the "
                        f"new design ({n_prev} also Movie S5's 5 Hz plunge)")
+        elif by_bound == 0.0:
+            verdict = f"no set can meet Fig. S2 at 9 Hz, so none meets every observation: {bound_said}"
         elif decided == 0.0:
-            verdict = (f"no set found; every one of the {nstarts} starts converged, the smallest 9 Hz pitch amplitude "
-                       f"over its bound is {min_obj:.3g}")
+            verdict = (f"no set found; every one of the {nstarts} starts converged, and the smallest merit of any "
+                       f"start, {excess:.3g} times the pitch bound, clears it by more than the largest screening "
+                       f"error of the objective ({margin:.2g})")
+        elif nstarts and conv == nstarts:
+            verdict = (f"every one of the {nstarts} starts converged, but the smallest merit, {excess:.3g} times the "
+                       f"pitch bound, is within the largest screening error of the objective ({margin:.2g}) of "
+                       f"it, so this decides nothing")
         else:
             budget = int((st["stop"] == "budget").sum()) if "stop" in st else nstarts - conv
             unconfirmed = int((st["stop"] == "feasible").sum()) if "stop" in st else 0
             verdict = (f"no set found, and {budget} of {nstarts} starts stopped on their budget"
                        + (f" ({unconfirmed} more stopped on a screened point the reference reruns did not confirm)"
-                          if unconfirmed else "") + ", so this shows nothing about whether one exists")
+                          if unconfirmed else "") + ", so this shows nothing about whether one exists"
+                       + (f"; and {bound_said}" if bound_said else ""))
         how = (f"the drive solved for {fmt_q(p.drive_target_speed, 'cm/s', '.3g')} at each"
                if obs_mod.solves_drive(p.fit_on) else "the drive searched as an unknown")
         fitted = "" if p.fit_on == "all" else f", fitted to {', '.join(obs_mod.FITS[p.fit_on])} alone"

@@ -361,3 +361,48 @@ def test_a_search_of_one_model_leaves_the_other_models_claims_undecided(tmp_path
     c = out.claims.set_index("claim_id")
     assert (c.loc[[i for i in c.index if "added-mass" in i], "verdict"] == "not-checkable").all()
     assert np.isnan(out.values["feasible_added_mass"])
+
+
+BOUND_INPUTS = ("\n  bound_identified:\n    path: data/swim_identified_pitch-bound.csv\n"
+                "  bound_samples:\n    path: data/swim_identified_pitch-bound_samples.csv\n"
+                "  bound_starts:\n    path: data/swim_identified_pitch-bound_starts.csv\n")
+
+
+@pytest.mark.slow
+def test_a_converged_bound_decides_the_identification_and_only_for_its_own_box(tmp_path):
+    """Issue 23, item 3: the bound (Fig. S2 alone, the drive solved below the band) run until every start
+    plateaus, on a pitch limit no set can meet, decides its own conclusion (0) and, committed, swim-identify's:
+    a search that found nothing and converged nowhere is then infeasible, with the bound named as the reason.
+    Any other range of an unknown, or a changed physics parameter, and the bound no longer applies."""
+    from beerepro.engine.store.layout import EXPERIMENTS_DIR_ENV
+
+    exp = _copy_of_experiments(tmp_path)
+    bound = {**RUN, **OBS, **SEARCH, "models": "added-mass", "pitch_limit": "0.001 deg", "refine_starts": 0,
+             "drive_target_speed": "0.5 cm/s", "speed_tolerance": "0.05 cm/s", "start_evaluations": 40,
+             "plateau_generations": 1, "plateau_tolerance": 1.0}
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(EXPERIMENTS_DIR_ENV, str(exp))
+        out, _, _ = api.identify("swim", reading="pitch-bound", starts=2, seed=5, results=tmp_path / "r",
+                                 params=bound, commit=True)
+        assert set(out.tables["starts"]["stop"]) == {"plateau"}
+        assert "drive_shortfall" in out.tables["samples"].columns
+        assert out.values["starts_converged_added_mass"] == 2.0
+        assert out.values["feasible_added_mass"] == 0.0
+        c = out.claims.set_index("claim_id")
+        assert c.loc["pitch-bound-feasible-added-mass", "verdict"] == "discrepancy"  # a fit that cannot reach it
+        spec = exp / "swim-identify.yaml"
+        text = spec.read_text(encoding="utf-8")
+        spec.write_text(text.replace("\nseed: 12\n", BOUND_INPUTS.rstrip("\n") + "\nseed: 12\n"), encoding="utf-8")
+        got = runner.execute(runner.prepare("swim-identify", {"models": "added-mass"}), write=False)
+        assert got.values["feasible_added_mass"] == 0.0
+        assert "no set can meet Fig. S2" in " ".join(got.result.notes)
+        # a physics parameter changed: the bound was not made for it
+        got = runner.execute(runner.prepare("swim-identify", {"models": "added-mass", "strips": 10}), write=False)
+        assert np.isnan(got.values["feasible_added_mass"])
+        assert "does not apply: strips changed" in " ".join(got.result.notes)
+        # another box: this spec's pivot height runs over a range the bound did not search
+        spec.write_text(spec.read_text(encoding="utf-8").replace("range: [7 mm, 12 mm]", "range: [7 mm, 11 mm]"),
+                        encoding="utf-8")
+        got = runner.execute(runner.prepare("swim-identify", {"models": "added-mass"}), write=False)
+        assert np.isnan(got.values["feasible_added_mass"])
+        assert "searched another range of pivot_height" in " ".join(got.result.notes)

@@ -204,10 +204,31 @@ def solve_drive(measure: Callable[[float], float], target: float, low: float, hi
 # ----------------------------------------------------------------------------- CMA-ES from many starts
 
 
+#: The stops that mean convergence: CMA-ES's merits flat to ``tolfun`` (population and recent best) or its step
+#: below ``tolx`` in every direction, or a plateau (:func:`plateaued`: the best merit improved by less than the
+#: plateau's tolerance over its last generations, the criterion a noisy merit can meet).  CMA-ES's other stops
+#: (a flat fitness of failed runs, a coordinate with no effect, an ill-conditioned covariance, stagnation) end
+#: a start without showing it reached a minimum.
+CONVERGED_STOPS = frozenset({"tolfun", "tolx", "plateau"})
+
+
 def converged_stop(stop: str) -> bool:
-    """Whether a start's stop reason is CMA-ES's own convergence (``tolfun``, ``tolx``, …): not its budget,
-    not a feasible point found, not still running."""
-    return str(stop) not in ("", "budget", "maxfevals", "feasible", "nan")
+    """Whether a start's stop reason (cma's stop keys joined by commas) includes CMA-ES's convergence
+    (:data:`CONVERGED_STOPS`): not its budget, not a feasible point found, not a degenerate stop, not
+    still running."""
+    return bool(CONVERGED_STOPS & set(str(stop).split(",")))
+
+
+def plateaued(history: Sequence[float], generations: int, tolerance: float) -> bool:
+    """Whether the best merit after each generation (``history``, never increasing) improved by less than
+    ``tolerance`` over the last ``generations`` generations.  A merit whose every evaluation carries noise (the
+    solver's step control, the drive solve's tolerance) keeps the spread of a population from ever falling
+    under a tolerance finer than that noise, so cma's ``tolfun`` never stops it; a best value that has stopped
+    falling can.  The noise biases the best value low, so a plateau's value is, if anything, below the
+    minimum: as evidence that the minimum is above a bound, it errs on the safe side."""
+    if generations <= 0 or len(history) <= generations:
+        return False
+    return bool(history[-generations - 1] - history[-1] < tolerance)
 
 
 @dataclass
@@ -248,12 +269,14 @@ class SearchOutcome:
 
 def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, popsize: int | None = None,
            max_evaluations: int = 200, seed: int = 0, stop_when_feasible: float | None = None,
-           tolfun: float = 1e-3, hints: Sequence[object] | None = None) -> SearchOutcome:
+           tolfun: float = 1e-3, tolx: float = 1e-4, plateau: tuple[int, float] = (0, 0.0),
+           hints: Sequence[object] | None = None) -> SearchOutcome:
     """CMA-ES (``cma.CMAEvolutionStrategy``, bounds [0, 1]) from every start, the populations of all the
     running starts evaluated together.
 
     ``max_evaluations`` bounds each start.  A start stops on CMA-ES's own criteria (``tolfun``: merit
-    spread of the recent generations, ``tolx``: step size), on its budget, or (``stop_when_feasible``)
+    spread of the recent generations, ``tolx``: step size), on a ``plateau = (generations, tolerance)`` of
+    its best merit (:func:`plateaued`; 0 generations: off), on its budget, or (``stop_when_feasible``)
     once a point meets every observation with its objective at most that value, a margin below the bound.
     ``hints``: the first hint of each start (default None).
     """
@@ -261,7 +284,7 @@ def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, pops
 
     starts = np.atleast_2d(np.asarray(starts, float))
     d = starts.shape[1]
-    opts_base = {"bounds": [0.0, 1.0], "verbose": -9, "tolfun": tolfun, "tolx": 1e-4, "maxfevals": max_evaluations,
+    opts_base = {"bounds": [0.0, 1.0], "verbose": -9, "tolfun": tolfun, "tolx": tolx, "maxfevals": max_evaluations,
                  "CMA_stds": None}
     if popsize is not None:
         opts_base["popsize"] = int(popsize)
@@ -314,6 +337,9 @@ def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, pops
             if r.evaluations + len(xs) > max_evaluations:
                 r.stop = "budget"
                 continue
+            if plateaued(r.history, *plateau):
+                r.stop = "plateau"
+                continue
             st = es_list[i].stop()
             if st:
                 r.stop = ",".join(sorted(st))
@@ -326,18 +352,19 @@ def search(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, pops
 def multistart(evaluate: Evaluate, starts: np.ndarray, *, sigma0: float = 0.15, popsize: int | None = None,
                max_evaluations: int = 200, refine_starts: int = 5, refine_sigma: float = 0.05,
                refine_evaluations: int = 200, seed: int = 0, stop_when_feasible: float | None = None,
-               tolfun: float = 1e-3) -> tuple[SearchOutcome, SearchOutcome | None]:
+               tolfun: float = 1e-3, tolx: float = 1e-4,
+               plateau: tuple[int, float] = (0, 0.0)) -> tuple[SearchOutcome, SearchOutcome | None]:
     """:func:`search` from every start, then (unless one start already found a feasible point) CMA-ES again
     from the best points of the ``refine_starts`` best starts, with the smaller step ``refine_sigma`` and
     ``refine_evaluations`` each: the first phase finds the basins, the second converges in the thin ones.
     Returns both outcomes (the second None when it was not needed)."""
     first = search(evaluate, starts, sigma0=sigma0, popsize=popsize, max_evaluations=max_evaluations, seed=seed,
-                   stop_when_feasible=stop_when_feasible, tolfun=tolfun)
+                   stop_when_feasible=stop_when_feasible, tolfun=tolfun, tolx=tolx, plateau=plateau)
     if refine_starts <= 0 or any(r.feasible for r in first.runs):
         return first, None
     best = sorted(range(len(first.runs)), key=lambda i: (first.runs[i].best_merit, i))[:refine_starts]
     second = search(evaluate, np.array([first.runs[i].best for i in best]), sigma0=refine_sigma, popsize=popsize,
                     max_evaluations=refine_evaluations, seed=seed + 1, stop_when_feasible=stop_when_feasible,
-                    tolfun=tolfun, hints=[first.runs[i].hint for i in best])
+                    tolfun=tolfun, tolx=tolx, plateau=plateau, hints=[first.runs[i].hint for i in best])
     second.parents = best
     return first, second

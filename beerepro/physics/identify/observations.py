@@ -149,7 +149,13 @@ FITS = {
     "fig-s2": (ASCENT, OBJECTIVE),
     "movies": ("movie-s5-low-frequency-plunges", "movie-s6-high-frequency-upright",
                "movie-s6-high-frequency-ascends", "movie-s1-lift-carries-weight"),
+    "pitch-bound": (OBJECTIVE,),
 }
+#: fits that are bounds, not fits: the drive is solved for ``drive_target_speed`` (below Fig. S2 A's band, so
+#: that every point rises no faster than the band's lower edge) without holding the band itself, the 9 Hz
+#: pitch amplitude is the objective, and the one constraint is that the solve reached its target
+#: (:func:`drive_shortfall`). Their converged minimum can show that no set meets Fig. S2, never that one does
+BOUNDS = ("pitch-bound",)
 #: the observations that need the runs at 5 Hz, 11 Hz and in air (the rest are read from the 9 Hz run)
 OTHER_RUNS = ("movie-s5-low-frequency-plunges", "movie-s6-high-frequency-upright", "movie-s6-high-frequency-ascends",
               "movie-s1-lift-carries-weight")
@@ -169,9 +175,26 @@ def holds_objective(fit: str) -> bool:
 
 
 def solves_drive(fit: str) -> bool:
-    """A fit that holds Fig. S2 A's ascent solves the drive for it at every point; one that does not (``movies``)
-    leaves the drive a free unknown, since the ascent target is what it predicts."""
-    return ASCENT in FITS[fit]
+    """A fit that holds Fig. S2 A's ascent solves the drive for it at every point, and so does a bound
+    (:data:`BOUNDS`); one that does not (``movies``) leaves the drive a free unknown, since the ascent target is
+    what it predicts."""
+    return ASCENT in FITS[fit] or fit in BOUNDS
+
+
+def drive_shortfall(m: dict) -> float:
+    """How far a point's drive solve fell short of its target: the solved 9 Hz ascent speed below
+    ``target_speed`` less ``speed_tol`` (both recorded by :func:`measure_solved`), in units of ``speed_tol``;
+    0 when it reached the target or ended above it (at the drive range's low end); a failed 9 Hz run counts 1.
+    Under a bound this is the merit's
+    constraint: a point that cannot rise at the target even at the highest drive cannot rise in Fig. S2 A's
+    band either (the speed grows with the drive), so it is no candidate."""
+    target, tol = m.get("target_speed", np.nan), m.get("speed_tol", np.nan)
+    speed = m.get("ascent_speed_swim", np.nan)
+    if not (np.isfinite(target) and np.isfinite(tol) and tol > 0):
+        return 0.0  # the drive was not solved (a rerun at a given drive): nothing to fall short of
+    if not np.isfinite(speed):
+        return 1.0
+    return max(0.0, target - tol - speed) / tol
 
 
 def lazy_bound(fit: str) -> float:
@@ -216,7 +239,7 @@ def measure_solved(job: tuple) -> dict:
         sol = solve_drive(speed, sp.target_speed, sp.drive_low, sp.drive_high, guess=guess, tol=sp.speed_tol,
                           max_runs=sp.max_runs)
         out: dict = {"status": "ok", "drive": sol.drive, "drive_runs": len(sol.tried),
-                     "drive_converged": sol.converged}
+                     "drive_converged": sol.converged, "target_speed": sp.target_speed, "speed_tol": sp.speed_tol}
         a = sol.drive if np.isfinite(sol.drive) else (sp.drive_high if sol.value < sp.target_speed else sp.drive_low)
         out["drive_used"] = a  # where the point was measured: the solved drive, or the end of the range it stopped at
     else:

@@ -56,6 +56,17 @@ class SearchSettings:
     refine_sigma: float = quantity("1", "CMA-ES step of those refinements, a fraction of every range", positive=True,
                                    max=1.0, default=0.05)
     refine_evaluations: int = integer("model evaluations allowed per refinement", min=1, max=1_000_000, default=48)
+    tolfun: float = quantity("1", "CMA-ES's convergence in merit: a start has converged when its population's merits "
+                             "and its recent best merits each span less than this (cma's tolfun); to be "
+                             "reachable it must not be below the screening error of the objective (tables/accuracy.csv)",
+                             positive=True, max=1.0, default=1e-3)
+    tolx: float = quantity("1", "CMA-ES's convergence in the unknowns: every step below this fraction of its range "
+                           "(cma's tolx)", positive=True, max=1.0, default=1e-4)
+    plateau_generations: int = integer("a start has converged when its best merit improved by less than "
+                                       "plateau_tolerance over this many generations (0: off; cma's own criteria "
+                                       "alone)", min=0, max=1_000_000, default=0)
+    plateau_tolerance: float = quantity("1", "that improvement, in merit (the 9 Hz pitch amplitude over its bound)",
+                                        min=0.0, max=1.0, default=0.0)
     feasible_margin: float = quantity("1", "a start stops once it meets every observation with the 9 Hz pitch "
                                       "amplitude at most this fraction of its bound", positive=True, max=1.0, default=0.9)
     drive_target_speed: float = quantity("cm/s", "the 9 Hz ascent speed the drive is solved for at every point",
@@ -174,8 +185,12 @@ class Point:
 
     @property
     def fit_violations(self) -> np.ndarray:
-        """The violations of the fit's constraints (observations.fit_constraints), in that order."""
-        return np.array([self.violations[o] for o in obs.fit_constraints(self.fit)], float)
+        """The violations of the fit's constraints (observations.fit_constraints), in that order; under a bound
+        (observations.BOUNDS), the drive solve's shortfall of its target last."""
+        v = [self.violations[o] for o in obs.fit_constraints(self.fit)]
+        if self.fit in obs.BOUNDS:
+            v.append(obs.drive_shortfall(self.measured))
+        return np.array(v, float)
 
     @property
     def search_violations(self) -> np.ndarray:
@@ -202,6 +217,8 @@ def point_row(model: str, stage: str, start: int, values: dict[str, float], pt: 
                 "pitch_amplitude_swim": m.get("pitch_amplitude_swim", np.nan),
                 "ascent_speed_swim": m.get("ascent_speed_swim", np.nan)})
     row.update({"violation_" + o: v[o] for o in VIOLATIONS})
+    if pt.fit in obs.BOUNDS:  # a bound's constraint: whether the drive solve reached its target
+        row["drive_shortfall"] = obs.drive_shortfall(m)
     row["feasible"] = pt.feasible
     row["feasible_with_previous_design"] = bool(row["feasible"] and v[PREVIOUS_DESIGN[0]] == 0)
     row["status"] = m.get("status", "").split(":")[0]
@@ -273,7 +290,8 @@ def search_model(run_map: RunMap, p, model: str, w: float, names, unk: Box, seed
     first, second = cs.multistart(evaluate, starts, sigma0=p.sigma0, popsize=p.popsize,
                                   max_evaluations=p.start_evaluations, refine_starts=p.refine_starts,
                                   refine_sigma=p.refine_sigma, refine_evaluations=p.refine_evaluations,
-                                  seed=seed, stop_when_feasible=p.feasible_margin)
+                                  seed=seed, stop_when_feasible=p.feasible_margin, tolfun=p.tolfun,
+                                  tolx=p.tolx, plateau=(p.plateau_generations, p.plateau_tolerance))
     outcome, best_of_start = _joined(first, second)
     samples = [point_row(model, "search", int(s_), physical_values(pt.u, free, unk, p.wing_mass), pt)
                for pt, s_ in zip(log, outcome.start_of)]
@@ -344,12 +362,18 @@ def mechanism(run_map: RunMap, p, sets, unk: Box) -> list[dict]:
              "status": r["status"]} for (m, n, lv, v, u), r in zip(keys, rows)]
 
 
-def conclusion(feasible_sets: int, starts: int, converged: int, min_objective: float) -> float:
-    """1: a set found and confirmed at the reference settings.  0, infeasible, only on converged evidence:
-    every start stopped on CMA-ES's own criteria and none reached the bound.  Otherwise NaN: undecided, since
-    a search that finds nothing has shown nothing."""
+def conclusion(feasible_sets: int, starts: int, converged: int, min_objective: float, margin: float = 0.0,
+               confirms: bool = True) -> float:
+    """1: a set found and confirmed at the reference settings (only where the search can confirm one:
+    ``confirms`` is False for a bound, whose sets sit below Fig. S2 A's band by construction).  0, infeasible,
+    only on converged evidence: every start stopped on CMA-ES's own criteria, and the smallest merit any start
+    reached is above the bound by more than ``margin`` (the largest screening error of the objective the
+    reference reruns measured, so that no screened minimum within that error of the bound decides anything).
+    Otherwise NaN: undecided, since a search that finds nothing has shown nothing."""
     if feasible_sets:
-        return 1.0
-    if starts and converged == starts and min_objective > 1.0:
+        return 1.0 if confirms else float("nan")
+    if not (math.isfinite(margin) and margin >= 0.0):
+        return float("nan")
+    if starts and converged == starts and min_objective - margin > 1.0:
         return 0.0
     return float("nan")

@@ -115,3 +115,44 @@ def test_a_fit_without_the_objective_measures_every_run_even_when_9hz_fails(monk
     sp2 = ob.SolvedPoint(0.0125, 1e-3, 1e-5, 8e-5, solve=False, lazy_bound=ob.lazy_bound("all"))
     calls.clear()
     assert not ob.measure_solved((Spec(), {}, O, sp2))["others_run"]
+
+
+# ----------------------------------------------------------------------------- the bound (issue 23, item 3)
+
+
+def test_a_bound_solves_the_drive_holds_the_pitch_and_no_band():
+    assert ob.solves_drive("pitch-bound") and ob.holds_objective("pitch-bound")
+    assert ob.fit_constraints("pitch-bound") == ()  # the band is not held: its drive sits below it on purpose
+    assert ob.lazy_bound("pitch-bound") == 0.0      # only the 9 Hz run is needed while searching
+
+
+def test_the_drive_shortfall_by_hand():
+    # solved for 0.85 cm/s within 0.05 cm/s: 0.70 cm/s is 0.10 cm/s short of 0.80, two tolerances
+    m = measured(ascent_speed_swim=0.0070, target_speed=0.0085, speed_tol=0.0005)
+    assert ob.drive_shortfall(m) == pytest.approx(2.0)
+    assert ob.drive_shortfall(dict(m, ascent_speed_swim=0.0081)) == 0.0  # within the solve's tolerance
+    assert ob.drive_shortfall(dict(m, ascent_speed_swim=0.02)) == 0.0    # above: ended at the drive's low end
+    assert ob.drive_shortfall(dict(m, ascent_speed_swim=np.nan)) == 1.0  # a failed 9 Hz run
+    assert ob.drive_shortfall(measured()) == 0.0                          # a rerun at a given drive
+
+
+def test_under_a_bound_a_point_short_of_its_target_is_no_candidate():
+    low = dict(pitch_amplitude_swim=np.radians(4.0), target_speed=0.0085, speed_tol=0.0005)
+    # 4 deg at the target speed: below the pitch bound, the bound would exclude nothing
+    assert point("pitch-bound", ascent_speed_swim=0.0085, **low).feasible
+    # 4 deg only because even the highest drive cannot make it rise at the target: not a candidate
+    short = point("pitch-bound", ascent_speed_swim=0.002, **low)
+    assert not short.feasible and short.search_violations[-1] > 0
+    # far below Fig. S2 A's band, yet the band is not held (fitted to Fig. S2 it would be violated)
+    assert point("pitch-bound", ascent_speed_swim=0.0085, **low).fit_violations.tolist() == [0.0]
+    assert not point("fig-s2", ascent_speed_swim=0.0085, **low).feasible
+
+
+def test_a_conclusion_of_infeasibility_needs_every_start_converged_clear_of_the_screening_error():
+    from beerepro.physics.identify.workflow import conclusion
+    assert conclusion(0, 10, 10, 1.3, margin=0.05) == 0.0
+    assert np.isnan(conclusion(0, 10, 9, 1.3, margin=0.05))     # one start on its budget
+    assert np.isnan(conclusion(0, 10, 10, 1.04, margin=0.05))   # within the screening error of the bound
+    assert np.isnan(conclusion(0, 10, 10, 1.3, margin=np.nan))  # the error was never measured
+    assert conclusion(2, 10, 0, 0.8) == 1.0
+    assert np.isnan(conclusion(2, 10, 10, 0.8, confirms=False))  # a bound below its target confirms nothing
