@@ -97,7 +97,8 @@ def identify(model: str, *, starts: int | None = None, seed: int | None = None, 
             "refine_starts", "refine_sigma", "refine_evaluations", "drive_target_speed",
             "feasible_margin", "speed_tolerance", "drive_cap", "duration", "flight_duration", "screen_rtol",
             "screen_paper_solver", "rtol", "solver", "paper_solver", "paper_rtol", "confirm_samples", "flight_solver",
-            "flight_rtol", "fit_on", "models", "body_added_inertia", "body_length")
+            "flight_rtol", "fit_on", "models", "body_added_inertia", "body_length", "tolfun", "tolx",
+            "plateau_generations", "plateau_tolerance")
     meta = {"experiment": resolved.id, "seed": resolved.seed, **{k: p[k] for k in keys if k in p},
             "files": sorted(files.values()), "versions": {k: ver(k) for k in ("beerepro", "numpy", "scipy", "SALib",
                                                                                "numba", "cma")}}

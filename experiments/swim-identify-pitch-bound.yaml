@@ -21,14 +21,14 @@ params:
   models: {value: both, description: "the models searched and checked: both (the paper's as printed and the shipped one), or one of them"}
   body_added_inertia: {value: 0, description: "the body's rotational added inertia in water, a model variant (0: none, as in the paper's model and the shipped one); swim-identify-body-added-mass sets 1"}
   body_length: {value: 20 mm, description: "height of the body along z_b for the flat-plate estimate of that added inertia: the airframe with the gas chamber below it, about 2 cm (an estimate; issue 23's flat-plate estimate takes a 2 cm body)"}
-  starts: {value: 24, description: "CMA-ES starts per model (beerepro identify swim --starts N)"}
+  starts: {value: 20, description: "CMA-ES starts per model (beerepro identify swim --starts N)"}
   start_evaluations: {value: 640, description: "model evaluations allowed per start: enough for a start to reach its plateau (plateau_generations); one that does not stops on its budget and decides nothing"}
   popsize: {value: 8, description: "CMA-ES population per generation"}
   sigma0: {value: 0.15, description: "CMA-ES initial step, a fraction of every range"}
   corner_dimensions: {value: 5, description: "the first starts take the corners (32) and faces (10) of the 5 unknowns the 9 Hz pitch amplitude is most sensitive to in the pilot"}
-  refine_starts: {value: 0, description: "when no start found a feasible set: the best starts continue with CMA-ES from their best points, a smaller step, for the thin regions a first phase finds but cannot converge in (the planted-truth benchmark needs it)"}
+  refine_starts: {value: 5, description: "when no start found a feasible set: the best starts continue with CMA-ES from their best points, a smaller step, for the thin regions a first phase finds but cannot converge in (the planted-truth benchmark needs it)"}
   refine_sigma: {value: 0.05}
-  refine_evaluations: {value: 48}
+  refine_evaluations: {value: 640}
   pilot_samples: {value: 96, description: "Latin-hypercube runs at 9 Hz that rank the unknowns"}
   tolfun: {value: 1e-3, description: "a start has converged when its population's merits and its recent best merits each span less than this (cma's tolfun); it must not be below the screening error of the objective (tables/accuracy.csv), or noise keeps it from ever stopping"}
   tolx: {value: 1e-4, description: "or when its step is below this fraction of every range (cma's tolx)"}

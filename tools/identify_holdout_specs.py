@@ -38,7 +38,7 @@ MODEL = {"paper": "the paper's model as printed", "added-mass": "the shipped mod
 # reading -> (fit, models, params set, budget, title, description)
 HOLDOUT_BUDGET = {"starts": 24, "refine_starts": 4, "confirm_samples": 8, "front_sets": 0, "mechanism_points": 0}
 # the bound runs every start to convergence: fewer starts, each with a budget an order of magnitude larger
-BOUND_BUDGET = {"starts": 24, "start_evaluations": 640, "refine_starts": 0, "confirm_samples": 8, "front_sets": 6,
+BOUND_BUDGET = {"starts": 20, "start_evaluations": 640, "refine_starts": 5, "refine_evaluations": 640, "confirm_samples": 8, "front_sets": 6,
                 "mechanism_points": 0}
 READINGS = {
     "fig-s2": ("fig-s2", "both", {}, HOLDOUT_BUDGET,

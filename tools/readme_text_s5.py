@@ -82,8 +82,7 @@ def render(data_dir: Path = REPO / "experiments" / "data", values: Path = REPO /
                         ref_prev=int(ref["feasible_with_previous_design"].astype(bool).sum()),
                         min_pitch=float(ref["pitch_amplitude_9hz_deg"].min()) if len(ref) else float("nan"),
                         k=k)
-        per[key]["decided"] = conclusion(per[key]["ref_feasible"], per[key]["starts"], per[key]["converged"],
-                                         float(st["objective"].min()) if len(st) else float("nan"))
+        per[key]["decided"] = v.get(f"feasible_{k}", float("nan"))  # the check run's conclusion, the bound's included
     def row(name, fn):
         lines.append(f"| {name} | " + " | ".join(fn(key) for key, _ in MODELS) + " |")
     row("search points (starts)", lambda m: f"{per[m]['points']} ({per[m]['starts']})")
@@ -112,14 +111,19 @@ def render(data_dir: Path = REPO / "experiments" / "data", values: Path = REPO /
         if q["decided"] == 1.0:
             s_ = (f"- **{label}**: feasible. {q['ref_feasible']} of the {q['ref']} sets rerun at the reference settings "
                   f"meet every observation of the new design, {q['ref_prev']} of them Movie S5's 5 Hz plunge too.")
+        elif q["decided"] == 0.0 and q["converged"] < q["starts"]:
+            s_ = (f"- **{label}**: no feasible set, on the converged evidence of the bound below: no set in the box "
+                  f"meets Fig. S2 at 9 Hz, so none meets every observation ({q['budget']} of this search's "
+                  f"{q['starts']} starts stopped on their budget; the bound's every start converged).")
         elif q["decided"] == 0.0:
-            s_ = (f"- **{label}**: no feasible set, on converged evidence: every start stopped on CMA-ES's own criteria "
-                  f"above the bound.")
+            s_ = (f"- **{label}**: no feasible set, on converged evidence: every start converged above the bound "
+                  f"by more than the screening error.")
         else:
             s_ = (f"- **{label}**: undecided. No set rerun at the reference settings meets every observation, but "
                   f"{q['budget']} of the {q['starts']} starts stopped on their budget, so this shows nothing about "
                   f"whether one exists.")
         lines.append(s_)
+    lines += _bound(data_dir, values)
     lines += _held_out(data_dir, values)
     lines += ["", "The identified sets are in `experiments/data/swim_identified.csv`, the drive included (pass a row "
               "back with `beerepro run swim --set NAME=VALUE ...`); `results/swim-identify/` holds every point, the "
@@ -164,6 +168,63 @@ def _held_out(data_dir: Path, values: Path) -> list[str]:
                        f"{len(srch)} ({srch['start'].nunique()}) | {int(ref['feasible'].astype(bool).sum())} of "
                        f"{len(ref)} | {_f(ref['pitch_amplitude_9hz_deg'].min())}° | "
                        + ("; ".join(f"{o}: {v}" for o, v in pred) or "—") + " |")
+    return out
+
+
+def _bound(data_dir: Path, values: Path) -> list[str]:
+    """The bound (swim-identify-pitch-bound, issue 23 item 3), from its committed files and its check run's
+    values; nothing when it is not committed."""
+    stem = data_dir / "swim_identified_pitch-bound"
+    if not stem.with_suffix(".json").is_file():
+        return []
+    from beerepro.analyses.text_s5_identify import starts_table
+    from beerepro.physics.identify.constrained import converged_stop
+
+    meta = json.loads(stem.with_suffix(".json").read_text(encoding="utf-8"))
+    samples = pd.read_csv(f"{stem}_samples.csv")
+    st = starts_table(samples, pd.read_csv(f"{stem}_starts.csv"), "pitch-bound")
+    front = pd.read_csv(f"{stem}_front.csv")
+    v = pd.read_csv(values)
+    v = v[v["experiment"] == "swim-identify-pitch-bound"].set_index("name")["value"]
+    out = ["", f"**The bound** (`swim-identify-pitch-bound`): Fig. S2 at 9 Hz alone, the 9 Hz pitch amplitude minimised "
+           f"with the drive solved for {meta['drive_target_speed'] * 100:g} cm/s, below the band's lower edge, every "
+           f"start run to convergence (a plateau of {meta['plateau_generations']} generations within "
+           f"{meta['plateau_tolerance']:g} of the bound, or cma's own criteria) or its budget of "
+           f"{meta['start_evaluations']} points, then the {meta['refine_starts']} best again with a smaller step "
+           f"(seed {meta['seed']}). If every start converges above the bound by more than the screening error, no "
+           f"set in the box meets Fig. S2, and so none meets every observation.", "",
+           "| | " + " | ".join(label.split(" (")[0] for _, label in MODELS) + " |", "|---|" + "---|" * len(MODELS)]
+    per = {}
+    for key, _ in MODELS:
+        s_ = st[st["model"] == key]
+        d = samples[samples["model"] == key]
+        ref = d[d["stage"] == "reference"]
+        scr = d.set_index("sample").loc[ref["of_sample"]] if len(ref) else d.iloc[:0]
+        err = np.abs(ref["objective"].to_numpy(float) - scr["objective"].to_numpy(float))
+        f = front[front["model"] == key]
+        per[key] = {"starts": len(s_), "conv": int(s_["stop"].map(converged_stop).sum()),
+                    "budget": int((s_["stop"] == "budget").sum()), "points": int((d["stage"] == "search").sum()),
+                    "merit": float(s_["merit"].min()) if len(s_) else float("nan"),
+                    "pitch": float(s_["pitch_amplitude_9hz_deg"].min()) if len(s_) else float("nan"),
+                    "fastest": float(s_["ascent_speed_9hz_cm_s"].max()) if len(s_) else float("nan"),
+                    "err": float(err[np.isfinite(err)].max()) if np.isfinite(err).any() else float("nan"),
+                    "ref_pitch": float(ref["pitch_amplitude_9hz_deg"].min()) if len(ref) else float("nan"),
+                    "front": f.groupby("target_ascent_speed_cm_s")["pitch_amplitude_deg"].min() if len(f) else None,
+                    "decided": v.get(f"feasible_{key.replace('-', '_')}", float("nan"))}
+
+    def row(name, fn):
+        out.append(f"| {name} | " + " | ".join(fn(per[key]) for key, _ in MODELS) + " |")
+    row("search points (starts, both phases)", lambda q: f"{q['points']} ({q['starts']})")
+    row("starts converged / stopped on their budget", lambda q: f"{q['conv']} / {q['budget']}")
+    row("smallest merit of any start (9 Hz pitch amplitude over its bound)", lambda q: _f(q["merit"]))
+    row("largest screening error of that objective (reference reruns)", lambda q: _f(q["err"], ".2g"))
+    row("smallest 9 Hz pitch amplitude of the reference reruns", lambda q: _f(q["ref_pitch"]) + "°")
+    row("fastest ascent of a start's best point (screened)", lambda q: _f(q["fastest"]) + " cm/s")
+    speeds = sorted(front["target_ascent_speed_cm_s"].unique()) if len(front) else []
+    for sp in speeds:
+        row(f"front of its best sets: smallest 9 Hz pitch at {sp:g} cm/s",
+            lambda q, sp=sp: _f(q["front"].get(sp) if q["front"] is not None else None) + "°")
+    row("the bound excludes Fig. S2", lambda q: {1.0: "—", 0.0: "yes"}.get(q["decided"], "undecided"))
     return out
 
 

@@ -227,3 +227,64 @@ def test_a_search_without_an_objective_recovers_planted_sets_its_restarts_need()
                         stop_when_feasible=1.0)
         missed_by_one += not one.runs[0].feasible
     assert missed_by_one >= 1
+
+
+# ----------------------------------------------------------------------------- the bound (issue 23, item 3)
+
+
+def toy_minimum(target):
+    """The toy's smallest pitch amplitude over the whole box with the drive solved for ``target``, by hand: on
+    the valley's floor at the corner (x4, x5) and x3 = 1/2 the floor is 1/2; the drive is least with x0 = 1 and
+    x1 = 0, a = (target + 0.4) / 2; so 0.5 (0.5 + 0.5 a)."""
+    return 0.5 * (0.5 + 0.5 * (target + 0.4) / 2.0)
+
+
+def test_the_toy_minimum_by_hand_is_met_and_never_beaten():
+    target = 0.5
+    x = np.array([1.0, 0.0, tm.valley(0.5), 0.5, *tm.CORNER])
+    assert tm.measure(x, target)[2] == pytest.approx(toy_minimum(target), rel=1e-3)
+    rng = np.random.default_rng(3)
+    assert min(tm.measure(u, target)[2] for u in rng.uniform(0, 1, (2000, tm.D))) >= toy_minimum(target) * (1 - 1e-3)
+
+
+def test_plateaued_needs_the_whole_window_flat():
+    h = [3.0, 2.0, 1.5, 1.49, 1.485, 1.482]
+    assert cs.plateaued(h, 3, 0.02) and not cs.plateaued(h, 4, 0.02)
+    assert not cs.plateaued(h[:3], 3, 0.02)  # too few generations to tell
+    assert not cs.plateaued(h, 0, 1.0)       # off
+    assert cs.converged_stop("plateau") and cs.converged_stop("tolfun,tolx")
+    assert not cs.converged_stop("tolflatfitness") and not cs.converged_stop("budget")
+
+
+def _bound(limit, plateau, target=0.5, starts=16, seed=0, refine=5):
+    """The bound's procedure on the toy: CMA-ES from every start, then from the best ``refine`` with a smaller
+    step, each to its plateau; the smallest merit, how many of all the starts converged, and the conclusion."""
+    from beerepro.physics.identify.workflow import conclusion
+
+    first, second = cs.multistart(tm.evaluator(target, limit, 0.0), cs.corner_starts(starts, tm.D, [0, 4, 5], seed=seed),
+                                  sigma0=0.15, popsize=8, max_evaluations=3000, refine_starts=refine,
+                                  refine_sigma=0.05, refine_evaluations=3000, seed=seed, plateau=plateau)
+    runs = first.runs + (second.runs if second else [])
+    low = min(r.best_merit for r in runs)
+    conv = sum(r.converged for r in runs)
+    return low, conv, len(runs), conclusion(0, len(runs), conv, low, margin=0.0, confirms=False)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("truth", [1.11, 1.03, 0.97])
+def test_a_converged_bound_recovers_a_planted_minimum(truth):
+    """The toy's minimum, known by hand, planted at ``truth`` times the pitch limit: every start of both phases
+    plateaus, and the smallest plateau is within the plateau's tolerance of the truth, so a minimum 3 % above
+    the bound is excluded and one 3 % below is not (the bound never refutes a set that exists)."""
+    low, conv, n, decided = _bound(toy_minimum(0.5) / truth, (20, 0.02))
+    assert conv == n == 16 + 5
+    assert truth - 1e-6 <= low <= truth + 0.02
+    assert decided == 0.0 if truth > 1.02 else np.isnan(decided)
+
+
+@pytest.mark.slow
+def test_a_bound_without_its_refinement_is_caught_by_its_planted_minimum():
+    """The mutation the planted bound must catch: the first phase alone plateaus in the basin or on the
+    valley's walls, every start converged, and would refute a set 3 % under the bound."""
+    low, conv, n, decided = _bound(toy_minimum(0.5) / 0.97, (20, 0.02), refine=0)
+    assert conv == n and low > 1.0 and decided == 0.0  # what the test above forbids
