@@ -63,6 +63,8 @@ INPUTS.update({
                                 "whose range columns record the box it searched"),
     "bound_samples": replace(INPUTS["samples"], doc="every point of the bound's search and its reference reruns"),
     "bound_starts": replace(INPUTS["starts"], doc="how each start of the bound's search stopped"),
+    "bound_front": replace(INPUTS["front"], doc="the bound's front: its best sets with the drive solved across the "
+                           "band (no point may pitch below the bound's minimum)"),
 })
 
 
@@ -507,15 +509,34 @@ SEARCH_ONLY = frozenset({"search", "models", "seed", "starts", "start_evaluation
                          "mechanism_points", "pinned_fraction"})
 
 
-def bound_premise(st: pd.DataFrame, acc: pd.DataFrame, model: str, p) -> tuple[bool, float]:
-    """Whether every start's best point of a bound (rows of its starts table, SI) rises no faster than Fig. S2
-    A's band allows at its lower edge, by more than the largest screening error of the ascent speed; and the
-    fastest such speed plus that error.  Only then is the bound's pitch amplitude at most that of any set in the
-    band (the pitch grows with the drive)."""
-    row = acc[(acc["model"] == model) & (acc["quantity"] == "ascent_speed_9hz_cm_s")]
-    err = float(row["max_abs_error"].iloc[0]) if len(row) else float("nan")
-    fastest = float(st["ascent_speed_9hz_cm_s"].max()) + err if len(st) else float("nan")
-    return bool(fastest <= p.target_ascent_speed - p.ascent_tolerance), fastest
+def bound_premise(st: pd.DataFrame, acc: pd.DataFrame, front: pd.DataFrame, model: str, p) -> str:
+    """What breaks a bound's premises for ``model``, or "" when they hold (tables SI: its starts, accuracy and
+    front).  First, every start's best point must rise no faster than Fig. S2 A's band allows at its lower edge,
+    by more than the largest screening error of the ascent speed: only then is the bound's pitch amplitude at
+    most that of the same set anywhere in the band (the pitch grows with the drive).  Second, no point of its
+    front (its best sets with the drive solved across the band) may pitch less than the bound's minimum, by more
+    than the largest screening error of the pitch amplitude: such a point would be a set in the band the bound
+    claims cannot exist."""
+    def err(q):
+        row = acc[(acc["model"] == model) & (acc["quantity"] == q)]
+        return float(row["max_abs_error"].iloc[0]) if len(row) else float("nan")
+
+    if not len(st):
+        return "no start to bound with"
+    fastest = float(st["ascent_speed_9hz_cm_s"].max()) + err("ascent_speed_9hz_cm_s")
+    if not fastest <= p.target_ascent_speed - p.ascent_tolerance:
+        return (f"a start's best point rises at up to {fmt_q(fastest, 'cm/s', '.3g')} with its screening error, "
+                f"inside Fig. S2 A's band, so its pitch amplitude bounds nothing")
+    f = front[(front["model"] == model) & front["drive_converged"].astype(bool)] if len(front) else front
+    if len(f):
+        lowest = float(f["pitch_amplitude_deg"].min())
+        ok = st["drive_shortfall"].to_numpy(float) == 0 if "drive_shortfall" in st else np.ones(len(st), bool)
+        floor = float(np.min(st["pitch_amplitude_9hz_deg"].to_numpy(float)[ok], initial=np.inf)) - \
+            err("pitch_amplitude_9hz_deg")
+        if not lowest >= floor:
+            return (f"a point of its front pitches {fmt_q(lowest, 'deg', '.3g')} in the band, below its minimum: "
+                    f"the pitch does not grow with the drive there")
+    return ""
 
 
 def bound_decision(ctx, p, names, unk, model: str) -> tuple[float, str]:
@@ -528,7 +549,8 @@ def bound_decision(ctx, p, names, unk, model: str) -> tuple[float, str]:
     infeasibility is this search's.  It applies only to the box it searched (its range columns must be this
     spec's ranges) and to the spec's physics as stated (no override but of the search's budget)."""
     d = ctx.data
-    if p.fit_on != "all" or not all(k in d for k in ("bound_identified", "bound_samples", "bound_starts")):
+    if p.fit_on != "all" or not all(k in d for k in ("bound_identified", "bound_samples", "bound_starts",
+                                                     "bound_front")):
         return float("nan"), ""
     changed = sorted(set(ctx.resolved.overrides) - SEARCH_ONLY)
     if changed:
@@ -546,16 +568,19 @@ def bound_decision(ctx, p, names, unk, model: str) -> tuple[float, str]:
     st = starts_table(samples, d["bound_starts"], fit)
     st = st[st["model"] == model] if len(st) else st
     acc = accuracy(written)
-    row = acc[(acc["model"] == model) & (acc["quantity"] == "objective")]
-    margin = float(row["max_abs_error"].iloc[0]) if len(row) else float("nan")
+    # in this spec's units: the bound's pitch amplitudes (and its screening error) over this spec's pitch limit
+    row = acc[(acc["model"] == model) & (acc["quantity"] == "pitch_amplitude_9hz_deg")]
+    margin = float(row["max_abs_error"].iloc[0]) / p.pitch_limit if len(row) else float("nan")
     ref = samples[(samples["model"] == model) & (samples["stage"] == "reference")]
     n, conv = int(len(st)), int(st["stop"].map(cs.converged_stop).sum()) if len(st) else 0
-    low = float(st["merit"].min()) if len(st) else float("nan")
-    decided = conclusion(int(ref["feasible"].astype(bool).sum()), n, conv, low, margin=margin, confirms=False)
-    premise, fastest = bound_premise(st, acc, model, p)
-    if not premise:
-        return float("nan"), (f"the committed bound does not apply: a start's best point rises at up to "
-                               f"{fmt_q(fastest, 'cm/s', '.3g')} with its screening error, inside Fig. S2 A's band")
+    merits = [cs.merit(a / p.pitch_limit, [sf]) for a, sf in zip(st["pitch_amplitude_9hz_deg"], st["drive_shortfall"])]
+    low = float(np.min(merits)) if merits else float("nan")
+    below = int((ref["pitch_amplitude_9hz_deg"].to_numpy(float) <= p.pitch_limit).sum())
+    decided = conclusion(below, n, conv, low, margin=margin, confirms=False)
+    front = in_si(d.get("bound_front", pd.DataFrame(columns=FRONT_COLUMNS)), FRONT_UNITS)
+    broken = bound_premise(st, acc, front, model, p)
+    if broken:
+        return float("nan"), f"the committed bound does not apply: {broken}"
     said = (f"the bound (swim-identify-pitch-bound: Fig. S2 alone, the drive solved below the band's edge) "
             f"{'excludes' if decided == 0.0 else 'does not exclude'} it: {conv} of {n} starts converged, smallest "
             f"merit {low:.3g} times the pitch bound, largest screening error of the objective {margin:.2g}")
@@ -620,7 +645,9 @@ def _report(ctx, res: Result, p, samples, sets, again, spread, front, names, unk
             excess = 1.0 + float(np.nan_to_num(viol, nan=1.0).sum(axis=1).min()) if len(st) else float("nan")
         decided = conclusion(n_feas, nstarts, conv, excess, margin=_objective_error(res, model),
                              confirms=p.fit_on not in obs_mod.BOUNDS)
-        if p.fit_on in obs_mod.BOUNDS and len(st) and not bound_premise(st, res.tables["accuracy"], model, p)[0]:
+        broken = (bound_premise(st, res.tables["accuracy"], front, model, p) if p.fit_on in obs_mod.BOUNDS
+                  else "")
+        if broken:
             decided = float("nan")  # a start's best point rises inside the band: no bound on the band's pitch
         by_bound, bound_said = (bound_decision(ctx, p, names, unk, model) if not n_feas and np.isnan(decided)
                                 and model in searched else (float("nan"), ""))
@@ -664,6 +691,8 @@ def _report(ctx, res: Result, p, samples, sets, again, spread, front, names, unk
             verdict = (f"no set found; every one of the {nstarts} starts converged, and the smallest merit of any "
                        f"start, {excess:.3g} times the pitch bound, clears it by more than the largest screening "
                        f"error of the objective ({margin:.2g})")
+        elif broken:
+            verdict = f"every premise of a bound must hold, and one does not: {broken}"
         elif nstarts and conv == nstarts:
             verdict = (f"every one of the {nstarts} starts converged, but the smallest merit, {excess:.3g} times the "
                        f"pitch bound, is within the largest screening error of the objective ({margin:.2g}) of "

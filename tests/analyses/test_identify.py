@@ -11,7 +11,7 @@ from beerepro.api import SpecError
 from beerepro.cli import main
 from beerepro.engine.run import runner
 
-from ..conftest import EXPERIMENTS
+from ..conftest import EXPERIMENTS, REPO
 
 # short runs of a coarse model (the frequencies are raised so that the short runs hold whole periods)
 RUN = {"duration": "0.1 s", "steady_periods": 1, "strips": 4, "samples_per_period": 10}
@@ -365,7 +365,18 @@ def test_a_search_of_one_model_leaves_the_other_models_claims_undecided(tmp_path
 
 BOUND_INPUTS = ("\n  bound_identified:\n    path: data/swim_identified_pitch-bound.csv\n"
                 "  bound_samples:\n    path: data/swim_identified_pitch-bound_samples.csv\n"
-                "  bound_starts:\n    path: data/swim_identified_pitch-bound_starts.csv\n")
+                "  bound_starts:\n    path: data/swim_identified_pitch-bound_starts.csv\n"
+                "  bound_front:\n    path: data/swim_identified_pitch-bound_front.csv\n")
+
+
+def _stated(text: str, values: dict) -> str:
+    """A spec's text with each of ``values`` (name -> value as YAML writes it) stated as the parameter's value."""
+    import re
+
+    for k, v in values.items():
+        text, n = re.subn(rf"(?m)^(  {k}: \{{value: )[^,}}]+", rf"\g<1>{v}", text)
+        assert n == 1, k
+    return text
 
 
 @pytest.mark.slow
@@ -374,12 +385,22 @@ def test_a_converged_bound_decides_the_identification_and_only_for_its_own_box(t
     plateaus, on a pitch limit no set can meet, decides its own conclusion (0) and, committed, swim-identify's:
     a search that found nothing and converged nowhere is then infeasible, with the bound named as the reason.
     Any other range of an unknown, or a changed physics parameter, and the bound no longer applies."""
+    import subprocess
+    import sys
+
     from beerepro.engine.store.layout import EXPERIMENTS_DIR_ENV
 
     exp = _copy_of_experiments(tmp_path)
-    bound = {**RUN, **OBS, **SEARCH, "models": "added-mass", "pitch_limit": "0.001 deg", "refine_starts": 0,
-             "drive_target_speed": "0.5 cm/s", "speed_tolerance": "0.05 cm/s", "start_evaluations": 40,
-             "plateau_generations": 1, "plateau_tolerance": 1.0}
+    spec = exp / "swim-identify.yaml"
+    # the short coarse runs and a pitch limit no set meets, stated in swim-identify.yaml itself, and the bound's
+    # spec written from it as the shipped one is, so that the two share their physics and box
+    text = _stated(spec.read_text(encoding="utf-8"), {**RUN, **OBS, "pitch_limit": "0.001 deg"})
+    spec.write_text(text, encoding="utf-8")
+    subprocess.run([sys.executable, str(REPO / "tools" / "identify_holdout_specs.py"), str(tmp_path)], check=True,
+                   capture_output=True)
+    budget = {k: v for k, v in SEARCH.items() if k not in ("drive_target_speed", "front_low", "front_high")}
+    bound = {**budget, "models": "added-mass", "refine_starts": 0, "start_evaluations": 40,
+             "drive_target_speed": "0.5 cm/s", "plateau_generations": 1, "plateau_tolerance": 1.0}
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv(EXPERIMENTS_DIR_ENV, str(exp))
         out, _, _ = api.identify("swim", reading="pitch-bound", starts=2, seed=5, results=tmp_path / "r",
@@ -387,15 +408,15 @@ def test_a_converged_bound_decides_the_identification_and_only_for_its_own_box(t
         assert set(out.tables["starts"]["stop"]) == {"plateau"}
         assert "drive_shortfall" in out.tables["samples"].columns
         assert out.values["starts_converged_added_mass"] == 2.0
-        assert out.values["feasible_added_mass"] == 0.0
+        assert out.values["feasible_added_mass"] == 0.0, " ".join(out.result.notes)[-700:]
         c = out.claims.set_index("claim_id")
         assert c.loc["pitch-bound-feasible-added-mass", "verdict"] == "discrepancy"  # a fit that cannot reach it
-        spec = exp / "swim-identify.yaml"
-        text = spec.read_text(encoding="utf-8")
         spec.write_text(text.replace("\nseed: 12\n", BOUND_INPUTS.rstrip("\n") + "\nseed: 12\n"), encoding="utf-8")
         got = runner.execute(runner.prepare("swim-identify", {"models": "added-mass"}), write=False)
-        assert got.values["feasible_added_mass"] == 0.0
+        assert got.values["feasible_added_mass"] == 0.0, got.result.notes
         assert "no set can meet Fig. S2" in " ".join(got.result.notes)
+        c = got.claims.set_index("claim_id")
+        assert c.loc["identify-feasible-added-mass", "verdict"] == "discrepancy"
         # a physics parameter changed: the bound was not made for it
         got = runner.execute(runner.prepare("swim-identify", {"models": "added-mass", "strips": 10}), write=False)
         assert np.isnan(got.values["feasible_added_mass"])
@@ -406,3 +427,16 @@ def test_a_converged_bound_decides_the_identification_and_only_for_its_own_box(t
         got = runner.execute(runner.prepare("swim-identify", {"models": "added-mass"}), write=False)
         assert np.isnan(got.values["feasible_added_mass"])
         assert "searched another range of pivot_height" in " ".join(got.result.notes)
+
+
+@pytest.mark.slow
+def test_a_bound_whose_drive_sits_inside_the_band_bounds_nothing(tmp_path):
+    """The bound's premise: its points rise slower than the band's lower edge.  Solved for 1.5 cm/s, inside the
+    band, the same converged search decides nothing, and says why."""
+    bound = {**RUN, **OBS, **SEARCH, "models": "added-mass", "pitch_limit": "0.001 deg", "refine_starts": 0,
+             "drive_target_speed": "1.5 cm/s", "speed_tolerance": "0.05 cm/s", "start_evaluations": 40,
+             "plateau_generations": 1, "plateau_tolerance": 1.0}
+    out, _, _ = api.identify("swim", reading="pitch-bound", starts=2, seed=5, results=tmp_path, params=bound)
+    assert out.values["starts_converged_added_mass"] == 2.0
+    assert np.isnan(out.values["feasible_added_mass"])
+    assert "inside Fig. S2 A's band" in " ".join(out.result.notes)
