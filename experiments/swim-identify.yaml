@@ -200,6 +200,18 @@ inputs:
   pilot:
     path: data/swim_identified_pilot.csv
     description: "the pilot's first-order sensitivity of the 9 Hz pitch amplitude to each unknown"
+  bound_identified:
+    path: data/swim_identified_pitch-bound.csv
+    description: "the bound's best sets (swim-identify-pitch-bound, written by `beerepro identify swim --reading pitch-bound --commit`), whose range columns record the box it searched"
+  bound_samples:
+    path: data/swim_identified_pitch-bound_samples.csv
+    description: "every point of the bound's search and its reference reruns"
+  bound_starts:
+    path: data/swim_identified_pitch-bound_starts.csv
+    description: "how each start of the bound's search stopped: converged (a plateau or cma's own criteria) or on its budget"
+  bound_front:
+    path: data/swim_identified_pitch-bound_front.csv
+    description: "the bound's front: its best sets with the drive solved across the Fig. S2 A band"
 seed: 12
 claims:
   - id: identify-feasible-paper

@@ -225,6 +225,24 @@ def _bound(data_dir: Path, values: Path) -> list[str]:
         row(f"front of its best sets: smallest 9 Hz pitch at {sp:g} cm/s",
             lambda q, sp=sp: _f(q["front"].get(sp) if q["front"] is not None else None) + "°")
     row("the bound excludes Fig. S2", lambda q: {1.0: "—", 0.0: "yes"}.get(q["decided"], "undecided"))
+    limit = float(_settings()["pitch_limit"]) * 180.0 / np.pi
+    out.append("")
+    for key, label in MODELS:
+        q = per[key]
+        if q["decided"] == 0.0:
+            out.append(f"- **{label}**: no set in the box meets Fig. S2 at 9 Hz, on the converged evidence above.")
+            continue
+        met = [sp for sp in speeds if q["front"] is not None and q["front"].get(sp, np.inf) < limit]
+        if q["ref_pitch"] < limit:
+            out.append(f"- **{label}**: the bound excludes nothing. Sets rerun at the reference settings pitch "
+                       f"{_f(q['ref_pitch'])}° at {meta['drive_target_speed'] * 100:g} cm/s, under the {limit:g}° bound"
+                       + (f", and its front meets Fig. S2 A and B together at {', '.join(f'{x:g}' for x in met)} cm/s "
+                          f"(screened; the largest screening error of its objective, {_f(q['err'], '.2g')}, is "
+                          f"{_f(q['err'] * limit, '.2g')}°): Fig. S2 alone is within this model's reach, so what the full search misses is "
+                          f"the other observations with it." if met else "."))
+        else:
+            out.append(f"- **{label}**: undecided: {q['budget']} of its {q['starts']} starts stopped on their budget, "
+                       f"and the smallest pitch amplitude any reached, {_f(q['pitch'])}°, is above the bound.")
     return out
 
 
