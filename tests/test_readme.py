@@ -22,31 +22,42 @@ def test_readme_text_s5_block_is_the_rendering_of_the_committed_identification()
 
 @pytest.mark.slow
 def test_the_rendering_follows_the_data(tmp_path):
-    """Mark the paper model's reference reruns feasible and the block says so; mark every start converged
-    with none feasible and it says infeasible on converged evidence; otherwise undecided."""
+    """The block states the check run's conclusion (its feasible_<model> value, the bound's included) with the
+    numbers of the committed search: mark the paper model feasible and its reruns feasible and it says so; mark
+    it infeasible with every start converged, and it says infeasible on converged evidence; infeasible with
+    starts on their budget, and it names the bound; undecided otherwise."""
     import shutil
 
     import pandas as pd
 
     tool = _tool()
     data = REPO / "experiments" / "data"
-    names = ("swim_identified_samples.csv", "swim_identified.csv", "swim_identified.json", "swim_identified_starts.csv",
-             "swim_identified_front.csv", "swim_identified_pilot.csv")
-    for f in names:
-        shutil.copy(data / f, tmp_path / f)
+    for f in data.glob("swim_identified*"):
+        shutil.copy(f, tmp_path / f.name)
+    for f in ("values-baseline.csv", "claims-baseline.csv"):
+        shutil.copy(REPO / "experiments" / f, tmp_path / f)
+    values = tmp_path / "values-baseline.csv"
+    v = pd.read_csv(values)
+    at = (v["experiment"] == "swim-identify") & (v["name"] == "feasible_paper")
+
+    def decided(x):
+        v.loc[at, "value"] = x
+        v.to_csv(values, index=False)
+        return tool.render(tmp_path, values)
+
     s = pd.read_csv(tmp_path / "swim_identified_samples.csv")
     paper_ref = (s["model"] == "paper") & (s["stage"] == "reference")
     s.loc[paper_ref, "feasible"] = True
     s.to_csv(tmp_path / "swim_identified_samples.csv", index=False)
-    text = tool.render(tmp_path)
-    assert f"**paper's model (no wing added mass)**: feasible. {int(paper_ref.sum())} of the {int(paper_ref.sum())}" in text
+    n = int(paper_ref.sum())
+    assert f"**paper's model (no wing added mass)**: feasible. {n} of the {n}" in decided(1.0)
     s.loc[s["model"] == "paper", "feasible"] = False
-    s.loc[s["model"] == "paper", "objective"] = 1.5
     s.to_csv(tmp_path / "swim_identified_samples.csv", index=False)
     st = pd.read_csv(tmp_path / "swim_identified_starts.csv")
     st.loc[st["model"] == "paper", "stop"] = "tolfun"
     st.to_csv(tmp_path / "swim_identified_starts.csv", index=False)
-    assert "**paper's model (no wing added mass)**: no feasible set, on converged evidence" in tool.render(tmp_path)
+    assert "**paper's model (no wing added mass)**: no feasible set, on converged evidence" in decided(0.0)
     st.loc[st["model"] == "paper", "stop"] = "budget"
     st.to_csv(tmp_path / "swim_identified_starts.csv", index=False)
-    assert "**paper's model (no wing added mass)**: undecided." in tool.render(tmp_path)
+    assert "on the converged evidence of the bound below" in decided(0.0)
+    assert "**paper's model (no wing added mass)**: undecided." in decided(float("nan"))

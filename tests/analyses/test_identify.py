@@ -411,7 +411,7 @@ def test_a_converged_bound_decides_the_identification_and_only_for_its_own_box(t
         assert out.values["feasible_added_mass"] == 0.0, " ".join(out.result.notes)[-700:]
         c = out.claims.set_index("claim_id")
         assert c.loc["pitch-bound-feasible-added-mass", "verdict"] == "discrepancy"  # a fit that cannot reach it
-        spec.write_text(text.replace("\nseed: 12\n", BOUND_INPUTS.rstrip("\n") + "\nseed: 12\n"), encoding="utf-8")
+        assert all(line.strip() in text for line in BOUND_INPUTS.splitlines())  # swim-identify reads the bound
         got = runner.execute(runner.prepare("swim-identify", {"models": "added-mass"}), write=False)
         assert got.values["feasible_added_mass"] == 0.0, got.result.notes
         assert "no set can meet Fig. S2" in " ".join(got.result.notes)
