@@ -7,6 +7,7 @@ from beerepro.engine.spec.registry import figure
 from beerepro.engine.store import figures as figs
 from beerepro.engine.store.quantities import in_unit
 
+from ..physics.identify.observations import BOUNDS
 from .text_s5_sweep import swim_sweep
 
 MODELS = ("paper", "added-mass")
@@ -149,8 +150,12 @@ def identify_extents(s):
         ax.set_xlim(-0.03, 1.03)
         ax.set_xlabel("fraction of the range")
         n = int(d["feasible_points"].max()) if len(d) else 0
-        ax.set_title(f"{_label(s, model)}: {n} feasible points" if n else f"{_label(s, model)}: no feasible point found",
-                     fontsize=7, loc="left")
+        # a bound's "feasible" points are those under the pitch bound at its own speed, below Fig. S2 A's band
+        bound = _param(s, "fit_on") in BOUNDS
+        some, none = ("points under the pitch bound", "point under the pitch bound") if bound else \
+            ("feasible points", "feasible point")
+        ax.set_title(f"{_label(s, model)}: {n} {some}" if n else f"{_label(s, model)}: no {none} found", fontsize=7,
+                     loc="left")
     for ax, letter in zip(axes, "AB"):
         figs.panel_label(ax, letter)
     return fg
