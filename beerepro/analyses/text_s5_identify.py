@@ -517,13 +517,9 @@ def bound_premise(st: pd.DataFrame, acc: pd.DataFrame, front: pd.DataFrame, mode
     front (its best sets with the drive solved across the band) may pitch less than the bound's minimum, by more
     than the largest screening error of the pitch amplitude: such a point would be a set in the band the bound
     claims cannot exist."""
-    def err(q):
-        row = acc[(acc["model"] == model) & (acc["quantity"] == q)]
-        return float(row["max_abs_error"].iloc[0]) if len(row) else float("nan")
-
     if not len(st):
         return "no start to bound with"
-    fastest = float(st["ascent_speed_9hz_cm_s"].max()) + err("ascent_speed_9hz_cm_s")
+    fastest = float(st["ascent_speed_9hz_cm_s"].max()) + max_error(acc, model, "ascent_speed_9hz_cm_s")
     if not fastest <= p.target_ascent_speed - p.ascent_tolerance:
         return (f"a start's best point rises at up to {fmt_q(fastest, 'cm/s', '.3g')} with its screening error, "
                 f"inside Fig. S2 A's band, so its pitch amplitude bounds nothing")
@@ -532,7 +528,7 @@ def bound_premise(st: pd.DataFrame, acc: pd.DataFrame, front: pd.DataFrame, mode
         lowest = float(f["pitch_amplitude_deg"].min())
         ok = st["drive_shortfall"].to_numpy(float) == 0 if "drive_shortfall" in st else np.ones(len(st), bool)
         floor = float(np.min(st["pitch_amplitude_9hz_deg"].to_numpy(float)[ok], initial=np.inf)) - \
-            err("pitch_amplitude_9hz_deg")
+            max_error(acc, model, "pitch_amplitude_9hz_deg")
         if not lowest >= floor:
             return (f"a point of its front pitches {fmt_q(lowest, 'deg', '.3g')} in the band, below its minimum: "
                     f"the pitch does not grow with the drive there")
@@ -568,32 +564,29 @@ def bound_decision(ctx, p, names, unk, model: str) -> tuple[float, str]:
     st = starts_table(samples, d["bound_starts"], fit)
     st = st[st["model"] == model] if len(st) else st
     acc = accuracy(written)
+    broken = bound_premise(st, acc, in_si(d["bound_front"], FRONT_UNITS), model, p)
+    if broken:
+        return float("nan"), f"the committed bound does not apply: {broken}"
     # in this spec's units: the bound's pitch amplitudes (and its screening error) over this spec's pitch limit
-    row = acc[(acc["model"] == model) & (acc["quantity"] == "pitch_amplitude_9hz_deg")]
-    margin = float(row["max_abs_error"].iloc[0]) / p.pitch_limit if len(row) else float("nan")
+    margin = max_error(acc, model, "pitch_amplitude_9hz_deg") / p.pitch_limit
     ref = samples[(samples["model"] == model) & (samples["stage"] == "reference")]
     n, conv = int(len(st)), int(st["stop"].map(cs.converged_stop).sum()) if len(st) else 0
     merits = [cs.merit(a / p.pitch_limit, [sf]) for a, sf in zip(st["pitch_amplitude_9hz_deg"], st["drive_shortfall"])]
     low = float(np.min(merits)) if merits else float("nan")
     below = int((ref["pitch_amplitude_9hz_deg"].to_numpy(float) <= p.pitch_limit).sum())
     decided = conclusion(below, n, conv, low, margin=margin, confirms=False)
-    front = in_si(d.get("bound_front", pd.DataFrame(columns=FRONT_COLUMNS)), FRONT_UNITS)
-    broken = bound_premise(st, acc, front, model, p)
-    if broken:
-        return float("nan"), f"the committed bound does not apply: {broken}"
     said = (f"the bound (swim-identify-pitch-bound: Fig. S2 alone, the drive solved below the band's edge) "
             f"{'excludes' if decided == 0.0 else 'does not exclude'} it: {conv} of {n} starts converged, smallest "
             f"merit {low:.3g} times the pitch bound, largest screening error of the objective {margin:.2g}")
     return decided, said
 
 
-def _objective_error(res: Result, model: str) -> float:
-    """The largest screening error of the objective the reference reruns of ``model`` measured
-    (tables/accuracy.csv), NaN where there were none: the margin a converged minimum must clear the bound by."""
-    acc = res.tables.get("accuracy")
+def max_error(acc: pd.DataFrame | None, model: str, quantity: str) -> float:
+    """The largest screening error of ``quantity`` the reference reruns of ``model`` measured (a frame of
+    :func:`accuracy`, SI), NaN where there were none: the margin a converged minimum must clear a bound by."""
     if acc is None or not len(acc):
         return float("nan")
-    row = acc[(acc["model"] == model) & (acc["quantity"] == "objective")]
+    row = acc[(acc["model"] == model) & (acc["quantity"] == quantity)]
     return float(row["max_abs_error"].iloc[0]) if len(row) else float("nan")
 
 
@@ -643,8 +636,8 @@ def _report(ctx, res: Result, p, samples, sets, again, spread, front, names, unk
         else:  # no pitch objective: infeasible only if every start's best still violates a fitted observation
             viol = st[["violation_" + o for o in obs_mod.fit_constraints(p.fit_on)]].to_numpy(float)
             excess = 1.0 + float(np.nan_to_num(viol, nan=1.0).sum(axis=1).min()) if len(st) else float("nan")
-        decided = conclusion(n_feas, nstarts, conv, excess, margin=_objective_error(res, model),
-                             confirms=p.fit_on not in obs_mod.BOUNDS)
+        margin = max_error(res.tables.get("accuracy"), model, "objective")
+        decided = conclusion(n_feas, nstarts, conv, excess, margin=margin, confirms=p.fit_on not in obs_mod.BOUNDS)
         broken = (bound_premise(st, res.tables["accuracy"], front, model, p) if p.fit_on in obs_mod.BOUNDS
                   else "")
         if broken:
@@ -678,7 +671,6 @@ def _report(ctx, res: Result, p, samples, sets, again, spread, front, names, unk
             res.add_value(f"front_pitch_at_target_{key}", float(in_unit(at, "deg")), "deg",
                           description="smallest 9 Hz pitch amplitude of the front's sets at the drive solved for the "
                           "target ascent speed")
-        margin = _objective_error(res, model)
         if n_feas and p.fit_on in obs_mod.BOUNDS:
             verdict = (f"{n_feas} of {len(ref)} sets rerun at the reference settings pitch within the bound at "
                        f"{fmt_q(p.drive_target_speed, 'cm/s', '.3g')}, so the bound excludes nothing")
